@@ -1,0 +1,141 @@
+# Makefile -- libspline (the C core, no Lua needed) and the Lua 5.4 module
+# "spline" (spline.core in C, spline and spline.presets in Lua).
+#
+#   make            the static and shared core, and the Lua module
+#   make test       installs what is missing, then every test (cmocka,
+#                   busted under Lua 5.4, the rockspec in a scratch tree)
+#   make demo       installs what is missing, then runs the examples
+#   make install    PREFIX=/usr/local DESTDIR= (both honoured)
+#   make uninstall, make clean
+#
+# Every location is a variable, so LuaRocks or a packager can override it.
+
+PREFIX ?= /usr/local
+DESTDIR ?=
+LIBDIR ?= $(PREFIX)/lib
+INCDIR ?= $(PREFIX)/include
+LUA_VERSION ?= 5.4
+LUA ?= lua$(LUA_VERSION)
+LUA_INCDIR ?= /usr/include/lua$(LUA_VERSION)
+LUA_CMODDIR ?= $(LIBDIR)/lua/$(LUA_VERSION)
+LUA_MODDIR ?= $(PREFIX)/share/lua/$(LUA_VERSION)
+BUSTED ?= busted
+LUAROCKS ?= luarocks
+
+CC ?= cc
+AR ?= ar
+CFLAGS ?= -O2 -g
+LIBFLAG ?= -shared
+CWARNS = -Wall -Wextra -pedantic -Wmissing-prototypes -Wstrict-prototypes \
+         -Wshadow -Wcast-align -Wpointer-arith -Wc++-compat -Wformat=2
+ALL_CFLAGS = -std=c99 $(CWARNS) $(CFLAGS) -fPIC
+
+TEST_PKGS = gcc make lua5.4 liblua5.4-dev libcmocka-dev lua-busted luarocks
+DEMO_PKGS = gcc make lua5.4 liblua5.4-dev
+
+B = build
+CORE_SRC = $(wildcard src/spl_*.c)
+CORE_OBJ = $(CORE_SRC:src/%.c=$(B)/obj/%.o)
+CORE_HDR = src/spline.h src/spl_internal.h src/spl_tridiag.h
+C_TESTS = scipy identities eval errors memory blend
+C_TEST_BIN = $(C_TESTS:%=$(B)/test_%)
+
+.PHONY: all lib module test check test-c test-lua test-rock demo run-demo \
+        install uninstall clean
+
+all: lib module
+
+lib: $(B)/libspline.a $(B)/libspline.so
+module: $(B)/spline/core.so
+
+$(B)/obj/%.o: src/%.c $(CORE_HDR)
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) -c $< -o $@
+
+# The binding is the only file that sees a Lua header.
+$(B)/obj/lua_spline.o: src/lua_spline.c src/spline.h
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) -I$(LUA_INCDIR) -c $< -o $@
+
+$(B)/libspline.a: $(CORE_OBJ)
+	$(AR) rcs $@ $(CORE_OBJ)
+
+$(B)/libspline.so: $(CORE_OBJ)
+	$(CC) $(LIBFLAG) -Wl,-soname,libspline.so.0 $(CORE_OBJ) -lm -o $@
+
+# The module carries its own copy of the core: nothing else to install.
+$(B)/spline/core.so: $(B)/obj/lua_spline.o $(CORE_OBJ)
+	@mkdir -p $(@D)
+	$(CC) $(LIBFLAG) $^ -lm -o $@
+
+$(B)/test_%: tests/c/test_%.c tests/c/helpers.h tests/c/scipy_ref.h $(B)/libspline.a
+	$(CC) $(ALL_CFLAGS) -Isrc $< $(B)/libspline.a -lcmocka -lm -o $@
+
+# ---------------------------------------------------------------- tests
+
+test:
+	@sh tools/ensure-deps.sh $(TEST_PKGS)
+	@$(MAKE) --no-print-directory check
+
+check: all $(C_TEST_BIN)
+	@sh tools/run-tests.sh $(C_TEST_BIN:%=./%) \
+	  "$(BUSTED) --lua=$(LUA) tests/spec" \
+	  "$(MAKE) --no-print-directory test-rock"
+
+test-c: $(C_TEST_BIN)
+	@sh tools/run-tests.sh $(C_TEST_BIN:%=./%)
+
+test-lua: module
+	$(BUSTED) --lua=$(LUA) tests/spec
+
+# The rockspec, built offline from a copy of the sources (luarocks' builtin
+# backend compiles in place) into a scratch tree, then required from there.
+test-rock:
+	@rm -rf $(B)/rocksrc $(B)/rocktree && mkdir -p $(B)/rocksrc
+	@cp -r src lua rockspec $(B)/rocksrc/
+	@cd $(B)/rocksrc && $(LUAROCKS) --lua-version $(LUA_VERSION) \
+	  --tree $(CURDIR)/$(B)/rocktree make rockspec/spline-scm-1.rockspec \
+	  >$(CURDIR)/$(B)/rock.log 2>&1 || { cat $(CURDIR)/$(B)/rock.log; exit 1; }
+	@cd /tmp && \
+	  LUA_PATH="$(CURDIR)/$(B)/rocktree/share/lua/$(LUA_VERSION)/?.lua;$(CURDIR)/$(B)/rocktree/share/lua/$(LUA_VERSION)/?/init.lua" \
+	  LUA_CPATH="$(CURDIR)/$(B)/rocktree/lib/lua/$(LUA_VERSION)/?.so" \
+	  $(LUA) $(CURDIR)/tests/rock_check.lua
+
+# ---------------------------------------------------------------- demo
+
+demo:
+	@sh tools/ensure-deps.sh $(DEMO_PKGS)
+	@$(MAKE) --no-print-directory run-demo
+
+run-demo: all $(B)/quickstart_c
+	LUA_PATH="./lua/?.lua;./lua/?/init.lua" LUA_CPATH="./$(B)/?.so" \
+	  $(LUA) examples/quickstart.lua
+	LUA_PATH="./lua/?.lua;./lua/?/init.lua" LUA_CPATH="./$(B)/?.so" \
+	  $(LUA) examples/yx.lua
+	./$(B)/quickstart_c
+
+$(B)/quickstart_c: examples/quickstart.c $(B)/libspline.a
+	$(CC) $(ALL_CFLAGS) -Isrc $< $(B)/libspline.a -lm -o $@
+
+# ---------------------------------------------------------------- install
+
+install: all
+	install -d $(DESTDIR)$(LIBDIR) $(DESTDIR)$(INCDIR) \
+	  $(DESTDIR)$(LUA_CMODDIR)/spline $(DESTDIR)$(LUA_MODDIR)/spline
+	install -m 644 $(B)/libspline.a $(DESTDIR)$(LIBDIR)/libspline.a
+	install -m 755 $(B)/libspline.so $(DESTDIR)$(LIBDIR)/libspline.so.0
+	ln -sf libspline.so.0 $(DESTDIR)$(LIBDIR)/libspline.so
+	install -m 644 src/spline.h $(DESTDIR)$(INCDIR)/spline.h
+	install -m 755 $(B)/spline/core.so $(DESTDIR)$(LUA_CMODDIR)/spline/core.so
+	install -m 644 lua/spline/init.lua lua/spline/presets.lua \
+	  $(DESTDIR)$(LUA_MODDIR)/spline/
+
+uninstall:
+	rm -f $(DESTDIR)$(LIBDIR)/libspline.a $(DESTDIR)$(LIBDIR)/libspline.so \
+	  $(DESTDIR)$(LIBDIR)/libspline.so.0 $(DESTDIR)$(INCDIR)/spline.h \
+	  $(DESTDIR)$(LUA_CMODDIR)/spline/core.so \
+	  $(DESTDIR)$(LUA_MODDIR)/spline/init.lua \
+	  $(DESTDIR)$(LUA_MODDIR)/spline/presets.lua
+
+clean:
+	rm -rf $(B)

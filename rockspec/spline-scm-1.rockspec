@@ -1,0 +1,44 @@
+-- The development rockspec. Builds offline with the builtin backend:
+--   luarocks --lua-version 5.4 make rockspec/spline-scm-1.rockspec
+rockspec_format = "3.0"
+package = "spline"
+version = "scm-1"
+source = {
+  url = "git+file://./",
+}
+description = {
+  summary = "Piecewise cubic Hermite (Ferguson) splines: a C core for Lua",
+  detailed = [[
+    Fits C2 cubic splines of any dimension through points, with uniform,
+    chord, centripetal, power or scripted parameterisations, and natural,
+    clamped, second-derivative, not-a-knot, periodic, anticyclic or scripted
+    end conditions. Evaluation of the point and its derivatives at C speed.
+  ]],
+  license = "MIT",
+}
+dependencies = {
+  "lua >= 5.4, < 5.5",
+}
+build = {
+  type = "builtin",
+  modules = {
+    ["spline.core"] = {
+      sources = {
+        "src/lua_spline.c",
+        "src/spl_blend.c",
+        "src/spl_c2.c",
+        "src/spl_eval.c",
+        "src/spl_fit.c",
+        "src/spl_knots.c",
+        "src/spl_status.c",
+        "src/spl_tridiag.c",
+      },
+      incdirs = { "src" },
+      libraries = { "m" },
+    },
+    spline = "lua/spline/init.lua",
+    ["spline.presets"] = "lua/spline/presets.lua",
+  },
+}
+test_dependencies = { "busted" }
+test = { type = "busted" }

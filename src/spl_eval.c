@@ -1,0 +1,192 @@
+/*
+** spl_eval.c -- evaluation: segment lookup, Horner evaluation in the
+** segment's local parameter, and the behaviour outside the domain.
+** Reads the spline only; the cursor is the caller's.
+*/
+#include <math.h>
+#include <string.h>
+
+#include "spl_internal.h"
+
+
+/* The segment k with T_k <= t < T_{k+1} (the last segment for t = T_n),
+** for t inside the domain. Tries the cursor and its successor first. */
+static size_t find_segment (const spl_spline *s, double t, spl_cursor *cur) {
+  const double *T = SPL__KNOTS(s);
+  const size_t last = s->n - 2;  /* index of the last segment */
+  size_t lo, hi;
+  if (cur != NULL) {
+    const size_t k = cur->seg;
+    if (k <= last && T[k] <= t && (t < T[k + 1] || k == last)) return k;
+    if (k < last && T[k + 1] <= t && (t < T[k + 2] || k + 1 == last))
+      return cur->seg = k + 1;
+  }
+  lo = 0;
+  hi = last + 1;  /* invariant: T[lo] <= t < T[hi], or t == T[n-1] */
+  while (hi - lo > 1) {
+    const size_t mid = lo + (hi - lo) / 2;
+    if (T[mid] <= t) lo = mid; else hi = mid;
+  }
+  if (cur != NULL) cur->seg = lo;
+  return lo;
+}
+
+
+/* Derivative of the given order of segment seg at tau (Horner form). */
+static void cubic_at (const spl_spline *s, size_t seg, double tau, int order,
+                      double *out) {
+  const size_t d = s->d;
+  const double *B1 = SPL__COEFFS(s) + 4 * d * seg;
+  const double *B2 = B1 + d, *B3 = B2 + d, *B4 = B3 + d;
+  size_t j;
+  switch (order) {
+    case 0:
+      for (j = 0; j < d; j++)
+        out[j] = B1[j] + tau * (B2[j] + tau * (B3[j] + tau * B4[j]));
+      break;
+    case 1:
+      for (j = 0; j < d; j++)
+        out[j] = B2[j] + tau * (2.0 * B3[j] + tau * 3.0 * B4[j]);
+      break;
+    case 2:
+      for (j = 0; j < d; j++) out[j] = 2.0 * B3[j] + 6.0 * tau * B4[j];
+      break;
+    default:
+      for (j = 0; j < d; j++) out[j] = 6.0 * B4[j];
+      break;
+  }
+}
+
+
+/* The end point and its tangent line beyond the domain. */
+static void line_at (const spl_spline *s, int last, double dt, int order,
+                     int linear, double *out) {
+  const size_t d = s->d, i = last ? s->n - 1 : 0;
+  const double *P = SPL__POINTS(s) + i * d;
+  const double *v = (last ? SPL__TIN(s) : SPL__TOUT(s)) + i * d;
+  size_t j;
+  for (j = 0; j < d; j++) {
+    if (order == 0) out[j] = P[j] + (linear ? v[j] * dt : 0.0);
+    else if (order == 1 && linear) out[j] = v[j];
+    else out[j] = 0.0;
+  }
+}
+
+
+static spl_code check_call (const spl_spline *s, double t, int order,
+                            spl_status *st) {
+  if (s == NULL) return spl__fail(st, SPL_EARG, 0, "spline is NULL");
+  if (!s->solved)
+    return spl__fail(st, SPL_ESTATE, 0, "the spline has not been solved");
+  if (order < 0 || order > 3)
+    return spl__fail(st, SPL_EARG, 0,
+                     "derivative order must be 0..3 (got %d)", order);
+  if (!isfinite(t))
+    return spl__fail(st, SPL_EDOMAIN, 0, "t is not finite (%g)", t);
+  return SPL_OK;
+}
+
+
+/* t wrapped into [T_1, T_n) for a periodic spline. */
+static double wrap (const spl_spline *s, double t) {
+  const double t0 = SPL__KNOTS(s)[0], t1 = SPL__KNOTS(s)[s->n - 1];
+  double u;
+  if (t >= t0 && t < t1) return t;  /* T_n is T_1 again, as in SciPy */
+  u = fmod(t - t0, t1 - t0);
+  if (u < 0.0) u += t1 - t0;
+  return t0 + u;
+}
+
+
+spl_code spl_locate (const spl_spline *s, double t, size_t *seg, double *tau,
+                     spl_cursor *cur, spl_status *st) {
+  spl_code rc;
+  size_t k;
+  const double *T;
+  if ((rc = check_call(s, t, 0, st)) != SPL_OK) return rc;
+  T = SPL__KNOTS(s);
+  if (s->wrap > 0) t = wrap(s, t);
+  if (t < T[0]) k = 0;
+  else if (t > T[s->n - 1]) k = s->n - 2;
+  else k = find_segment(s, t, cur);
+  if (seg) *seg = k;
+  if (tau) *tau = t - T[k];
+  return SPL_OK;
+}
+
+
+/* One evaluation, the arguments already checked. */
+static spl_code eval1 (const spl_spline *s, double t, int order, double *out,
+                       spl_cursor *cur, spl_status *st) {
+  const double *T = SPL__KNOTS(s);
+  const size_t n = s->n;
+  size_t k;
+  if (s->wrap > 0) t = wrap(s, t);
+  else if (t < T[0] || t > T[n - 1]) {
+    const int last = t > T[n - 1];
+    const double dt = t - T[last ? n - 1 : 0];
+    switch (s->extrap) {
+      case SPL_EXTRAP_LINEAR: line_at(s, last, dt, order, 1, out);
+                              return SPL_OK;
+      case SPL_EXTRAP_CLAMP: line_at(s, last, dt, order, 0, out);
+                             return SPL_OK;
+      case SPL_EXTRAP_NAN: {
+        size_t j;
+        for (j = 0; j < s->d; j++) out[j] = NAN;
+        return SPL_OK;
+      }
+      case SPL_EXTRAP_ERROR:
+        return spl__fail(st, SPL_EDOMAIN, 0,
+                         "t = %g is outside the domain [%g, %g]", t, T[0],
+                         T[n - 1]);
+      default:  /* the end cubic continues */
+        k = last ? n - 2 : 0;
+        cubic_at(s, k, t - T[k], order, out);
+        return SPL_OK;
+    }
+  }
+  if (order == 0 && t == T[n - 1]) {  /* exactly the last point, no rounding */
+    memcpy(out, SPL__POINTS(s) + (n - 1) * s->d, s->d * sizeof(double));
+    return SPL_OK;
+  }
+  k = find_segment(s, t, cur);
+  cubic_at(s, k, t - T[k], order, out);
+  return SPL_OK;
+}
+
+
+spl_code spl_eval (const spl_spline *s, double t, int order, double *out,
+                   spl_cursor *cur, spl_status *st) {
+  const spl_code rc = check_call(s, t, order, st);
+  if (rc != SPL_OK) return rc;
+  return eval1(s, t, order, out, cur, st);
+}
+
+
+spl_code spl_eval_upto (const spl_spline *s, double t, int maxorder,
+                        double *out, spl_cursor *cur, spl_status *st) {
+  spl_code rc = check_call(s, t, maxorder, st);
+  int r;
+  for (r = 0; rc == SPL_OK && r <= maxorder; r++)
+    rc = eval1(s, t, r, out + (size_t)r * s->d, cur, st);
+  return rc;
+}
+
+
+spl_code spl_eval_many (const spl_spline *s, const double *ts, size_t m,
+                        int order, double *out, spl_status *st) {
+  spl_cursor cur = SPL_CURSOR_INIT;
+  size_t i;
+  spl_code rc = check_call(s, 0.0, order, st);
+  if (rc != SPL_OK) return rc;
+  for (i = 0; i < m; i++) {
+    if (!isfinite(ts[i]))
+      return spl__fail(st, SPL_EDOMAIN, i, "t[%zu] is not finite (%g)",
+                       i + 1, ts[i]);
+    if ((rc = eval1(s, ts[i], order, out + i * s->d, &cur, st)) != SPL_OK) {
+      if (st) st->index = i;
+      return rc;
+    }
+  }
+  return SPL_OK;
+}

@@ -1,0 +1,291 @@
+/*
+** spl_fit.c -- the spline block: size, placement, allocation, the fit, and
+** read access.
+*/
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "spl_internal.h"
+
+
+/* Everything the header stores must be aligned in a placed block. */
+typedef union {
+  double d;
+  size_t z;
+  void *p;
+  spl_alloc_fn f;
+} spl__max_align;
+
+#define SPL__ALIGN offsetof(struct { char c; spl__max_align a; }, a)
+
+
+spl_fit_opts spl_fit_opts_default (void) {
+  spl_fit_opts o;
+  memset(&o, 0, sizeof o);
+  o.param = SPL_PARAM_CHORD;
+  o.alpha = 1.0;
+  o.first.kind = SPL_END_NATURAL;
+  o.last.kind = SPL_END_NATURAL;
+  o.extrapolate = SPL_EXTRAP_CUBIC;
+  return o;
+}
+
+
+size_t spl_size (size_t n, size_t d) {
+  /* doubles: n knots + 3 n d (points, tangents out and in) + 4 d (n-1) */
+  size_t per_point;
+  if (n < 2 || d < 1) return 0;
+  if (d > (SIZE_MAX / sizeof(double) - 1) / 7) return 0;
+  per_point = 1 + 7 * d;  /* >= n + 3nd + 4d(n-1), the scratch included */
+  if (n > (SIZE_MAX - SPL__HEADER) / sizeof(double) / per_point) return 0;
+  return SPL__HEADER + n * per_point * sizeof(double);
+}
+
+
+spl_code spl_place (void *mem, size_t memsize, size_t n, size_t d,
+                    spl_spline **out, spl_status *st) {
+  const size_t need = spl_size(n, d);
+  spl_spline *s;
+  if (out != NULL) *out = NULL;
+  if (mem == NULL || out == NULL)
+    return spl__fail(st, SPL_EARG, 0, "mem and out must not be NULL");
+  if (n < 2 || d < 1)
+    return spl__fail(st, SPL_EARG, 0,
+                     "need n >= 2 points of dimension d >= 1 (got n = %zu, "
+                     "d = %zu)", n, d);
+  if (need == 0)
+    return spl__fail(st, SPL_ESIZE, 0,
+                     "%zu points of dimension %zu overflow size_t", n, d);
+  if (memsize < need)
+    return spl__fail(st, SPL_ESIZE, 0,
+                     "a block of %zu bytes is too small: %zu points of "
+                     "dimension %zu need %zu", memsize, n, d, need);
+  if ((uintptr_t)mem % SPL__ALIGN != 0)
+    return spl__fail(st, SPL_ESIZE, 0,
+                     "the block is not aligned to %zu bytes", SPL__ALIGN);
+  s = (spl_spline *)mem;
+  memset(s, 0, SPL__HEADER);
+  s->n = n;
+  s->d = d;
+  s->bytes = need;
+  *out = s;
+  return SPL_OK;
+}
+
+
+double *spl_points_buffer (spl_spline *s) {
+  return s ? SPL__POINTS(s) : NULL;
+}
+
+
+static int valid_kind (spl_end_kind k) {
+  return k >= SPL_END_NATURAL && k <= SPL_END_ANTICYCLIC;
+}
+
+
+static int cyclic (spl_end_kind k) {
+  return k == SPL_END_PERIODIC || k == SPL_END_ANTICYCLIC;
+}
+
+
+static spl_code check_end (const spl_end *e, const char *which, size_t d,
+                           spl_status *st) {
+  size_t j;
+  if (!valid_kind(e->kind))
+    return spl__fail(st, SPL_EARG, 0, "%s end: unknown end condition %d",
+                     which, (int)e->kind);
+  if (e->kind != SPL_END_CLAMPED && e->kind != SPL_END_SECOND
+      && e->kind != SPL_END_ROW)
+    return SPL_OK;
+  if (e->value == NULL)
+    return spl__fail(st, SPL_EARG, 0, "%s end: value must not be NULL",
+                     which);
+  for (j = 0; j < d; j++)
+    if (!isfinite(e->value[j]))
+      return spl__fail(st, SPL_ENONFINITE, j,
+                       "%s end: coordinate %zu of the value is not finite "
+                       "(%g)", which, j + 1, e->value[j]);
+  if (e->kind == SPL_END_ROW) {
+    if (!isfinite(e->a) || !isfinite(e->b))
+      return spl__fail(st, SPL_ENONFINITE, 0,
+                       "%s end: the row's a = %g and b = %g must be finite",
+                       which, e->a, e->b);
+    if (e->a == 0.0 && e->b == 0.0)
+      return spl__fail(st, SPL_ESINGULAR, 0,
+                       "%s end: the row a P'_end + b P'_neighbour = r is "
+                       "singular (a = 0 and b = 0)", which);
+  }
+  return SPL_OK;
+}
+
+
+static spl_code check_opts (const spl_fit_opts *o, size_t n, size_t d,
+                            spl_status *st) {
+  spl_code rc;
+  if ((rc = check_end(&o->first, "first", d, st)) != SPL_OK) return rc;
+  if ((rc = check_end(&o->last, "last", d, st)) != SPL_OK) return rc;
+  if ((cyclic(o->first.kind) || cyclic(o->last.kind))
+      && o->first.kind != o->last.kind)
+    return spl__fail(st, SPL_EARG, 0,
+                     "periodic and anticyclic ends must be set at both ends");
+  if (o->first.kind == SPL_END_PERIODIC && n < 3)
+    return spl__fail(st, SPL_EPERIODIC, 0,
+                     "periodic ends need at least 3 points (got %zu)", n);
+  if (o->extrapolate < SPL_EXTRAP_CUBIC || o->extrapolate > SPL_EXTRAP_ERROR)
+    return spl__fail(st, SPL_EARG, 0, "unknown extrapolation %d",
+                     (int)o->extrapolate);
+  (void)d;
+  return SPL_OK;
+}
+
+
+/* Periodic: the last point must equal the first. Equal within rounding
+** (64 ulps of the largest coordinate, so that points computed as cos 2pi,
+** sin 2pi close the curve) is snapped to exactly equal. */
+static spl_code close_curve (double *P, size_t n, size_t d, spl_status *st) {
+  double scale = 0.0, tol;
+  size_t i, j;
+  for (i = 0; i < n * d; i++)
+    if (fabs(P[i]) > scale) scale = fabs(P[i]);
+  tol = 64.0 * 2.220446049250313e-16 * scale;
+  for (j = 0; j < d; j++) {
+    const double gap = P[(n - 1) * d + j] - P[j];
+    if (!(fabs(gap) <= tol))
+      return spl__fail(st, SPL_EPERIODIC, n - 1,
+                       "periodic ends need the last point equal to the "
+                       "first: point %zu differs from point 1 by %g in "
+                       "coordinate %zu", n, gap, j + 1);
+  }
+  memcpy(P + (n - 1) * d, P, d * sizeof(double));
+  return SPL_OK;
+}
+
+
+void spl__make_coeffs (spl_spline *s) {
+  const size_t n = s->n, d = s->d;
+  const double *T = SPL__KNOTS(s), *P = SPL__POINTS(s);
+  const double *to = SPL__TOUT(s), *ti = SPL__TIN(s);
+  size_t k, j;
+  for (k = 0; k + 1 < n; k++) {
+    double *B = SPL__COEFFS(s) + 4 * d * k;
+    const double h = T[k + 1] - T[k];
+    for (j = 0; j < d; j++) {  /* MATH.md, "One segment", with D = dP/h */
+      const double D = (P[(k + 1) * d + j] - P[k * d + j]) / h;
+      const double v0 = to[k * d + j], v1 = ti[(k + 1) * d + j];
+      B[j] = P[k * d + j];
+      B[d + j] = v0;
+      B[2 * d + j] = (3.0 * D - 2.0 * v0 - v1) / h;
+      B[3 * d + j] = (v0 + v1 - 2.0 * D) / h / h;
+    }
+  }
+}
+
+
+spl_code spl_solve (spl_spline *s, const spl_fit_opts *opts,
+                    spl_status *st) {
+  spl_fit_opts def;
+  spl_code rc;
+  size_t n, d;
+  if (s == NULL) return spl__fail(st, SPL_EARG, 0, "spline is NULL");
+  n = s->n;
+  d = s->d;
+  s->solved = 0;
+  if (opts == NULL) { def = spl_fit_opts_default(); opts = &def; }
+  if ((rc = check_opts(opts, n, d, st)) != SPL_OK) return rc;
+  if ((rc = spl__make_knots(SPL__POINTS(s), n, d, opts, SPL__KNOTS(s), st))
+      != SPL_OK)
+    return rc;
+  if (opts->first.kind == SPL_END_PERIODIC) {  /* snap, then lengths again */
+    if ((rc = close_curve(SPL__POINTS(s), n, d, st)) != SPL_OK) return rc;
+    rc = spl__make_knots(SPL__POINTS(s), n, d, opts, SPL__KNOTS(s), st);
+    if (rc != SPL_OK) return rc;
+  }
+  rc = spl__c2_tangents(SPL__KNOTS(s), SPL__POINTS(s), n, d, opts,
+                        SPL__TOUT(s), SPL__SCRATCH(s), st);
+  if (rc != SPL_OK) return rc;
+  memcpy(SPL__TIN(s), SPL__TOUT(s), n * d * sizeof(double));
+  spl__make_coeffs(s);
+  s->wrap = opts->first.kind == SPL_END_PERIODIC ? 1
+          : opts->first.kind == SPL_END_ANTICYCLIC ? -1 : 0;
+  s->param = opts->param;
+  s->end_kind[0] = opts->first.kind;
+  s->end_kind[1] = opts->last.kind;
+  s->extrap = opts->extrapolate;
+  s->solved = 1;
+  return SPL_OK;
+}
+
+
+static void *default_alloc (void *ud, void *ptr, size_t osize, size_t nsize) {
+  (void)ud; (void)osize;
+  if (nsize == 0) { free(ptr); return NULL; }
+  return realloc(ptr, nsize);
+}
+
+
+spl_code spl_fit (const double *points, size_t n, size_t d,
+                  const spl_fit_opts *opts, spl_alloc_fn alloc, void *ud,
+                  spl_spline **out, spl_status *st) {
+  size_t bytes;
+  void *mem;
+  spl_spline *s;
+  spl_code rc;
+  if (out != NULL) *out = NULL;
+  if (points == NULL || out == NULL)
+    return spl__fail(st, SPL_EARG, 0, "points and out must not be NULL");
+  if (n < 2 || d < 1)
+    return spl__fail(st, SPL_EARG, 0,
+                     "need n >= 2 points of dimension d >= 1 (got n = %zu, "
+                     "d = %zu)", n, d);
+  if ((bytes = spl_size(n, d)) == 0)
+    return spl__fail(st, SPL_ESIZE, 0,
+                     "%zu points of dimension %zu overflow size_t", n, d);
+  if (alloc == NULL) alloc = default_alloc;
+  if ((mem = alloc(ud, NULL, 0, bytes)) == NULL)
+    return spl__fail(st, SPL_ENOMEM, 0,
+                     "out of memory: %zu bytes for %zu points", bytes, n);
+  if ((rc = spl_place(mem, bytes, n, d, &s, st)) != SPL_OK) {
+    alloc(ud, mem, bytes, 0);
+    return rc;
+  }
+  s->alloc = alloc;
+  s->ud = ud;
+  memcpy(SPL__POINTS(s), points, n * d * sizeof(double));
+  if ((rc = spl_solve(s, opts, st)) != SPL_OK) {
+    alloc(ud, mem, bytes, 0);
+    return rc;
+  }
+  *out = s;
+  return SPL_OK;
+}
+
+
+void spl_free (spl_spline *s) {
+  if (s != NULL && s->alloc != NULL) s->alloc(s->ud, s, s->bytes, 0);
+}
+
+
+size_t spl_count (const spl_spline *s) { return s->n; }
+size_t spl_dim (const spl_spline *s) { return s->d; }
+int spl_is_solved (const spl_spline *s) { return s->solved; }
+const double *spl_knots (const spl_spline *s) { return SPL__KNOTS(s); }
+const double *spl_points (const spl_spline *s) { return SPL__POINTS(s); }
+const double *spl_tangents_out (const spl_spline *s) { return SPL__TOUT(s); }
+const double *spl_tangents_in (const spl_spline *s) { return SPL__TIN(s); }
+spl_param spl_param_of (const spl_spline *s) { return s->param; }
+spl_extrap spl_extrap_of (const spl_spline *s) { return s->extrap; }
+
+spl_end_kind spl_end_of (const spl_spline *s, int last) {
+  return s->end_kind[last ? 1 : 0];
+}
+
+void spl_domain (const spl_spline *s, double *t_first, double *t_last) {
+  if (t_first) *t_first = SPL__KNOTS(s)[0];
+  if (t_last) *t_last = SPL__KNOTS(s)[s->n - 1];
+}
+
+const double *spl_coeffs (const spl_spline *s, size_t k) {
+  return (k + 1 < s->n) ? SPL__COEFFS(s) + 4 * s->d * k : NULL;
+}

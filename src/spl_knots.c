@@ -1,0 +1,166 @@
+/*
+** spl_knots.c -- parameterisations: the knots T_1 < ... < T_n.
+** MATH.md, "Parameterisations (segment lengths t_{k+1})". The segment
+** lengths used everywhere else are the differences of the stored knots, so
+** evaluation and the solve see exactly the same h.
+*/
+#include <math.h>
+
+#include "spl_internal.h"
+
+
+double spl__norm (const double *v, const double *w, size_t d) {
+  double ss = 0.0, m = 0.0, r = 0.0;
+  size_t j;
+  for (j = 0; j < d; j++) {
+    const double x = v[j] - w[j];
+    ss += x * x;
+  }
+  if (ss > 1e-280 && ss < 1e280)
+    return sqrt(ss);  /* the common case: no overflow, no underflow */
+  /* scale by the largest component so the squares stay representable */
+  for (j = 0; j < d; j++) {
+    const double x = fabs(v[j] - w[j]);
+    if (x > m) m = x;
+  }
+  if (m == 0.0 || !isfinite(m)) return m;
+  for (j = 0; j < d; j++) {
+    const double x = (v[j] - w[j]) / m;
+    r += x * x;
+  }
+  return m * sqrt(r);
+}
+
+
+static spl_code check_points (const double *p, size_t n, size_t d,
+                              spl_status *st) {
+  size_t i, j;
+  for (i = 0; i < n; i++)
+    for (j = 0; j < d; j++)
+      if (!isfinite(p[i * d + j]))
+        return spl__fail(st, SPL_ENONFINITE, i,
+                         "point %zu, coordinate %zu is not finite (%g)",
+                         i + 1, j + 1, p[i * d + j]);
+  return SPL_OK;
+}
+
+
+static spl_code given_knots (const double *k, size_t n, double *knots,
+                             spl_status *st) {
+  size_t i;
+  if (k == NULL)
+    return spl__fail(st, SPL_EARG, 0, "knots expected (opts.knots is NULL)");
+  for (i = 0; i < n; i++) {
+    if (!isfinite(k[i]))
+      return spl__fail(st, SPL_ENONFINITE, i, "knot %zu is not finite (%g)",
+                       i + 1, k[i]);
+    if (i > 0 && !(k[i] > k[i - 1]))
+      return spl__fail(st, SPL_EKNOTS, i,
+                       "knots must be strictly increasing: knot %zu (%g) "
+                       "<= knot %zu (%g)", i + 1, k[i], i, k[i - 1]);
+    if (i > 0 && !isfinite(k[i] - k[i - 1]))
+      return spl__fail(st, SPL_ENONFINITE, i - 1,
+                       "segment %zu has an infinite length (knots %g to %g)",
+                       i, k[i - 1], k[i]);
+    knots[i] = k[i];
+  }
+  return SPL_OK;
+}
+
+
+/* The parameter length of segment k (0-based) from its two points. */
+static spl_code segment_length (const spl_fit_opts *o, const double *p,
+                                size_t d, size_t k, double *h,
+                                spl_status *st) {
+  double len, t;
+  if (o->param == SPL_PARAM_UNIFORM) { *h = 1.0; return SPL_OK; }
+  if (o->param == SPL_PARAM_LENGTHS) {
+    t = o->lengths[k];
+    if (!(t > 0.0) || !isfinite(t))
+      return spl__fail(st, SPL_EZEROLEN, k,
+                       "segment %zu has length %g: lengths must be positive "
+                       "and finite", k + 1, t);
+    *h = t;
+    return SPL_OK;
+  }
+  len = spl__norm(p + (k + 1) * d, p + k * d, d);
+  if (len == 0.0)
+    return spl__fail(st, SPL_EZEROLEN, k,
+                     "segment %zu has zero length: points %zu and %zu "
+                     "coincide", k + 1, k + 1, k + 2);
+  if (!isfinite(len))
+    return spl__fail(st, SPL_ENONFINITE, k,
+                     "segment %zu has a chord too long to represent "
+                     "(points %zu and %zu)", k + 1, k + 1, k + 2);
+  switch (o->param) {
+    case SPL_PARAM_CENTRIPETAL: t = sqrt(len); break;
+    case SPL_PARAM_POWER: t = (o->alpha == 0.0) ? 1.0 : pow(len, o->alpha);
+                          break;
+    default: t = len; break;
+  }
+  if (!(t > 0.0) || !isfinite(t))
+    return spl__fail(st, SPL_EZEROLEN, k,
+                     "segment %zu has length %g: |P_%zu - P_%zu|^%g is not "
+                     "a positive finite number", k + 1, t, k + 2, k + 1,
+                     o->param == SPL_PARAM_POWER ? o->alpha : 1.0);
+  *h = t;
+  return SPL_OK;
+}
+
+
+spl_code spl__make_knots (const double *points, size_t n, size_t d,
+                          const spl_fit_opts *o, double *knots,
+                          spl_status *st) {
+  spl_code rc;
+  size_t k;
+  if ((rc = check_points(points, n, d, st)) != SPL_OK) return rc;
+  switch (o->param) {
+    case SPL_PARAM_KNOTS:
+      return given_knots(o->knots, n, knots, st);
+    case SPL_PARAM_LENGTHS:
+      if (o->lengths == NULL)
+        return spl__fail(st, SPL_EARG, 0,
+                         "lengths expected (opts.lengths is NULL)");
+      break;
+    case SPL_PARAM_POWER:
+      if (!isfinite(o->alpha) || o->alpha < 0.0)
+        return spl__fail(st, SPL_EARG, 0,
+                         "alpha must be a finite number >= 0 (got %g)",
+                         o->alpha);
+      break;
+    case SPL_PARAM_CHORD: case SPL_PARAM_UNIFORM: case SPL_PARAM_CENTRIPETAL:
+      break;
+    default:
+      return spl__fail(st, SPL_EARG, 0, "unknown parameterisation %d",
+                       (int)o->param);
+  }
+  if (!isfinite(o->t0))
+    return spl__fail(st, SPL_ENONFINITE, 0, "t0 is not finite (%g)", o->t0);
+  knots[0] = o->t0;
+  for (k = 0; k + 1 < n; k++) {
+    double h = 0.0;
+    if ((rc = segment_length(o, points, d, k, &h, st)) != SPL_OK) return rc;
+    knots[k + 1] = knots[k] + h;
+    /* a length lost in rounding against a large knot leaves no segment */
+    if (!(knots[k + 1] > knots[k]) || !isfinite(knots[k + 1]))
+      return spl__fail(st, SPL_EZEROLEN, k,
+                       "segment %zu (length %g) vanishes against knot %g",
+                       k + 1, h, knots[k]);
+  }
+  return SPL_OK;
+}
+
+
+spl_code spl_knots_for (const double *points, size_t n, size_t d,
+                        const spl_fit_opts *opts, double *knots,
+                        spl_status *st) {
+  spl_fit_opts def;
+  if (points == NULL || knots == NULL)
+    return spl__fail(st, SPL_EARG, 0, "points and knots must not be NULL");
+  if (n < 2 || d < 1)
+    return spl__fail(st, SPL_EARG, 0,
+                     "need n >= 2 points of dimension d >= 1 (got n = %zu, "
+                     "d = %zu)", n, d);
+  if (opts == NULL) { def = spl_fit_opts_default(); opts = &def; }
+  return spl__make_knots(points, n, d, opts, knots, st);
+}

@@ -1,0 +1,266 @@
+/*
+** spline.h -- piecewise cubic splines in Hermite (Ferguson) form.
+**
+** n points P_1..P_n of dimension d, n-1 cubic segments. Segment k runs from
+** P_k to P_{k+1} over the global parameter interval [T_k, T_{k+1}] and is
+**
+**     P(t) = B_1 + B_2 tau + B_3 tau^2 + B_4 tau^3,   tau = t - T_k,
+**
+** with B_1..B_4 fixed by P_k, P_{k+1}, the tangent leaving P_k and the tangent
+** arriving at P_{k+1} (MATH.md, "One segment"). The global C2 spline finds the
+** tangents from one tridiagonal (or cyclic tridiagonal) system.
+**
+** Conventions
+** - Arrays of points are row-major doubles: [x_1, y_1, x_2, y_2, ...] for
+**   d = 2. n counts points, not doubles.
+** - C indices are 0-based. Messages number points and segments from 1, as
+**   MATH.md does, so that they read the same in C and in Lua; spl_status.index
+**   holds the 0-based index.
+** - Every function that can fail returns an spl_code (SPL_OK = 0) and, when
+**   given a non-NULL spl_status, writes a message naming what and where.
+**   Nothing aborts; no global state; no errno.
+** - A fitted spline is immutable: evaluation reads it and never writes or
+**   allocates, so one spline may be evaluated from many threads at once. A
+**   cursor (spl_cursor) belongs to one caller/thread.
+**
+** Memory: a spline is one contiguous, relocatable block (it stores no
+** pointers into itself). Either let spl_fit allocate it through an allocator
+** hook shaped like lua_Alloc, or ask spl_size for the byte count and place it
+** in memory you own with spl_place + spl_solve (no allocation at all).
+*/
+#ifndef SPLINE_H
+#define SPLINE_H
+
+#include <stddef.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#ifndef SPL_API
+#define SPL_API extern
+#endif
+
+#define SPL_VERSION "0.1.0"
+
+/* ------------------------------------------------------------------------
+** Status
+** ---------------------------------------------------------------------- */
+
+typedef enum spl_code {
+  SPL_OK = 0,
+  SPL_ENOMEM,      /* the allocator returned NULL */
+  SPL_EARG,        /* a bad argument: NULL, n < 2, d < 1, order, option... */
+  SPL_ENONFINITE,  /* a NaN or infinite number in the input */
+  SPL_EZEROLEN,    /* a segment of zero (or non-positive) parameter length */
+  SPL_EKNOTS,      /* knots not strictly increasing */
+  SPL_EPERIODIC,   /* periodic/anticyclic requirements not met */
+  SPL_ESINGULAR,   /* the end conditions make the system singular */
+  SPL_EDOMAIN,     /* t outside the domain with SPL_EXTRAP_ERROR, or t not finite */
+  SPL_ESIZE,       /* buffer too small, misaligned, or size overflow */
+  SPL_ESTATE       /* a placed spline that was never solved */
+} spl_code;
+
+#define SPL_MSG_SIZE 160
+
+typedef struct spl_status {
+  spl_code code;
+  size_t index;              /* 0-based index of the offending item, or 0 */
+  char message[SPL_MSG_SIZE];/* e.g. "segment 4 has zero length: points 4
+                                and 5 coincide" */
+} spl_status;
+
+/* A static string naming the code ("zero-length segment"). Never NULL. */
+SPL_API const char *spl_strerror (spl_code code);
+
+/* ------------------------------------------------------------------------
+** Options
+** ---------------------------------------------------------------------- */
+
+/* How the segment parameter lengths t_{k+1} are made (MATH.md,
+** "Parameterisations"). */
+typedef enum spl_param {
+  SPL_PARAM_CHORD = 0,     /* |P_{k+1} - P_k|                 (default) */
+  SPL_PARAM_UNIFORM,       /* 1                                         */
+  SPL_PARAM_CENTRIPETAL,   /* |P_{k+1} - P_k|^(1/2)                      */
+  SPL_PARAM_POWER,         /* |P_{k+1} - P_k|^alpha, alpha >= 0          */
+  SPL_PARAM_LENGTHS,       /* opts.lengths: n-1 positive lengths         */
+  SPL_PARAM_KNOTS          /* opts.knots: n strictly increasing knots    */
+} spl_param;
+
+/* End conditions (MATH.md, "End conditions"). Each non-cyclic one is a row
+**     a P'_end + b P'_neighbour = r
+** with end = 1, neighbour = 2 at the first end and end = n, neighbour = n-1
+** at the last. SPL_END_PERIODIC and SPL_END_ANTICYCLIC close the curve and
+** must be given at both ends. */
+typedef enum spl_end_kind {
+  SPL_END_NATURAL = 0,  /* P'' = 0                                (default) */
+  SPL_END_CLAMPED,      /* P'_end = value                                    */
+  SPL_END_SECOND,       /* P''_end = value                                   */
+  SPL_END_NOTAKNOT,     /* P''' continuous at P_2 (P_{n-1})                  */
+  SPL_END_ROW,          /* a P'_end + b P'_neighbour = value                 */
+  SPL_END_PERIODIC,     /* P_n = P_1; P', P'' continuous across the wrap     */
+  SPL_END_ANTICYCLIC    /* P'_n = -P'_1, P''_n = -P''_1                      */
+} spl_end_kind;
+
+typedef struct spl_end {
+  spl_end_kind kind;
+  const double *value;  /* d doubles for CLAMPED, SECOND and ROW (borrowed
+                           during the fit only); ignored otherwise */
+  double a, b;          /* the row's coefficients, for SPL_END_ROW */
+} spl_end;
+
+/* What evaluation does outside [T_1, T_n] on a non-periodic spline. A
+** periodic spline always wraps. */
+typedef enum spl_extrap {
+  SPL_EXTRAP_CUBIC = 0, /* the end segment's cubic continues      (default) */
+  SPL_EXTRAP_LINEAR,    /* the end tangent line                              */
+  SPL_EXTRAP_CLAMP,     /* the end point, derivatives 0                      */
+  SPL_EXTRAP_NAN,       /* NaN in every output                               */
+  SPL_EXTRAP_ERROR      /* SPL_EDOMAIN, outputs untouched                    */
+} spl_extrap;
+
+typedef struct spl_fit_opts {
+  spl_param param;
+  double alpha;            /* SPL_PARAM_POWER */
+  const double *lengths;   /* SPL_PARAM_LENGTHS: n-1 doubles (borrowed) */
+  const double *knots;     /* SPL_PARAM_KNOTS: n doubles (borrowed) */
+  double t0;               /* the first knot for every param but KNOTS */
+  spl_end first, last;
+  spl_extrap extrapolate;
+} spl_fit_opts;
+
+/* Chord lengths, natural ends, cubic extrapolation, t0 = 0. */
+SPL_API spl_fit_opts spl_fit_opts_default (void);
+
+/* ------------------------------------------------------------------------
+** Building
+** ---------------------------------------------------------------------- */
+
+typedef struct spl_spline spl_spline;
+
+/* The allocator hook, with lua_Alloc's shape: nsize == 0 frees ptr and
+** returns NULL; otherwise it (re)allocates ptr from osize to nsize bytes.
+** The returned block must be aligned for double. A NULL hook means
+** realloc/free. */
+typedef void *(*spl_alloc_fn) (void *ud, void *ptr, size_t osize,
+                               size_t nsize);
+
+/* Bytes needed for a spline of n points of dimension d (this includes the
+** scratch the fit needs, so a placed fit allocates nothing). 0 when n < 2,
+** d < 1, or the size overflows size_t. */
+SPL_API size_t spl_size (size_t n, size_t d);
+
+/* Fit n points of dimension d (row-major, copied) and return a new spline
+** in *out, allocated with alloc(ud, ...). On failure *out is NULL, nothing
+** stays allocated and st (if not NULL) says why.
+** @return SPL_OK, SPL_ENOMEM, SPL_EARG, SPL_ENONFINITE, SPL_EZEROLEN,
+**         SPL_EKNOTS, SPL_EPERIODIC, SPL_ESINGULAR, SPL_ESIZE */
+SPL_API spl_code spl_fit (const double *points, size_t n, size_t d,
+                          const spl_fit_opts *opts, spl_alloc_fn alloc,
+                          void *ud, spl_spline **out, spl_status *st);
+
+/* Free a spline made by spl_fit (through the hook it was made with). NULL
+** and placed splines are ignored. */
+SPL_API void spl_free (spl_spline *s);
+
+/* Lay out an empty spline for n points of dimension d in caller memory:
+** mem must hold spl_size(n, d) bytes and be aligned for double. The spline
+** owns nothing; the caller frees mem when done. Write the points through
+** spl_points_buffer, then call spl_solve.
+** @return SPL_OK, SPL_EARG, SPL_ESIZE */
+SPL_API spl_code spl_place (void *mem, size_t memsize, size_t n, size_t d,
+                            spl_spline **out, spl_status *st);
+
+/* The n*d doubles of a placed spline's points, to be written before
+** spl_solve (or changed before a new spl_solve). */
+SPL_API double *spl_points_buffer (spl_spline *s);
+
+/* Fit the spline to its own points with opts: knots, tangents and segment
+** coefficients. Uses only the spline's block. On failure the spline is left
+** unsolved (evaluation answers SPL_ESTATE), never half-built.
+** @return as spl_fit, without SPL_ENOMEM */
+SPL_API spl_code spl_solve (spl_spline *s, const spl_fit_opts *opts,
+                            spl_status *st);
+
+/* The n knots a fit with these options would use, without fitting: the
+** segment lengths are then knots[k+1] - knots[k]. Useful to script end
+** conditions that depend on the lengths. */
+SPL_API spl_code spl_knots_for (const double *points, size_t n, size_t d,
+                                const spl_fit_opts *opts, double *knots,
+                                spl_status *st);
+
+/* ------------------------------------------------------------------------
+** Evaluating (never allocates, never writes to the spline)
+** ---------------------------------------------------------------------- */
+
+/* A caller-owned hint: the segment of the last lookup. It makes ordered
+** sweeps O(1) per point; a stale or zeroed cursor is always safe. One
+** cursor per thread. */
+typedef struct spl_cursor {
+  size_t seg;
+} spl_cursor;
+
+#define SPL_CURSOR_INIT {0}
+
+/* The order-th derivative (0 = the point, 1..3) at global parameter t into
+** out[0..d-1]. cur may be NULL (binary search).
+** @return SPL_OK, SPL_EARG (order outside 0..3), SPL_EDOMAIN (t not
+**         finite, or outside the domain with SPL_EXTRAP_ERROR), SPL_ESTATE */
+SPL_API spl_code spl_eval (const spl_spline *s, double t, int order,
+                           double *out, spl_cursor *cur, spl_status *st);
+
+/* The point and its derivatives of orders 1..maxorder at t, into
+** out[0..(maxorder+1)*d-1] (value first). */
+SPL_API spl_code spl_eval_upto (const spl_spline *s, double t, int maxorder,
+                                double *out, spl_cursor *cur,
+                                spl_status *st);
+
+/* spl_eval at m parameters ts[0..m-1] into out[0..m*d-1]. Fastest when ts
+** is sorted. On error st->index names the parameter. */
+SPL_API spl_code spl_eval_many (const spl_spline *s, const double *ts,
+                                size_t m, int order, double *out,
+                                spl_status *st);
+
+/* The segment (0-based) that evaluation at t uses, and tau = t - T_k after
+** wrapping or clamping into the domain. */
+SPL_API spl_code spl_locate (const spl_spline *s, double t, size_t *seg,
+                             double *tau, spl_cursor *cur, spl_status *st);
+
+/* ------------------------------------------------------------------------
+** Reading a spline (pointers stay valid while the spline lives)
+** ---------------------------------------------------------------------- */
+
+SPL_API size_t spl_count (const spl_spline *s);       /* n */
+SPL_API size_t spl_dim (const spl_spline *s);         /* d */
+SPL_API int spl_is_solved (const spl_spline *s);
+SPL_API void spl_domain (const spl_spline *s, double *t_first,
+                         double *t_last);
+SPL_API const double *spl_knots (const spl_spline *s);    /* n doubles */
+SPL_API const double *spl_points (const spl_spline *s);   /* n*d doubles */
+/* The tangent leaving each point (start tangent of segment k) and the one
+** arriving (end tangent of segment k-1). They are equal for the C2 rule;
+** tangent rules such as Kochanek-Bartels make them differ. n*d doubles. */
+SPL_API const double *spl_tangents_out (const spl_spline *s);
+SPL_API const double *spl_tangents_in (const spl_spline *s);
+/* Segment k's coefficients B_1..B_4 (each d doubles, 4*d in all), in tau =
+** t - T_k. NULL when k >= n-1. */
+SPL_API const double *spl_coeffs (const spl_spline *s, size_t k);
+SPL_API spl_param spl_param_of (const spl_spline *s);
+SPL_API spl_end_kind spl_end_of (const spl_spline *s, int last);
+SPL_API spl_extrap spl_extrap_of (const spl_spline *s);
+
+/* ------------------------------------------------------------------------
+** Blending functions (MATH.md, "Blending functions")
+** ---------------------------------------------------------------------- */
+
+/* F[0..3] = F_1..F_4 at local u for a segment of length h, or their
+** order-th derivatives with respect to u (order 0..3).
+** @return SPL_OK, SPL_EARG (order), SPL_ENONFINITE (u or h not finite) */
+SPL_API spl_code spl_blend (double u, double h, int order, double F[4]);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif
