@@ -34,13 +34,15 @@ spl_fit_opts spl_fit_opts_default (void) {
 
 
 size_t spl_size (size_t n, size_t d) {
-  /* doubles: n knots + 3 n d (points, tangents out and in) + 4 d (n-1) */
+  /* doubles: n knots + 3 n d (points, tangents out and in) + 4 d (n-1)
+  ** coefficients = n (1 + 7d) - 4d; the solve's scratch (4n-4 doubles and
+  ** n bytes, spl_c2.c) fits in the tangents-in and coefficient part */
   size_t per_point;
   if (n < 2 || d < 1) return 0;
   if (d > (SIZE_MAX / sizeof(double) - 1) / 7) return 0;
-  per_point = 1 + 7 * d;  /* >= n + 3nd + 4d(n-1), the scratch included */
+  per_point = 1 + 7 * d;
   if (n > (SIZE_MAX - SPL__HEADER) / sizeof(double) / per_point) return 0;
-  return SPL__HEADER + n * per_point * sizeof(double);
+  return SPL__HEADER + (n * per_point - 4 * d) * sizeof(double);
 }
 
 
