@@ -80,6 +80,7 @@ test:
 check: all $(C_TEST_BIN)
 	@sh tools/run-tests.sh $(C_TEST_BIN:%=./%) \
 	  "$(BUSTED) --lua=$(LUA) tests/spec" \
+	  "sh tools/check-readme-c.sh '$(CC)' '$(ALL_CFLAGS)' $(B)/libspline.a" \
 	  "$(MAKE) --no-print-directory test-rock"
 
 test-c: $(C_TEST_BIN)
