@@ -46,20 +46,27 @@ size_t spl_size (size_t n, size_t d) {
 }
 
 
-spl_code spl_place (void *mem, size_t memsize, size_t n, size_t d,
-                    spl_spline **out, spl_status *st) {
-  const size_t need = spl_size(n, d);
-  spl_spline *s;
-  if (out != NULL) *out = NULL;
-  if (mem == NULL || out == NULL)
-    return spl__fail(st, SPL_EARG, 0, "mem and out must not be NULL");
+spl_code spl__check_shape (size_t n, size_t d, spl_status *st) {
   if (n < 2 || d < 1)
     return spl__fail(st, SPL_EARG, 0,
                      "need n >= 2 points of dimension d >= 1 (got n = %zu, "
                      "d = %zu)", n, d);
-  if (need == 0)
+  if (spl_size(n, d) == 0)
     return spl__fail(st, SPL_ESIZE, 0,
                      "%zu points of dimension %zu overflow size_t", n, d);
+  return SPL_OK;
+}
+
+
+spl_code spl_place (void *mem, size_t memsize, size_t n, size_t d,
+                    spl_spline **out, spl_status *st) {
+  const size_t need = spl_size(n, d);
+  spl_spline *s;
+  spl_code rc;
+  if (out != NULL) *out = NULL;
+  if (mem == NULL || out == NULL)
+    return spl__fail(st, SPL_EARG, 0, "mem and out must not be NULL");
+  if ((rc = spl__check_shape(n, d, st)) != SPL_OK) return rc;
   if (memsize < need)
     return spl__fail(st, SPL_ESIZE, 0,
                      "a block of %zu bytes is too small: %zu points of "
@@ -237,13 +244,8 @@ spl_code spl_fit (const double *points, size_t n, size_t d,
   if (out != NULL) *out = NULL;
   if (points == NULL || out == NULL)
     return spl__fail(st, SPL_EARG, 0, "points and out must not be NULL");
-  if (n < 2 || d < 1)
-    return spl__fail(st, SPL_EARG, 0,
-                     "need n >= 2 points of dimension d >= 1 (got n = %zu, "
-                     "d = %zu)", n, d);
-  if ((bytes = spl_size(n, d)) == 0)
-    return spl__fail(st, SPL_ESIZE, 0,
-                     "%zu points of dimension %zu overflow size_t", n, d);
+  if ((rc = spl__check_shape(n, d, st)) != SPL_OK) return rc;
+  bytes = spl_size(n, d);
   if (alloc == NULL) alloc = default_alloc;
   if ((mem = alloc(ud, NULL, 0, bytes)) == NULL)
     return spl__fail(st, SPL_ENOMEM, 0,

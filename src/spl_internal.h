@@ -61,6 +61,9 @@ spl_code spl__fail (spl_status *st, spl_code code, size_t index,
 #endif
   ;
 
+/* SPL_EARG unless n >= 2 and d >= 1; SPL_ESIZE if spl_size overflows. */
+spl_code spl__check_shape (size_t n, size_t d, spl_status *st);
+
 /* |v| for v of dimension d, without overflow or underflow in the squares. */
 double spl__norm (const double *v, const double *w, size_t d);
 

@@ -155,12 +155,10 @@ spl_code spl_knots_for (const double *points, size_t n, size_t d,
                         const spl_fit_opts *opts, double *knots,
                         spl_status *st) {
   spl_fit_opts def;
+  spl_code rc;
   if (points == NULL || knots == NULL)
     return spl__fail(st, SPL_EARG, 0, "points and knots must not be NULL");
-  if (n < 2 || d < 1)
-    return spl__fail(st, SPL_EARG, 0,
-                     "need n >= 2 points of dimension d >= 1 (got n = %zu, "
-                     "d = %zu)", n, d);
+  if ((rc = spl__check_shape(n, d, st)) != SPL_OK) return rc;
   if (opts == NULL) { def = spl_fit_opts_default(); opts = &def; }
   return spl__make_knots(points, n, d, opts, knots, st);
 }
