@@ -57,7 +57,17 @@ a = np.linspace(0, 2 * np.pi, 7)
 Pc = np.stack([2 * np.cos(a), np.sin(a), 0.3 * np.sin(2 * a)], axis=1)
 Pc[-1] = Pc[0]
 P3 = [[0, 0, 0], [1, 1, 0.5], [2, 0, 1], [3, -1, 1.5], [4, 0, 1], [5, 2, 0]]
+b = np.linspace(0, 2 * np.pi, 6)
+Pl = np.stack([3 * np.cos(b) + 0.5 * np.cos(3 * b), 2 * np.sin(b)], axis=1)
+Pl[-1] = Pl[0]
+CASES.append(("xy_periodic", Pl.tolist(), "chord", "periodic", None, None))
 CASES += [
+    ("xyz_chord_clamped", P3, "chord",
+     ((1, [1.0, 0.0, -1.0]), (1, [0.5, 0.5, 0.5])),
+     [1.0, 0.0, -1.0], [0.5, 0.5, 0.5]),
+    ("xyz_uniform_second", P3, "uniform",
+     ((2, [0.0, 1.0, 2.0]), (2, [-1.0, 0.0, 3.0])),
+     [0.0, 1.0, 2.0], [-1.0, 0.0, 3.0]),
     ("xyz_centripetal_natural", P3, "centripetal", "natural", None, None),
     ("xyz_uniform_notaknot", P3, "uniform", "not-a-knot", None, None),
     ("xyz_centripetal_periodic", Pc.tolist(), "centripetal", "periodic",
