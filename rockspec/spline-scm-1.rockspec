@@ -30,6 +30,7 @@ build = {
         "src/spl_eval.c",
         "src/spl_fit.c",
         "src/spl_knots.c",
+        "src/spl_rules.c",
         "src/spl_status.c",
         "src/spl_tridiag.c",
       },

@@ -29,9 +29,9 @@ static const char *const end_name[2] = {"first", "last"};
 ** For the last end the table is the first end's mirror image: hA, DA are
 ** the end segment's length and divided difference, hB, DB the neighbour's.
 */
-static void end_row (const spl_end *e, int last, const double *T,
-                     const double *P, size_t n, size_t d, double *a,
-                     double *b, double *r) {
+void spl__end_row (const spl_end *e, int last, const double *T,
+                   const double *P, size_t n, size_t d, double *a, double *b,
+                   double *r) {
   const size_t sa = last ? n - 2 : 0;            /* end segment */
   const size_t sb = last ? n - 3 : 1;            /* neighbour segment */
   const double hA = T[sa + 1] - T[sa];
@@ -109,19 +109,16 @@ static spl_code singular (spl_status *st, size_t row) {
 
 
 static spl_code open_tangents (const double *T, const double *P, size_t n,
-                               size_t d, const spl_fit_opts *o, double *tan,
+                               size_t d, const spl_end ends[2], double *tan,
                                double *scratch, spl_status *st) {
   /* scratch: dl[n-1] dg[n] du[n-1] du2[n-2] piv[n bytes]: 4n-4 doubles and
   ** n bytes, within the 5n-4 doubles of tan_in + coeffs (spl_internal.h) */
   double *dl = scratch, *dg = dl + (n - 1), *du = dg + n, *du2 = du + (n - 1);
   unsigned char *piv = (unsigned char *)(du2 + (n - 2));
-  const int parabola = n == 3 && o->first.kind == SPL_END_NOTAKNOT
-                       && o->last.kind == SPL_END_NOTAKNOT;
-  const spl_end *ends[2];
+  const int parabola = n == 3 && ends[0].kind == SPL_END_NOTAKNOT
+                       && ends[1].kind == SPL_END_NOTAKNOT;
   size_t i, bad;
   int e;
-  ends[0] = &o->first;
-  ends[1] = &o->last;
   for (i = 1; i + 1 < n; i++) {
     interior_row(T, P, d, i - 1, i, 1.0, &dl[i - 1], &du[i], tan + i * d);
     dg[i] = 1.0;
@@ -131,7 +128,7 @@ static spl_code open_tangents (const double *T, const double *P, size_t n,
     const size_t row = e ? n - 1 : 0;
     double a = 1.0, b = 0.0, s;  /* parabola: P'_end = rhs, already set */
     size_t j;
-    if (!parabola) end_row(ends[e], e, T, P, n, d, &a, &b, tan + row * d);
+    if (!parabola) spl__end_row(&ends[e], e, T, P, n, d, &a, &b, tan + row * d);
     s = fabs(a) > fabs(b) ? fabs(a) : fabs(b);
     if (!(s > 0.0) || !isfinite(s))
       return spl__fail(st, SPL_ESINGULAR, row,
@@ -191,11 +188,11 @@ static spl_code cyclic_tangents (const double *T, const double *P, size_t n,
 
 
 spl_code spl__c2_tangents (const double *T, const double *P, size_t n,
-                           size_t d, const spl_fit_opts *o, double *tan,
+                           size_t d, const spl_end ends[2], double *tan,
                            double *scratch, spl_status *st) {
-  if (o->first.kind == SPL_END_PERIODIC)
+  if (ends[0].kind == SPL_END_PERIODIC)
     return cyclic_tangents(T, P, n, d, 1.0, tan, scratch, st);
-  if (o->first.kind == SPL_END_ANTICYCLIC)
+  if (ends[0].kind == SPL_END_ANTICYCLIC)
     return cyclic_tangents(T, P, n, d, -1.0, tan, scratch, st);
-  return open_tangents(T, P, n, d, o, tan, scratch, st);
+  return open_tangents(T, P, n, d, ends, tan, scratch, st);
 }

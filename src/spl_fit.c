@@ -29,20 +29,22 @@ spl_fit_opts spl_fit_opts_default (void) {
   o.first.kind = SPL_END_NATURAL;
   o.last.kind = SPL_END_NATURAL;
   o.extrapolate = SPL_EXTRAP_CUBIC;
+  o.rule = SPL_RULE_C2;
   return o;
 }
 
 
 size_t spl_size (size_t n, size_t d) {
-  /* doubles: n knots + 3 n d (points, tangents out and in) + 4 d (n-1)
-  ** coefficients = n (1 + 7d) - 4d; the solve's scratch (4n-4 doubles and
-  ** n bytes, spl_c2.c) fits in the tangents-in and coefficient part */
+  /* doubles: n knots + 2d end values + 3nd (points, tangents out and in)
+  ** + 4d(n-1) coefficients = n (1 + 7d) - 2d. The solve's scratch (4n-4
+  ** doubles and n bytes, spl_c2.c) fits in the tangents-in and coefficient
+  ** part, which holds d (5n-4) >= 5n-4 doubles. */
   size_t per_point;
   if (n < 2 || d < 1) return 0;
   if (d > (SIZE_MAX / sizeof(double) - 1) / 7) return 0;
   per_point = 1 + 7 * d;
   if (n > (SIZE_MAX - SPL__HEADER) / sizeof(double) / per_point) return 0;
-  return SPL__HEADER + (n * per_point - 4 * d) * sizeof(double);
+  return SPL__HEADER + (n * per_point - 2 * d) * sizeof(double);
 }
 
 
@@ -130,6 +132,49 @@ static spl_code check_end (const spl_end *e, const char *which, size_t d,
 }
 
 
+static const char *const rule_names[] = {"c2", "catmullrom", "cardinal",
+                                         "kb", "akima", "makima", "pchip",
+                                         "given"};
+
+
+static spl_code check_rule (const spl_fit_opts *o, size_t n, size_t d,
+                            spl_status *st) {
+  static const char *const tcb[3] = {"tension", "continuity", "bias"};
+  const double v[3] = {o->tension, o->continuity, o->bias};
+  size_t i;
+  if (o->rule < SPL_RULE_C2 || o->rule > SPL_RULE_GIVEN)
+    return spl__fail(st, SPL_EARG, 0, "unknown tangent rule %d",
+                     (int)o->rule);
+  for (i = 0; i < 3; i++)
+    if (!isfinite(v[i]))
+      return spl__fail(st, SPL_ENONFINITE, 0,
+                       "%s must be a finite number (got %g)", tcb[i], v[i]);
+  if ((o->rule == SPL_RULE_AKIMA || o->rule == SPL_RULE_MAKIMA) && n < 3)
+    return spl__fail(st, SPL_EARG, 0, "the %s rule needs at least 3 points "
+                     "(got %zu)", rule_names[o->rule], n);
+  if (o->rule != SPL_RULE_C2 && o->first.kind == SPL_END_ANTICYCLIC)
+    return spl__fail(st, SPL_EARG, 0, "anticyclic ends need the c2 rule "
+                     "(got %s)", rule_names[o->rule]);
+  if (o->rule == SPL_RULE_GIVEN) {
+    const double *t[2];
+    size_t w;
+    t[0] = o->tangents;
+    t[1] = o->tangents_in;
+    if (t[0] == NULL)
+      return spl__fail(st, SPL_EARG, 0, "the given rule needs tangents "
+                       "(opts.tangents is NULL)");
+    for (w = 0; w < 2; w++)
+      for (i = 0; t[w] != NULL && i < n * d; i++)
+        if (!isfinite(t[w][i]))
+          return spl__fail(st, SPL_ENONFINITE, i / d,
+                           "%s tangent %zu, coordinate %zu is not finite "
+                           "(%g)", w ? "arriving" : "given", i / d + 1,
+                           i % d + 1, t[w][i]);
+  }
+  return SPL_OK;
+}
+
+
 static spl_code check_opts (const spl_fit_opts *o, size_t n, size_t d,
                             spl_status *st) {
   spl_code rc;
@@ -145,8 +190,7 @@ static spl_code check_opts (const spl_fit_opts *o, size_t n, size_t d,
   if (o->extrapolate < SPL_EXTRAP_CUBIC || o->extrapolate > SPL_EXTRAP_ERROR)
     return spl__fail(st, SPL_EARG, 0, "unknown extrapolation %d",
                      (int)o->extrapolate);
-  (void)d;
-  return SPL_OK;
+  return check_rule(o, n, d, st);
 }
 
 
@@ -172,12 +216,12 @@ static spl_code close_curve (double *P, size_t n, size_t d, spl_status *st) {
 }
 
 
-void spl__make_coeffs (spl_spline *s) {
-  const size_t n = s->n, d = s->d;
+void spl__make_coeffs (spl_spline *s, size_t lo, size_t hi) {
+  const size_t d = s->d;
   const double *T = SPL__KNOTS(s), *P = SPL__POINTS(s);
   const double *to = SPL__TOUT(s), *ti = SPL__TIN(s);
   size_t k, j;
-  for (k = 0; k + 1 < n; k++) {
+  for (k = lo; k <= hi && k + 1 < s->n; k++) {
     double *B = SPL__COEFFS(s) + 4 * d * k;
     const double h = T[k + 1] - T[k];
     for (j = 0; j < d; j++) {  /* MATH.md, "One segment", with D = dP/h */
@@ -192,6 +236,57 @@ void spl__make_coeffs (spl_spline *s) {
 }
 
 
+/* Keep what a refit needs: the options minus the borrowed arrays. */
+static void store_recipe (spl_spline *s, const spl_fit_opts *o) {
+  const spl_end *e[2];
+  int i;
+  e[0] = &o->first;
+  e[1] = &o->last;
+  s->param = o->param;
+  s->alpha = o->alpha;
+  s->t0 = o->t0;
+  s->extrap = o->extrapolate;
+  s->rule = o->rule;
+  s->tension = o->tension;
+  s->continuity = o->continuity;
+  s->bias = o->bias;
+  s->wrap = o->first.kind == SPL_END_PERIODIC ? 1
+          : o->first.kind == SPL_END_ANTICYCLIC ? -1 : 0;
+  for (i = 0; i < 2; i++) {
+    double *v = SPL__ENDVAL(s) + i * s->d;
+    s->end_kind[i] = e[i]->kind;
+    s->end_a[i] = e[i]->a;
+    s->end_b[i] = e[i]->b;
+    if (e[i]->value != NULL
+        && (e[i]->kind == SPL_END_CLAMPED || e[i]->kind == SPL_END_SECOND
+            || e[i]->kind == SPL_END_ROW))
+      memcpy(v, e[i]->value, s->d * sizeof(double));
+    else
+      memset(v, 0, s->d * sizeof(double));
+  }
+}
+
+
+void spl__ends_of (const spl_spline *s, spl_end ends[2]) {
+  int i;
+  for (i = 0; i < 2; i++) {
+    ends[i].kind = s->end_kind[i];
+    ends[i].a = s->end_a[i];
+    ends[i].b = s->end_b[i];
+    ends[i].value = SPL__ENDVAL(s) + i * s->d;
+  }
+}
+
+
+spl_code spl__knots_again (spl_spline *s, spl_status *st) {
+  spl_fit_opts o = spl_fit_opts_default();
+  o.param = s->param;
+  o.alpha = s->alpha;
+  o.t0 = s->t0;
+  return spl__make_knots(SPL__POINTS(s), s->n, s->d, &o, SPL__KNOTS(s), st);
+}
+
+
 spl_code spl_solve (spl_spline *s, const spl_fit_opts *opts,
                     spl_status *st) {
   spl_fit_opts def;
@@ -203,25 +298,24 @@ spl_code spl_solve (spl_spline *s, const spl_fit_opts *opts,
   s->solved = 0;
   if (opts == NULL) { def = spl_fit_opts_default(); opts = &def; }
   if ((rc = check_opts(opts, n, d, st)) != SPL_OK) return rc;
+  /* the user's knots or lengths are copied into the block here; refits
+  ** after an edit keep them */
   if ((rc = spl__make_knots(SPL__POINTS(s), n, d, opts, SPL__KNOTS(s), st))
       != SPL_OK)
     return rc;
+  store_recipe(s, opts);
   if (opts->first.kind == SPL_END_PERIODIC) {  /* snap, then lengths again */
     if ((rc = close_curve(SPL__POINTS(s), n, d, st)) != SPL_OK) return rc;
-    rc = spl__make_knots(SPL__POINTS(s), n, d, opts, SPL__KNOTS(s), st);
-    if (rc != SPL_OK) return rc;
+    if (!SPL__FIXED_KNOTS(s) && (rc = spl__knots_again(s, st)) != SPL_OK)
+      return rc;
   }
-  rc = spl__c2_tangents(SPL__KNOTS(s), SPL__POINTS(s), n, d, opts,
-                        SPL__TOUT(s), SPL__SCRATCH(s), st);
-  if (rc != SPL_OK) return rc;
-  memcpy(SPL__TIN(s), SPL__TOUT(s), n * d * sizeof(double));
-  spl__make_coeffs(s);
-  s->wrap = opts->first.kind == SPL_END_PERIODIC ? 1
-          : opts->first.kind == SPL_END_ANTICYCLIC ? -1 : 0;
-  s->param = opts->param;
-  s->end_kind[0] = opts->first.kind;
-  s->end_kind[1] = opts->last.kind;
-  s->extrap = opts->extrapolate;
+  if (opts->rule == SPL_RULE_GIVEN) {
+    memcpy(SPL__TOUT(s), opts->tangents, n * d * sizeof(double));
+    memcpy(SPL__TIN(s), opts->tangents_in ? opts->tangents_in
+                                          : opts->tangents,
+           n * d * sizeof(double));
+  }
+  if ((rc = spl__refresh(s, 0, n - 1, 1, st)) != SPL_OK) return rc;
   s->solved = 1;
   return SPL_OK;
 }
@@ -279,6 +373,7 @@ const double *spl_points (const spl_spline *s) { return SPL__POINTS(s); }
 const double *spl_tangents_out (const spl_spline *s) { return SPL__TOUT(s); }
 const double *spl_tangents_in (const spl_spline *s) { return SPL__TIN(s); }
 spl_param spl_param_of (const spl_spline *s) { return s->param; }
+spl_rule spl_rule_of (const spl_spline *s) { return s->rule; }
 spl_extrap spl_extrap_of (const spl_spline *s) { return s->extrap; }
 
 spl_end_kind spl_end_of (const spl_spline *s, int last) {

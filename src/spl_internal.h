@@ -12,12 +12,14 @@
 /*
 ** One spline is one block:
 **
-**   struct spl_spline | knots[n] | points[n*d] | tan_out[n*d] | tan_in[n*d]
-**                     | coeffs[(n-1)*4*d]
+**   struct spl_spline | knots[n] | end values[2d] | points[n*d]
+**                     | tan_out[n*d] | tan_in[n*d] | coeffs[(n-1)*4*d]
 **
 ** Segment k's coefficients are B_1[d] B_2[d] B_3[d] B_4[d], contiguous, so an
 ** evaluation touches one cache-friendly run. Everything is found from n and d
-** by offset (no stored pointers), so a block can be copied or moved.
+** by offset (no stored pointers), so a block can be copied or moved. The
+** header keeps the recipe (parameterisation, ends, rule), so an edit can
+** refit without the caller's options.
 **
 ** While solving, tan_in and coeffs are not yet meaningful: that region (at
 ** least 5n-4 doubles) is the scratch for the tridiagonal factorisation, so a
@@ -31,8 +33,12 @@ struct spl_spline {
   int solved;
   int wrap;                /* 0; +1 periodic; -1 anticyclic */
   spl_param param;
+  double alpha, t0;
   spl_end_kind end_kind[2];
+  double end_a[2], end_b[2];
   spl_extrap extrap;
+  spl_rule rule;
+  double tension, continuity, bias;
   double data[];           /* the arrays above, from here on */
 };
 
@@ -40,13 +46,16 @@ struct spl_spline {
 
 /* Offsets, in doubles from s->data. */
 #define SPL__KNOTS(s)    ((s)->data)
-#define SPL__POINTS(s)   ((s)->data + (s)->n)
-#define SPL__TOUT(s)     ((s)->data + (s)->n * (1 + (s)->d))
-#define SPL__TIN(s)      ((s)->data + (s)->n * (1 + 2 * (s)->d))
-#define SPL__COEFFS(s)   ((s)->data + (s)->n * (1 + 3 * (s)->d))
+#define SPL__ENDVAL(s)   ((s)->data + (s)->n)
+#define SPL__POINTS(s)   ((s)->data + (s)->n + 2 * (s)->d)
+#define SPL__TOUT(s)     (SPL__POINTS(s) + (s)->n * (s)->d)
+#define SPL__TIN(s)      (SPL__POINTS(s) + 2 * (s)->n * (s)->d)
+#define SPL__COEFFS(s)   (SPL__POINTS(s) + 3 * (s)->n * (s)->d)
 #define SPL__SCRATCH(s)  SPL__TIN(s)
-/* doubles available as scratch: tan_in plus coeffs */
-#define SPL__SCRATCH_LEN(s) ((s)->n * (s)->d + 4 * (s)->d * ((s)->n - 1))
+
+/* Knots are the user's (not recomputed from the points on an edit). */
+#define SPL__FIXED_KNOTS(s) \
+  ((s)->param == SPL_PARAM_KNOTS || (s)->param == SPL_PARAM_LENGTHS)
 
 /* A relative pivot below this (rows are normalised to a largest coefficient
 ** of 1) means the system is singular to working precision. */
@@ -64,21 +73,41 @@ spl_code spl__fail (spl_status *st, spl_code code, size_t index,
 /* SPL_EARG unless n >= 2 and d >= 1; SPL_ESIZE if spl_size overflows. */
 spl_code spl__check_shape (size_t n, size_t d, spl_status *st);
 
-/* |v| for v of dimension d, without overflow or underflow in the squares. */
+/* |v - w| for vectors of dimension d, without overflow or underflow in the
+** squares. */
 double spl__norm (const double *v, const double *w, size_t d);
 
-/* Knots for points under opts (spl_knots.c). */
+/* Knots for points under opts (spl_knots.c); checks the points first. */
 spl_code spl__make_knots (const double *points, size_t n, size_t d,
                           const spl_fit_opts *o, double *knots,
                           spl_status *st);
 
+/* Knots from the points under the stored parameterisation (spl_fit.c). */
+spl_code spl__knots_again (spl_spline *s, spl_status *st);
+
+/* The row a P'_end + b P'_nb = r of end e (0 first, 1 last), r into r[d]
+** (spl_c2.c). */
+void spl__end_row (const spl_end *e, int last, const double *T,
+                   const double *P, size_t n, size_t d, double *a, double *b,
+                   double *r);
+
+/* The end conditions stored in s, as spl_end values (spl_fit.c). */
+void spl__ends_of (const spl_spline *s, spl_end ends[2]);
+
 /* The tangents P'_1..P'_n of the C2 spline into tan (n*d), with scratch of
-** SPL__SCRATCH_LEN doubles (spl_c2.c). */
+** 4n doubles (spl_c2.c). */
 spl_code spl__c2_tangents (const double *knots, const double *points,
-                           size_t n, size_t d, const spl_fit_opts *o,
+                           size_t n, size_t d, const spl_end ends[2],
                            double *tan, double *scratch, spl_status *st);
 
-/* Segment coefficients from points, tangents and knots (spl_fit.c). */
-void spl__make_coeffs (spl_spline *s);
+/* After points lo..hi (0-based, inclusive) changed: the knots (if they come
+** from the points and are not ready yet), then the tangents and
+** coefficients that depend on them, by the spline's rule. lo = 0, hi = n-1
+** is a whole fit (spl_rules.c). */
+spl_code spl__refresh (spl_spline *s, size_t lo, size_t hi, int knots_ready,
+                       spl_status *st);
+
+/* Coefficients of segments lo..hi from points, tangents and knots. */
+void spl__make_coeffs (spl_spline *s, size_t lo, size_t hi);
 
 #endif

@@ -120,6 +120,34 @@ typedef enum spl_extrap {
   SPL_EXTRAP_ERROR      /* SPL_EDOMAIN, outputs untouched                    */
 } spl_extrap;
 
+/* How the tangents are made (MATH.md, "Tangent rules that share this
+** representation"). Every rule gives the same kind of spline, evaluated by
+** the same code; only the tangents differ.
+**   C2          the global C2 spline: one tridiagonal solve, all ends
+**   CATMULLROM  non-uniform Catmull-Rom, P'_k = (h_k D_{k-1} + h_{k-1} D_k)
+**               / (h_{k-1} + h_k); ends from the end rows
+**   CARDINAL    (1 - tension) times Catmull-Rom
+**   KB          Kochanek-Bartels (tension, continuity, bias): continuity
+**               != 0 makes a point's arriving and leaving tangents differ
+**   AKIMA       Akima (1970), per coordinate, as SciPy's Akima1DInterpolator
+**   MAKIMA      modified Akima, per coordinate
+**   PCHIP       monotone Fritsch-Butland, per coordinate, as SciPy's
+**               PchipInterpolator (its own one-sided end formula)
+**   GIVEN       the tangents in opts.tangents (plain Hermite interpolation)
+** AKIMA, MAKIMA and PCHIP use their own end formulas: of the end conditions
+** only SPL_END_PERIODIC applies to them. Every rule but C2 rejects
+** SPL_END_ANTICYCLIC. */
+typedef enum spl_rule {
+  SPL_RULE_C2 = 0,
+  SPL_RULE_CATMULLROM,
+  SPL_RULE_CARDINAL,
+  SPL_RULE_KB,
+  SPL_RULE_AKIMA,
+  SPL_RULE_MAKIMA,
+  SPL_RULE_PCHIP,
+  SPL_RULE_GIVEN
+} spl_rule;
+
 typedef struct spl_fit_opts {
   spl_param param;
   double alpha;            /* SPL_PARAM_POWER */
@@ -128,9 +156,13 @@ typedef struct spl_fit_opts {
   double t0;               /* the first knot for every param but KNOTS */
   spl_end first, last;
   spl_extrap extrapolate;
+  spl_rule rule;
+  double tension, continuity, bias;  /* CARDINAL (tension) and KB */
+  const double *tangents;     /* GIVEN: n*d leaving tangents (borrowed) */
+  const double *tangents_in;  /* GIVEN: n*d arriving ones, or NULL: same */
 } spl_fit_opts;
 
-/* Chord lengths, natural ends, cubic extrapolation, t0 = 0. */
+/* Chord lengths, natural ends, cubic extrapolation, t0 = 0, the C2 rule. */
 SPL_API spl_fit_opts spl_fit_opts_default (void);
 
 /* ------------------------------------------------------------------------
@@ -191,6 +223,48 @@ SPL_API spl_code spl_knots_for (const double *points, size_t n, size_t d,
                                 spl_status *st);
 
 /* ------------------------------------------------------------------------
+** Editing a solved spline
+**
+** An edit gives the same spline as a fresh fit of the edited points with
+** the same options. Under a local rule (every rule but C2) it recomputes
+** only the tangents and coefficients near the edit: O(1) rule evaluations,
+** plus O(n) additions when chord-like knots must be summed again. Under C2
+** it solves the whole system again: O(n). An edit that fails leaves the
+** spline as it was.
+**
+** k is 0-based. Under SPL_PARAM_KNOTS and SPL_PARAM_LENGTHS the knots are
+** the user's: an inserted point needs its knot, strictly between its
+** neighbours' (elsewhere knot is ignored). Under SPL_RULE_GIVEN an inserted
+** point needs its tangent (d doubles; elsewhere ignored, may be NULL). On a
+** periodic spline points 0 and n-1 are one point: setting either moves
+** both, points are inserted at 1..n-1 and removed at 1..n-2.
+** ---------------------------------------------------------------------- */
+
+/* Move point k to p (d doubles). */
+SPL_API spl_code spl_set_point (spl_spline *s, size_t k, const double *p,
+                                spl_status *st);
+
+/* A copy of src with p inserted before point k (k = n appends) or with
+** point k removed, placed in mem (spl_size(n+1, d) or spl_size(n-1, d)
+** bytes). src is not changed. */
+SPL_API spl_code spl_insert_into (const spl_spline *src, size_t k,
+                                  const double *p, double knot,
+                                  const double *tangent, void *mem,
+                                  size_t memsize, spl_spline **out,
+                                  spl_status *st);
+SPL_API spl_code spl_remove_into (const spl_spline *src, size_t k,
+                                  void *mem, size_t memsize,
+                                  spl_spline **out, spl_status *st);
+
+/* The same for a spline made by spl_fit, through its own allocator: on
+** success *sp is the edited spline (the old one is freed); on failure *sp
+** is unchanged. SPL_ESIZE for a placed spline (use the _into calls). */
+SPL_API spl_code spl_insert (spl_spline **sp, size_t k, const double *p,
+                             double knot, const double *tangent,
+                             spl_status *st);
+SPL_API spl_code spl_remove (spl_spline **sp, size_t k, spl_status *st);
+
+/* ------------------------------------------------------------------------
 ** Evaluating (never allocates, never writes to the spline)
 ** ---------------------------------------------------------------------- */
 
@@ -247,6 +321,7 @@ SPL_API const double *spl_tangents_in (const spl_spline *s);
 ** t - T_k. NULL when k >= n-1. */
 SPL_API const double *spl_coeffs (const spl_spline *s, size_t k);
 SPL_API spl_param spl_param_of (const spl_spline *s);
+SPL_API spl_rule spl_rule_of (const spl_spline *s);
 SPL_API spl_end_kind spl_end_of (const spl_spline *s, int last);
 SPL_API spl_extrap spl_extrap_of (const spl_spline *s);
 

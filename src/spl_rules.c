@@ -1,0 +1,291 @@
+/*
+** spl_rules.c -- the tangent rules, and the one path every fit and edit
+** takes: knots, then tangents by the rule, then segment coefficients.
+**
+** MATH.md, "Formulas for the local rules". A local rule's tangent at a point
+** depends only on its neighbours (two on each side for Akima), so an edit
+** recomputes a window of tangents and the segments around them; the C2
+** rule solves the whole system (spl_c2.c). Writing D_k = (P_{k+1} - P_k) /
+** h_k for segment k:
+**   Catmull-Rom   P'_k = (h_k D_{k-1} + h_{k-1} D_k) / (h_{k-1} + h_k)
+**   cardinal      (1 - tension) times that
+**   KB            leaving  (1-T)((1+B)(1+C) w_L D_{k-1} + (1-B)(1-C) w_R D_k)
+**                 arriving (1-T)((1+B)(1-C) w_L D_{k-1} + (1-B)(1+C) w_R D_k)
+**                 with w_L = h_k / (h_{k-1} + h_k), w_R = h_{k-1} / (..)
+**   PCHIP, Akima, modified Akima: per coordinate, as SciPy defines them.
+*/
+#include <math.h>
+#include <string.h>
+
+#include "spl_internal.h"
+
+
+/* Segment k's length and its divided difference in coordinate j. */
+static double seg_h (const spl_spline *s, size_t k) {
+  return SPL__KNOTS(s)[k + 1] - SPL__KNOTS(s)[k];
+}
+
+static double seg_D (const spl_spline *s, size_t k, size_t j) {
+  const double *P = SPL__POINTS(s);
+  return (P[(k + 1) * s->d + j] - P[k * s->d + j]) / seg_h(s, k);
+}
+
+
+/* The segments before and after point i: wrapped on a periodic curve. */
+static size_t seg_before (const spl_spline *s, size_t i) {
+  return i > 0 ? i - 1 : s->n - 2;
+}
+
+static size_t seg_after (const spl_spline *s, size_t i) {
+  return i < s->n - 1 ? i : 0;
+}
+
+
+/*
+** {======================================================
+** Catmull-Rom, cardinal, Kochanek-Bartels
+** =======================================================
+*/
+
+/* Interior (or wrapped) point i. Catmull-Rom and cardinal are KB with
+** continuity = bias = 0. */
+static void kb_at (spl_spline *s, size_t i) {
+  const size_t d = s->d, a = seg_before(s, i), b = seg_after(s, i);
+  const double ha = seg_h(s, a), hb = seg_h(s, b);
+  const double wL = hb / (ha + hb), wR = ha / (ha + hb);
+  const double T = s->rule == SPL_RULE_CATMULLROM ? 0.0 : s->tension;
+  const double C = s->rule == SPL_RULE_KB ? s->continuity : 0.0;
+  const double B = s->rule == SPL_RULE_KB ? s->bias : 0.0;
+  double *out = SPL__TOUT(s) + i * d, *in = SPL__TIN(s) + i * d;
+  size_t j;
+  for (j = 0; j < d; j++) {
+    const double L = wL * seg_D(s, a, j), R = wR * seg_D(s, b, j);
+    out[j] = (1 - T) * ((1 + B) * (1 + C) * L + (1 - B) * (1 - C) * R);
+    in[j] = (1 - T) * ((1 + B) * (1 - C) * L + (1 - B) * (1 + C) * R);
+  }
+}
+
+
+/* An open end of a Catmull-Rom-like curve: the end row a P'_end + b
+** P'_nb = r with the neighbour's tangent (the one on the end segment)
+** already known gives P'_end = (r - b P'_nb) / a. */
+static spl_code kb_end (spl_spline *s, int last, spl_status *st) {
+  const size_t n = s->n, d = s->d, i = last ? n - 1 : 0;
+  const double *nb = last ? SPL__TOUT(s) + (n - 2) * d : SPL__TIN(s) + d;
+  double *out = SPL__TOUT(s) + i * d;
+  spl_end ends[2];
+  double a, b;
+  size_t j;
+  spl__ends_of(s, ends);
+  spl__end_row(&ends[last], last, SPL__KNOTS(s), SPL__POINTS(s), n, d, &a,
+               &b, out);
+  if (!(fabs(a) > 0.0))
+    return spl__fail(st, SPL_ESINGULAR, i,
+                     "%s end: a = 0 leaves P'_%zu undetermined under a "
+                     "local tangent rule", last ? "last" : "first", i + 1);
+  for (j = 0; j < d; j++) out[j] = (out[j] - b * nb[j]) / a;
+  memcpy(SPL__TIN(s) + i * d, out, d * sizeof(double));
+  return SPL_OK;
+}
+
+/* }====================================================== */
+
+
+/*
+** {======================================================
+** PCHIP (Fritsch-Butland; SciPy's PchipInterpolator)
+** =======================================================
+*/
+
+static double sgn (double x) { return (x > 0.0) - (x < 0.0); }
+
+
+/* Interior (or wrapped) point i: zero at a local extremum, else the
+** weighted harmonic mean of the two slopes. */
+static void pchip_at (spl_spline *s, size_t i) {
+  const size_t d = s->d, a = seg_before(s, i), b = seg_after(s, i);
+  const double ha = seg_h(s, a), hb = seg_h(s, b);
+  const double w1 = 2.0 * hb + ha, w2 = hb + 2.0 * ha;
+  double *out = SPL__TOUT(s) + i * d;
+  size_t j;
+  for (j = 0; j < d; j++) {
+    const double ma = seg_D(s, a, j), mb = seg_D(s, b, j);
+    out[j] = (ma == 0.0 || mb == 0.0 || sgn(ma) != sgn(mb)) ? 0.0
+           : (w1 + w2) / (w1 / ma + w2 / mb);
+  }
+  memcpy(SPL__TIN(s) + i * d, out, d * sizeof(double));
+}
+
+
+/* An open end: the one-sided three-point estimate, kept shape-preserving
+** (Moler, Numerical Computing with MATLAB, 3.6; SciPy's _edge_case). */
+static void pchip_end (spl_spline *s, int last) {
+  const size_t n = s->n, d = s->d, i = last ? n - 1 : 0;
+  const size_t s0 = last ? n - 2 : 0, s1 = last ? n - 3 : 1;
+  double *out = SPL__TOUT(s) + i * d;
+  size_t j;
+  for (j = 0; j < d; j++) {
+    const double m0 = seg_D(s, s0, j);
+    if (n == 2) out[j] = m0;  /* a straight line */
+    else {
+      const double h0 = seg_h(s, s0), h1 = seg_h(s, s1), m1 = seg_D(s, s1, j);
+      double v = ((2.0 * h0 + h1) * m0 - h0 * m1) / (h0 + h1);
+      if (sgn(v) != sgn(m0)) v = 0.0;
+      else if (sgn(m0) != sgn(m1) && fabs(v) > 3.0 * fabs(m0)) v = 3.0 * m0;
+      out[j] = v;
+    }
+  }
+  memcpy(SPL__TIN(s) + i * d, out, d * sizeof(double));
+}
+
+/* }====================================================== */
+
+
+/*
+** {======================================================
+** Akima and modified Akima (SciPy's Akima1DInterpolator)
+** =======================================================
+*/
+
+/* Slope of "segment" k in coordinate j for k in -2..n: beyond an open end
+** the slopes continue linearly (m_{-1} = 2 m_0 - m_1, ...); on a periodic
+** curve they wrap. */
+static double akima_m (const spl_spline *s, long k, size_t j) {
+  const long m = (long)s->n - 1;  /* real segments 0..m-1 */
+  if (s->wrap > 0) return seg_D(s, (size_t)(((k % m) + m) % m), j);
+  if (k < 0) return 2.0 * akima_m(s, k + 1, j) - akima_m(s, k + 2, j);
+  if (k >= m) return 2.0 * akima_m(s, k - 1, j) - akima_m(s, k - 2, j);
+  return seg_D(s, (size_t)k, j);
+}
+
+
+/* Point i: t_i = (f1 m_{i-1} + f2 m_i) / (f1 + f2) with f1 = |m_{i+1} -
+** m_i| and f2 = |m_{i-1} - m_{i-2}| (modified: plus |m_{i+1} + m_i| / 2
+** and |m_{i-1} + m_{i-2}| / 2). Where f1 + f2 vanishes the slope is
+** SciPy's fill value. SciPy compares f1 + f2 with 1e-9 times its largest
+** value over the whole curve; here the scale is that of the four slopes
+** involved, so that an edit stays local (the results agree except where
+** f1 + f2 is a tiny non-zero number). */
+static void akima_at (spl_spline *s, size_t i) {
+  const long k = (long)i;
+  const int mod = s->rule == SPL_RULE_MAKIMA;
+  double *out = SPL__TOUT(s) + i * s->d;
+  size_t j;
+  for (j = 0; j < s->d; j++) {
+    const double m2 = akima_m(s, k - 2, j), m1 = akima_m(s, k - 1, j);
+    const double m0 = akima_m(s, k, j), p1 = akima_m(s, k + 1, j);
+    const double f1 = fabs(p1 - m0) + (mod ? 0.5 * fabs(p1 + m0) : 0.0);
+    const double f2 = fabs(m1 - m2) + (mod ? 0.5 * fabs(m1 + m2) : 0.0);
+    const double scale = fabs(m2) + fabs(m1) + fabs(m0) + fabs(p1);
+    out[j] = (f1 + f2 > 1e-9 * scale) ? (f1 * m1 + f2 * m0) / (f1 + f2)
+           : 0.5 * (p1 + m2);
+  }
+  memcpy(SPL__TIN(s) + i * s->d, out, s->d * sizeof(double));
+}
+
+/* }====================================================== */
+
+
+/* The local rule's tangent at point i (0-based), interior or end. */
+static spl_code local_tangent (spl_spline *s, size_t i, spl_status *st) {
+  const int end = s->wrap == 0 && (i == 0 || i == s->n - 1);
+  switch (s->rule) {
+    case SPL_RULE_PCHIP:
+      if (end) pchip_end(s, i != 0); else pchip_at(s, i);
+      return SPL_OK;
+    case SPL_RULE_AKIMA: case SPL_RULE_MAKIMA:
+      akima_at(s, i);
+      return SPL_OK;
+    default:
+      if (end) return kb_end(s, i != 0, st);
+      kb_at(s, i);
+      return SPL_OK;
+  }
+}
+
+
+/* Tangents at points lo..hi by a local rule: interior ones first, because a
+** Catmull-Rom end uses its neighbour's tangent. */
+static spl_code local_tangents (spl_spline *s, size_t lo, size_t hi,
+                                spl_status *st) {
+  const size_t n = s->n;
+  spl_code rc;
+  size_t i;
+  for (i = lo; i <= hi; i++)
+    if ((s->wrap || (i > 0 && i < n - 1))
+        && (rc = local_tangent(s, i, st)) != SPL_OK)
+      return rc;
+  if (!s->wrap) {
+    if (lo == 0 && (rc = local_tangent(s, 0, st)) != SPL_OK) return rc;
+    if (hi == n - 1 && (rc = local_tangent(s, n - 1, st)) != SPL_OK)
+      return rc;
+  }
+  return SPL_OK;
+}
+
+
+/* Periodic, local rule: tangents at points lo-r..hi+r (mod n-1) and the
+** segments around them; P_n shares P_1's tangent. */
+static spl_code wrapped_window (spl_spline *s, size_t lo, size_t hi,
+                                size_t r, spl_status *st) {
+  const size_t m = s->n - 1, d = s->d;
+  const size_t width = hi - lo + 2 * r + 2;
+  size_t j;
+  spl_code rc;
+  if (width >= m) {  /* the window covers the loop */
+    if ((rc = local_tangents(s, 0, m - 1, st)) != SPL_OK) return rc;
+  }
+  else
+    for (j = lo + m - r; j <= hi + m + r; j++)
+      if ((rc = local_tangent(s, j % m, st)) != SPL_OK) return rc;
+  memcpy(SPL__TOUT(s) + m * d, SPL__TOUT(s), d * sizeof(double));
+  memcpy(SPL__TIN(s) + m * d, SPL__TIN(s), d * sizeof(double));
+  if (width >= m) spl__make_coeffs(s, 0, m - 1);
+  else
+    for (j = lo + m - r - 1; j <= hi + m + r; j++)
+      spl__make_coeffs(s, j % m, j % m);
+  return SPL_OK;
+}
+
+
+spl_code spl__refresh (spl_spline *s, size_t lo, size_t hi, int knots_ready,
+                       spl_status *st) {
+  const size_t n = s->n;
+  const size_t r = (s->rule == SPL_RULE_AKIMA || s->rule == SPL_RULE_MAKIMA)
+                   ? 2 : 1;  /* how far a point's influence reaches */
+  size_t wlo, whi;
+  spl_code rc;
+  if (!knots_ready && !SPL__FIXED_KNOTS(s)
+      && (rc = spl__knots_again(s, st)) != SPL_OK)
+    return rc;
+  if (s->rule == SPL_RULE_C2
+      || (n == 2 && s->rule != SPL_RULE_PCHIP && s->rule != SPL_RULE_GIVEN)) {
+    spl_end ends[2];  /* two points: only the end rows remain, as for C2 */
+    spl__ends_of(s, ends);
+    rc = spl__c2_tangents(SPL__KNOTS(s), SPL__POINTS(s), n, s->d, ends,
+                          SPL__TOUT(s), SPL__SCRATCH(s), st);
+    if (rc != SPL_OK) return rc;
+    memcpy(SPL__TIN(s), SPL__TOUT(s), n * s->d * sizeof(double));
+    spl__make_coeffs(s, 0, n - 2);
+    return SPL_OK;
+  }
+  if (s->rule == SPL_RULE_GIVEN) {  /* tangents as given: only B changes */
+    spl__make_coeffs(s, lo > 0 ? lo - 1 : 0, hi);
+    return SPL_OK;
+  }
+  if (s->wrap) {
+    if (lo == n - 1) lo = 0;  /* P_n is P_1 */
+    if (hi == n - 1) hi = n - 2;
+    if (lo > hi) lo = 0;
+    return wrapped_window(s, lo, hi, r, st);
+  }
+  /* points whose tangent may change; near an end, the end too (its
+  ** formula reaches two segments in) */
+  wlo = lo > r ? lo - r : 0;
+  whi = hi + r < n - 1 ? hi + r : n - 1;
+  if (wlo <= 2) wlo = 0;
+  if (whi + 3 >= n) whi = n - 1;
+  if ((rc = local_tangents(s, wlo, whi, st)) != SPL_OK) return rc;
+  spl__make_coeffs(s, wlo > 0 ? wlo - 1 : 0, whi);
+  return SPL_OK;
+}
