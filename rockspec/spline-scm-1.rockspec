@@ -27,6 +27,7 @@ build = {
         "src/lua_spline.c",
         "src/spl_blend.c",
         "src/spl_c2.c",
+        "src/spl_edit.c",
         "src/spl_eval.c",
         "src/spl_fit.c",
         "src/spl_knots.c",

@@ -35,8 +35,8 @@ spl_fit_opts spl_fit_opts_default (void) {
 
 
 size_t spl_size (size_t n, size_t d) {
-  /* doubles: n knots + 2d end values + 3nd (points, tangents out and in)
-  ** + 4d(n-1) coefficients = n (1 + 7d) - 2d. The solve's scratch (4n-4
+  /* doubles: n knots + 2d end values + d undo + 3nd (points, tangents out
+  ** and in) + 4d(n-1) coefficients = n (1 + 7d) - d. The solve's scratch (4n-4
   ** doubles and n bytes, spl_c2.c) fits in the tangents-in and coefficient
   ** part, which holds d (5n-4) >= 5n-4 doubles. */
   size_t per_point;
@@ -44,7 +44,7 @@ size_t spl_size (size_t n, size_t d) {
   if (d > (SIZE_MAX / sizeof(double) - 1) / 7) return 0;
   per_point = 1 + 7 * d;
   if (n > (SIZE_MAX - SPL__HEADER) / sizeof(double) / per_point) return 0;
-  return SPL__HEADER + (n * per_point - 2 * d) * sizeof(double);
+  return SPL__HEADER + (n * per_point - d) * sizeof(double);
 }
 
 
@@ -252,6 +252,7 @@ static void store_recipe (spl_spline *s, const spl_fit_opts *o) {
   s->bias = o->bias;
   s->wrap = o->first.kind == SPL_END_PERIODIC ? 1
           : o->first.kind == SPL_END_ANTICYCLIC ? -1 : 0;
+  memset(SPL__UNDO(s), 0, s->d * sizeof(double));
   for (i = 0; i < 2; i++) {
     double *v = SPL__ENDVAL(s) + i * s->d;
     s->end_kind[i] = e[i]->kind;

@@ -12,14 +12,15 @@
 /*
 ** One spline is one block:
 **
-**   struct spl_spline | knots[n] | end values[2d] | points[n*d]
+**   struct spl_spline | knots[n] | end values[2d] | undo[d] | points[n*d]
 **                     | tan_out[n*d] | tan_in[n*d] | coeffs[(n-1)*4*d]
 **
 ** Segment k's coefficients are B_1[d] B_2[d] B_3[d] B_4[d], contiguous, so an
 ** evaluation touches one cache-friendly run. Everything is found from n and d
 ** by offset (no stored pointers), so a block can be copied or moved. The
 ** header keeps the recipe (parameterisation, ends, rule), so an edit can
-** refit without the caller's options.
+** refit without the caller's options; undo keeps the point an edit
+** replaced until the edit has succeeded.
 **
 ** While solving, tan_in and coeffs are not yet meaningful: that region (at
 ** least 5n-4 doubles) is the scratch for the tridiagonal factorisation, so a
@@ -47,7 +48,8 @@ struct spl_spline {
 /* Offsets, in doubles from s->data. */
 #define SPL__KNOTS(s)    ((s)->data)
 #define SPL__ENDVAL(s)   ((s)->data + (s)->n)
-#define SPL__POINTS(s)   ((s)->data + (s)->n + 2 * (s)->d)
+#define SPL__UNDO(s)     ((s)->data + (s)->n + 2 * (s)->d)
+#define SPL__POINTS(s)   ((s)->data + (s)->n + 3 * (s)->d)
 #define SPL__TOUT(s)     (SPL__POINTS(s) + (s)->n * (s)->d)
 #define SPL__TIN(s)      (SPL__POINTS(s) + 2 * (s)->n * (s)->d)
 #define SPL__COEFFS(s)   (SPL__POINTS(s) + 3 * (s)->n * (s)->d)
