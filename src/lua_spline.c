@@ -6,11 +6,17 @@
 ** and end conditions are resolved into plain data by lua/spline/init.lua
 ** before they get here, so no user code ever runs inside a core call.
 **
-** Memory: the userdata *is* the spline block (spl_size bytes, placed with
-** spl_place). It is created before any fallible step and points are read
-** straight into it; every temporary is a userdata too. There is no malloc
-** in this file, so an error raised anywhere leaks nothing, and there is no
-** __gc.
+** Memory: a spline object is a small userdata (lspline) whose user value 2
+** is the spline block itself, another userdata of spl_size bytes placed
+** with spl_place. Both are created before any fallible step and points are
+** read straight into the block; every temporary is a userdata too. An edit
+** that changes n builds a new block and swaps it in only on success. There
+** is no malloc in this file, so an error raised anywhere leaks nothing, and
+** there is no __gc.
+**
+** User values of an lspline: 1 the description (param, ends, rule), 2 the
+** block, 3 a Lua function that redoes edits when the fit was scripted (the
+** Lua layer's; nil otherwise).
 */
 #include <math.h>
 #include <stdarg.h>
@@ -23,7 +29,12 @@
 
 #define SPLINE_T "spline"  /* the metatable's name, seen in messages */
 
-#define tospline(L, i) ((spl_spline *)luaL_checkudata(L, i, SPLINE_T))
+typedef struct lspline {
+  spl_spline *s;  /* inside the block kept as user value 2 */
+} lspline;
+
+#define tolspline(L, i) ((lspline *)luaL_checkudata(L, i, SPLINE_T))
+#define tospline(L, i) (tolspline(L, i)->s)
 
 
 /*
@@ -165,6 +176,9 @@ static const char *const extrap_names[] = {"cubic", "linear", "clamp",
                                            "nan", "error", NULL};
 static const char *const end_names[] = {"natural", "notaknot", "periodic",
                                         "anticyclic", NULL};
+static const char *const rule_names[] = {"c2", "catmullrom", "cardinal",
+                                         "kb", "akima", "makima", "pchip",
+                                         NULL};
 static const spl_end_kind end_kinds[] = {SPL_END_NATURAL, SPL_END_NOTAKNOT,
                                          SPL_END_PERIODIC,
                                          SPL_END_ANTICYCLIC};
@@ -321,6 +335,70 @@ static void read_ends (lua_State *L, int o, size_t d, spl_fit_opts *fo) {
 }
 
 
+/* n tangents (an array of points) at t into a temporary array. */
+static const double *read_tangents (lua_State *L, int t, size_t n, size_t d,
+                                    const char *what) {
+  double *v;
+  size_t i;
+  t = lua_absindex(L, t);
+  if (lua_rawlen(L, t) != n)
+    argfail(L, 2, "fit", "%s has %d tangents, expected %d", what,
+            (int)lua_rawlen(L, t), (int)n);
+  v = scratch(L, n * d);
+  lua_insert(L, t);  /* below the table: it stays alive */
+  for (i = 0; i < n; i++) {
+    lua_rawgeti(L, t + 1, (lua_Integer)i + 1);
+    lua_pushfstring(L, "%s[%d]", what, (int)i + 1);
+    read_point(L, -2, d, v + i * d, 2, "fit", lua_tostring(L, -1));
+    lua_pop(L, 2);
+  }
+  return v;
+}
+
+
+/* opts.tangents: a rule's name, or n tangents (opts.tangents_in: the
+** arriving ones, if they differ); opts.tension, continuity, bias. */
+static void read_rule (lua_State *L, int o, size_t n, size_t d,
+                       spl_fit_opts *fo) {
+  static const char *const tcb[] = {"tension", "continuity", "bias"};
+  double *dst[3];
+  int t, i;
+  dst[0] = &fo->tension;
+  dst[1] = &fo->continuity;
+  dst[2] = &fo->bias;
+  for (i = 0; i < 3; i++) {
+    if (lua_getfield(L, o, tcb[i]) != LUA_TNIL) {
+      if (lua_type(L, -1) != LUA_TNUMBER)
+        argfail(L, 2, "fit", "opts.%s: number expected, got %s", tcb[i],
+                luaL_typename(L, -1));
+      *dst[i] = (double)lua_tonumber(L, -1);
+    }
+    lua_pop(L, 1);
+  }
+  t = lua_getfield(L, o, "tangents");
+  if (t == LUA_TSTRING) {
+    const int r = find_name(lua_tostring(L, -1), rule_names);
+    if (r < 0)
+      argfail(L, 2, "fit", "opts.tangents: unknown tangent rule '%s'",
+              lua_tostring(L, -1));
+    fo->rule = (spl_rule)r;
+  }
+  else if (t == LUA_TTABLE) {  /* the temporaries stay, the tables go */
+    fo->rule = SPL_RULE_GIVEN;
+    fo->tangents = read_tangents(L, -1, n, d, "opts.tangents");
+    lua_pop(L, 1);
+    if (lua_getfield(L, o, "tangents_in") == LUA_TTABLE)
+      fo->tangents_in = read_tangents(L, -1, n, d, "opts.tangents_in");
+    lua_pop(L, 1);
+    return;
+  }
+  else if (t != LUA_TNIL)
+    argfail(L, 2, "fit", "opts.tangents: rule name or array of tangents "
+            "expected, got %s", luaL_typename(L, -1));
+  lua_pop(L, 1);
+}
+
+
 static void read_opts (lua_State *L, size_t n, size_t d, spl_fit_opts *fo) {
   *fo = spl_fit_opts_default();
   if (lua_isnoneornil(L, 2)) return;
@@ -328,6 +406,7 @@ static void read_opts (lua_State *L, size_t n, size_t d, spl_fit_opts *fo) {
   read_param(L, 2, n, fo);
   read_knots(L, 2, n, fo);
   read_ends(L, 2, d, fo);
+  read_rule(L, 2, n, d, fo);
   lua_getfield(L, 2, "extrapolate");
   if (!lua_isnil(L, -1)) {
     const char *name = lua_tostring(L, -1);
@@ -371,6 +450,13 @@ static int blame (const spl_status *st, const spl_fit_opts *fo,
     *prefix = "opts.param: ";
   else if (strncmp(st->message, "alpha", 5) == 0)
     *prefix = "opts.param: ";
+  else if (strncmp(st->message, "tension", 7) == 0
+           || strncmp(st->message, "continuity", 10) == 0
+           || strncmp(st->message, "bias", 4) == 0)
+    *prefix = "opts.";
+  else if (strncmp(st->message, "given tangent", 13) == 0
+           || strncmp(st->message, "arriving tangent", 16) == 0)
+    *prefix = "opts.tangents: ";
   else if (st->code == SPL_ESINGULAR || st->code == SPL_EPERIODIC
            || strstr(st->message, " ends ") != NULL)
     *prefix = "opts.ends: ";
@@ -405,15 +491,15 @@ static const char *param_label (lua_State *L, const spl_fit_opts *fo) {
 }
 
 
-/* The description __tostring shows, kept as the userdata's user value.
+/* The description __tostring shows after n and d, kept as user value 1.
 ** The Lua layer may name scripted pieces (opts._names = {param, first,
-** last}), which the core only sees as data. */
-static void set_label (lua_State *L, int ud, const spl_fit_opts *fo) {
-  const spl_spline *s = (const spl_spline *)lua_touserdata(L, ud);
-  const char *names[3] = {NULL, NULL, NULL};
+** last, tangents}), which the core only sees as data. */
+static void set_label (lua_State *L, int obj, const spl_fit_opts *fo) {
+  const char *names[4] = {NULL, NULL, NULL, NULL};
+  luaL_Buffer b;
   int i;
   if (!lua_isnoneornil(L, 2) && lua_getfield(L, 2, "_names") == LUA_TTABLE) {
-    for (i = 0; i < 3; i++) {
+    for (i = 0; i < 4; i++) {
       lua_rawgeti(L, -1 - i, i + 1);
       names[i] = lua_tostring(L, -1);
     }
@@ -421,18 +507,44 @@ static void set_label (lua_State *L, int ud, const spl_fit_opts *fo) {
   if (names[0] == NULL) names[0] = param_label(L, fo);
   if (names[1] == NULL) names[1] = end_label(fo->first.kind);
   if (names[2] == NULL) names[2] = end_label(fo->last.kind);
-  if (fo->first.kind == SPL_END_PERIODIC || fo->first.kind == SPL_END_ANTICYCLIC)
-    lua_pushfstring(L, "spline: n=%d, d=%d, param=%s, ends=%s", (int)spl_count(s),
-                    (int)spl_dim(s), names[0], names[1]);
-  else
-    lua_pushfstring(L, "spline: n=%d, d=%d, param=%s, ends=%s/%s",
-                    (int)spl_count(s), (int)spl_dim(s), names[0], names[1],
-                    names[2]);
+  if (names[3] == NULL)
+    names[3] = fo->rule == SPL_RULE_GIVEN ? "given" : rule_names[fo->rule];
+  luaL_buffinit(L, &b);
+  lua_pushfstring(L, "param=%s, ends=%s", names[0], names[1]);
+  luaL_addvalue(&b);
+  if (fo->first.kind != SPL_END_PERIODIC
+      && fo->first.kind != SPL_END_ANTICYCLIC) {
+    lua_pushfstring(L, "/%s", names[2]);
+    luaL_addvalue(&b);
+  }
+  if (fo->rule != SPL_RULE_C2) {
+    lua_pushfstring(L, ", tangents=%s", names[3]);
+    luaL_addvalue(&b);
+  }
   if (fo->extrapolate != SPL_EXTRAP_CUBIC) {
     lua_pushfstring(L, ", extrapolate=%s", extrap_names[fo->extrapolate]);
-    lua_concat(L, 2);
+    luaL_addvalue(&b);
   }
-  lua_setiuservalue(L, ud, 1);
+  luaL_pushresult(&b);
+  lua_setiuservalue(L, obj, 1);
+}
+
+
+/* A new spline object with an empty block for n points of dimension d,
+** left on the stack; returns the block's spline. */
+static spl_spline *new_spline (lua_State *L, size_t n, size_t d) {
+  const size_t bytes = spl_size(n, d);
+  lspline *ls;
+  spl_spline *s;
+  void *mem;
+  if (bytes == 0) argfail(L, 1, "fit", "too many points");
+  ls = (lspline *)lua_newuserdatauv(L, sizeof *ls, 3);  /* the object first */
+  ls->s = NULL;
+  mem = lua_newuserdatauv(L, bytes, 0);
+  spl_place(mem, bytes, n, d, &s, NULL);  /* cannot fail: size and alignment */
+  lua_setiuservalue(L, -2, 2);
+  ls->s = s;
+  return s;
 }
 
 
@@ -441,25 +553,20 @@ static int l_fit (lua_State *L) {
   spl_fit_opts fo;
   spl_status st;
   spl_spline *s;
-  size_t n, d, bytes;
-  int ud, top;
+  size_t n, d;
+  int obj;
   d = points_dim(L, &n);
-  bytes = spl_size(n, d);
-  if (bytes == 0) return argfail(L, 1, "fit", "too many points");
-  s = (spl_spline *)lua_newuserdatauv(L, bytes, 1);  /* the object first */
-  ud = lua_gettop(L);
-  if (spl_place(s, bytes, n, d, &s, &st) != SPL_OK)
-    return luaL_error(L, "%s", st.message);
+  s = new_spline(L, n, d);
+  obj = lua_gettop(L);
   read_points(L, n, d, spl_points_buffer(s));
-  top = lua_gettop(L);
   read_opts(L, n, d, &fo);  /* its temporaries stay on the stack */
   if (spl_solve(s, &fo, &st) != SPL_OK) {
     const char *prefix, *msg;
     const int arg = blame(&st, &fo, &prefix, &msg);
     return argfail(L, arg, "fit", "%s%s", prefix, msg);
   }
-  set_label(L, ud, &fo);
-  lua_settop(L, top);
+  set_label(L, obj, &fo);
+  lua_settop(L, obj);
   luaL_setmetatable(L, SPLINE_T);
   return 1;
 }
@@ -645,6 +752,199 @@ static int m_segment (lua_State *L) {
 }
 
 
+/*
+** {======================================================
+** Edits: s:set(k, p), s:insert(k, p [, extra]), s:remove(k),
+** s:append(p [, extra]), each returning s. extra = {knot = t,
+** tangent = v} where the spline uses the user's knots or tangents.
+** =======================================================
+*/
+
+/* The 1-based range of k for an edit: open curves insert at 1..n+1 and
+** remove 1..n; a closed one keeps its closing point. */
+static void edit_range (const spl_spline *s, const char *op, lua_Integer *lo,
+                        lua_Integer *hi) {
+  const lua_Integer n = (lua_Integer)spl_count(s);
+  const int closed = spl_end_of(s, 0) == SPL_END_PERIODIC;
+  if (op[0] == 's') { *lo = 1; *hi = n; }
+  else if (op[0] == 'i') { *lo = closed ? 2 : 1; *hi = closed ? n : n + 1; }
+  else { *lo = closed ? 2 : 1; *hi = closed ? n - 1 : n; }
+}
+
+
+static lua_Integer check_position (lua_State *L, int arg, const char *op,
+                                   const spl_spline *s) {
+  lua_Integer k, lo, hi;
+  if (!lua_isinteger(L, arg))
+    argfail(L, arg - 1, op, "integer expected, got %s",
+            lua_type(L, arg) == LUA_TNUMBER ? "non-integer number"
+                                            : luaL_typename(L, arg));
+  k = lua_tointeger(L, arg);
+  edit_range(s, op, &lo, &hi);
+  if (k < lo || k > hi)
+    argfail(L, arg - 1, op, "position %d out of range %d..%d", (int)k,
+            (int)lo, (int)hi);
+  return k;
+}
+
+
+/* If the fit was scripted, the Lua layer redoes the edit as a fresh fit:
+** reedit(s, op, k, p, extra). Returns 1 when it did. */
+static int scripted_edit (lua_State *L, const char *op, lua_Integer k,
+                          int p, int extra) {
+  if (lua_getiuservalue(L, 1, 3) != LUA_TFUNCTION) {
+    lua_pop(L, 1);
+    return 0;
+  }
+  lua_pushvalue(L, 1);
+  lua_pushstring(L, op);
+  lua_pushinteger(L, k);
+  if (p) lua_pushvalue(L, p); else lua_pushnil(L);
+  if (extra) lua_pushvalue(L, extra); else lua_pushnil(L);
+  lua_call(L, 5, 0);
+  lua_settop(L, 1);
+  return 1;
+}
+
+
+/* extra.knot and extra.tangent of an insert (NaN and NULL when absent). */
+static void read_extra (lua_State *L, int extra, const char *op, size_t d,
+                        double *knot, const double **tangent) {
+  *knot = NAN;
+  *tangent = NULL;
+  if (lua_isnoneornil(L, extra)) return;
+  if (!lua_istable(L, extra))
+    argfail(L, extra - 1, op, "table {knot = t, tangent = v} expected, got "
+            "%s", luaL_typename(L, extra));
+  if (lua_getfield(L, extra, "knot") != LUA_TNIL) {
+    if (lua_type(L, -1) != LUA_TNUMBER)
+      argfail(L, extra - 1, op, "knot: number expected, got %s",
+              luaL_typename(L, -1));
+    *knot = (double)lua_tonumber(L, -1);
+  }
+  lua_pop(L, 1);
+  if (lua_getfield(L, extra, "tangent") != LUA_TNIL) {
+    double *v = scratch(L, d);
+    lua_insert(L, -2);
+    read_point(L, -1, d, v, extra - 1, op, "tangent");
+    *tangent = v;
+  }
+  lua_pop(L, 1);
+}
+
+
+/* Swap a new block (at index blk) into the object at index 1. */
+static void adopt_block (lua_State *L, int blk, spl_spline *s) {
+  lua_pushvalue(L, blk);
+  lua_setiuservalue(L, 1, 2);
+  tolspline(L, 1)->s = s;
+}
+
+
+static int m_set (lua_State *L) {
+  spl_spline *s = tospline(L, 1);
+  const lua_Integer k = check_position(L, 2, "set", s);
+  double *p;
+  spl_status st;
+  lua_settop(L, 3);  /* temporaries go above the arguments */
+  p = scratch(L, spl_dim(s));
+  read_point(L, 3, spl_dim(s), p, 2, "set", "point");
+  if (scripted_edit(L, "set", k, 3, 0)) return 1;
+  if (spl_set_point(s, (size_t)k - 1, p, &st) != SPL_OK)
+    return argfail(L, 2, "set", "%s", st.message);
+  lua_settop(L, 1);
+  return 1;
+}
+
+
+static int insert_at (lua_State *L, lua_Integer k, int parg,
+                      const char *op) {
+  spl_spline *s = tospline(L, 1), *out;
+  const size_t n = spl_count(s), d = spl_dim(s);
+  double *p, knot;
+  const double *tangent;
+  const size_t bytes = spl_size(n + 1, d);
+  spl_status st;
+  void *mem;
+  int blk;
+  lua_settop(L, parg + 1);  /* temporaries go above the arguments */
+  p = scratch(L, d);
+  read_point(L, parg, d, p, parg - 1, op, "point");
+  read_extra(L, parg + 1, op, d, &knot, &tangent);
+  if (scripted_edit(L, "insert", k, parg, parg + 1)) return 1;
+  if (bytes == 0) return argfail(L, parg - 1, op, "too many points");
+  mem = lua_newuserdatauv(L, bytes, 0);
+  blk = lua_gettop(L);
+  if (spl_insert_into(s, (size_t)k - 1, p, knot, tangent, mem, bytes, &out,
+                      &st) != SPL_OK)
+    return argfail(L, st.code == SPL_EKNOTS ? parg : parg - 1, op, "%s",
+                   st.message);
+  adopt_block(L, blk, out);
+  lua_settop(L, 1);
+  return 1;
+}
+
+
+static int m_insert (lua_State *L) {
+  return insert_at(L, check_position(L, 2, "insert", tospline(L, 1)), 3,
+                   "insert");
+}
+
+
+static int m_append (lua_State *L) {
+  const spl_spline *s = tospline(L, 1);
+  lua_Integer lo, hi;
+  edit_range(s, "insert", &lo, &hi);
+  return insert_at(L, hi, 2, "append");
+}
+
+
+static int m_remove (lua_State *L) {
+  spl_spline *s = tospline(L, 1), *out;
+  const lua_Integer k = check_position(L, 2, "remove", s);
+  const size_t bytes = spl_size(spl_count(s) - 1, spl_dim(s));
+  spl_status st;
+  void *mem;
+  int blk;
+  lua_settop(L, 2);
+  if (scripted_edit(L, "remove", k, 0, 0)) return 1;
+  if (bytes == 0)
+    return argfail(L, 1, "remove", "a spline needs at least 2 points");
+  mem = lua_newuserdatauv(L, bytes, 0);
+  blk = lua_gettop(L);
+  if (spl_remove_into(s, (size_t)k - 1, mem, bytes, &out, &st) != SPL_OK)
+    return argfail(L, 1, "remove", "%s", st.message);
+  adopt_block(L, blk, out);
+  lua_settop(L, 1);
+  return 1;
+}
+
+
+/* core.adopt(s, other): s takes other's block and description (a scripted
+** edit's fresh fit), keeping its identity and its reedit function. */
+static int l_adopt (lua_State *L) {
+  lspline *dst = tolspline(L, 1), *src = tolspline(L, 2);
+  lua_getiuservalue(L, 2, 1);
+  lua_setiuservalue(L, 1, 1);
+  lua_getiuservalue(L, 2, 2);
+  lua_setiuservalue(L, 1, 2);
+  dst->s = src->s;
+  return 0;
+}
+
+
+/* core.set_reedit(s, f): edits of s go to f(s, op, k, p, extra). */
+static int l_set_reedit (lua_State *L) {
+  tolspline(L, 1);
+  luaL_checktype(L, 2, LUA_TFUNCTION);
+  lua_settop(L, 2);
+  lua_setiuservalue(L, 1, 3);
+  return 0;
+}
+
+/* }====================================================== */
+
+
 static int m_dim (lua_State *L) {
   lua_pushinteger(L, (lua_Integer)spl_dim(tospline(L, 1)));
   return 1;
@@ -658,8 +958,10 @@ static int m_len (lua_State *L) {
 
 
 static int m_tostring (lua_State *L) {
-  tospline(L, 1);
+  const spl_spline *s = tospline(L, 1);
   lua_getiuservalue(L, 1, 1);
+  lua_pushfstring(L, "spline: n=%d, d=%d, %s", (int)spl_count(s),
+                  (int)spl_dim(s), lua_tostring(L, -1));
   return 1;
 }
 
@@ -682,6 +984,10 @@ static const luaL_Reg methods[] = {
   {"coefficients", m_coefficients},
   {"segment", m_segment},
   {"dim", m_dim},
+  {"set", m_set},
+  {"insert", m_insert},
+  {"remove", m_remove},
+  {"append", m_append},
   {NULL, NULL}
 };
 
@@ -697,6 +1003,8 @@ static const luaL_Reg functions[] = {
   {"fit", l_fit},
   {"knots", l_knots_for},
   {"blend", l_blend},
+  {"adopt", l_adopt},
+  {"set_reedit", l_set_reedit},
   {"methods", NULL},  /* placeholders */
   {"_VERSION", NULL},
   {NULL, NULL}

@@ -96,6 +96,78 @@ local function resolve_end(e, i, side, points, lengths_of)
   return { a = a, b = b, r = r }, name or "function"
 end
 
+local OWN_ENDS = { akima = true, makima = true, pchip = true }
+
+local function copy(t)
+  local c = {}
+  for k, v in pairs(t) do c[k] = v end
+  return c
+end
+
+-- The tangents of a scripted rule f(points, knots): n tangents, and
+-- optionally n arriving ones.
+local function scripted_tangents(f, points, knots_of)
+  local out, arriving = f(points, knots_of())
+  for i, t in ipairs { out, arriving } do
+    if t ~= nil or i == 1 then
+      if type(t) ~= "table" then
+        fail(2, "opts.tangents function returned %s, expected an array of "
+             .. "%d tangents", tostring(t), #points)
+      end
+      if #t ~= #points then
+        fail(2, "opts.tangents function returned %d tangents, expected %d",
+             #t, #points)
+      end
+    end
+  end
+  return out, arriving
+end
+
+-- Redo an edit of a scripted fit as a fresh fit of the edited points with
+-- the same options (the scripted pieces run again). Called by the C edit
+-- methods, which have checked the position already.
+local ARGS = { set = 2, insert = 2, append = 2, remove = 1 }
+local function reedit_for(points, opts)
+  local rec = { points = copy(points), opts = opts }
+  return function(s, op, k, p, extra)
+    local pts, o = copy(rec.points), copy(rec.opts)
+    extra = extra or {}
+    if type(o.param) == "table" then  -- lengths: keep them as knots
+      local knots = { 0 }
+      for i, h in ipairs(o.param) do knots[i + 1] = knots[i] + h end
+      o.param, o.knots = nil, o.knots or knots
+    end
+    local function splice(list, v)
+      if type(list) ~= "table" then return list end
+      list = copy(list)
+      if op == "insert" then table.insert(list, k, v) else table.remove(list, k) end
+      return list
+    end
+    if op == "set" then
+      if o.ends == "periodic" and (k == 1 or k == #pts) then
+        pts[1], pts[#pts] = p, p
+      else
+        pts[k] = p
+      end
+    else
+      if op == "insert" then table.insert(pts, k, p) else table.remove(pts, k) end
+      o.knots = splice(o.knots, extra.knot)
+      o.tangents = splice(o.tangents, extra.tangent)
+    end
+    local ok, fresh = pcall(fit, pts, o)
+    if not ok then
+      local inner = type(fresh) == "string"
+                    and fresh:match("bad argument #%d+ to 'fit' %((.*)%)$")
+      if inner then
+        error(("bad argument #%d to '%s' (%s)"):format(ARGS[op], op, inner), 3)
+      end
+      error(fresh, 0)  -- a user function's own error, unchanged
+    end
+    core.adopt(s, fresh)
+    rec.points, rec.opts = pts, o
+  end
+end
+
 --- Fit a spline through `points`; see docs/lua.md for every option.
 function fit(points, opts)
   if type(points) ~= "table" then
@@ -105,25 +177,42 @@ function fit(points, opts)
   if type(opts) ~= "table" then
     fail(2, "table of options expected, got %s", type(opts))
   end
-  local spec = { knots = opts.knots, extrapolate = opts.extrapolate }
+  local spec = copy(opts)
   local names = {}
+  local scripted = false
   local param, pname = resolve_param(opts.param)
   if opts.knots == nil and type(param) == "function" then
     spec.param, names[1] = scripted_lengths(points, param), pname or "function"
+    scripted = true
   else
     spec.param, names[1] = param, pname
   end
 
-  local lengths  -- computed once, only if an end function asks
-  local function lengths_of()
-    if not lengths then
-      local ok, knots = pcall(core.knots, points,
-                              { param = spec.param, knots = spec.knots })
-      if not ok then raise(knots) end
-      lengths = {}
-      for k = 1, #knots - 1 do lengths[k] = knots[k + 1] - knots[k] end
+  local knots  -- computed once, only if a scripted piece asks
+  local function knots_of()
+    if not knots then
+      local ok, k = pcall(core.knots, points,
+                          { param = spec.param, knots = spec.knots })
+      if not ok then raise(k) end
+      knots = k
     end
+    return knots
+  end
+  local function lengths_of()
+    local k, lengths = knots_of(), {}
+    for i = 1, #k - 1 do lengths[i] = k[i + 1] - k[i] end
     return lengths
+  end
+
+  local rule = opts.tangents
+  if (OWN_ENDS[rule] or type(rule) == "table" or type(rule) == "function")
+      and opts.ends ~= nil and opts.ends ~= "periodic" then
+    fail(2, "opts.ends: the %s rule makes its own end tangents; only ends "
+         .. "= 'periodic' applies", type(rule) == "string" and rule or "given")
+  end
+  if type(rule) == "function" then
+    spec.tangents, spec.tangents_in = scripted_tangents(rule, points, knots_of)
+    names[4], scripted = "function", true
   end
 
   local ends = opts.ends
@@ -140,13 +229,13 @@ function fit(points, opts)
                                          lengths_of)
     spec.ends[2], names[3] = resolve_end(ends[2], 2, "last", points,
                                          lengths_of)
-  else
-    spec.ends = ends
+    scripted = scripted or names[2] ~= nil or names[3] ~= nil
   end
   spec._names = names
 
   local ok, s = pcall(core.fit, points, spec)
   if not ok then raise(s) end
+  if scripted then core.set_reedit(s, reedit_for(points, opts)) end
   return s
 end
 
