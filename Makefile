@@ -108,12 +108,14 @@ demo:
 	@sh tools/ensure-deps.sh $(DEMO_PKGS)
 	@$(MAKE) --no-print-directory run-demo
 
+EXAMPLES = quickstart yx animation catmullrom
+
 run-demo: all $(B)/quickstart_c
-	LUA_PATH="./lua/?.lua;./lua/?/init.lua" LUA_CPATH="./$(B)/?.so" \
-	  $(LUA) examples/quickstart.lua
-	LUA_PATH="./lua/?.lua;./lua/?/init.lua" LUA_CPATH="./$(B)/?.so" \
-	  $(LUA) examples/yx.lua
-	./$(B)/quickstart_c
+	@for e in $(EXAMPLES); do echo "== examples/$$e.lua"; \
+	  LUA_PATH="./lua/?.lua;./lua/?/init.lua" LUA_CPATH="./$(B)/?.so" \
+	  $(LUA) examples/$$e.lua || exit 1; echo; done
+	@echo "== examples/quickstart.c"
+	@./$(B)/quickstart_c
 
 $(B)/quickstart_c: examples/quickstart.c $(B)/libspline.a
 	$(CC) $(ALL_CFLAGS) -Isrc $< $(B)/libspline.a -lm -o $@

@@ -108,8 +108,9 @@ end
 -- optionally n arriving ones.
 local function scripted_tangents(f, points, knots_of)
   local out, arriving = f(points, knots_of())
-  for i, t in ipairs { out, arriving } do
-    if t ~= nil or i == 1 then
+  for i = 1, 2 do
+    local t = i == 1 and out or arriving
+    if i == 1 or t ~= nil then
       if type(t) ~= "table" then
         fail(2, "opts.tangents function returned %s, expected an array of "
              .. "%d tangents", tostring(t), #points)
