@@ -52,8 +52,11 @@ $(B)/obj/%.o: src/%.c $(CORE_HDR)
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) -c $< -o $@
 
-# The binding is the only file that sees a Lua header.
-$(B)/obj/lua_spline.o: src/lua_spline.c src/spline.h
+# The binding's files are the only ones that see a Lua header.
+LUA_SRC = $(wildcard src/lua_*.c)
+LUA_OBJ = $(LUA_SRC:src/%.c=$(B)/obj/%.o)
+
+$(B)/obj/lua_%.o: src/lua_%.c src/lua_spline_int.h src/spline.h
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) -I$(LUA_INCDIR) -c $< -o $@
 
@@ -64,7 +67,7 @@ $(B)/libspline.so: $(CORE_OBJ)
 	$(CC) $(LIBFLAG) -Wl,-soname,libspline.so.0 $(CORE_OBJ) -lm -o $@
 
 # The module carries its own copy of the core: nothing else to install.
-$(B)/spline/core.so: $(B)/obj/lua_spline.o $(CORE_OBJ)
+$(B)/spline/core.so: $(LUA_OBJ) $(CORE_OBJ)
 	@mkdir -p $(@D)
 	$(CC) $(LIBFLAG) $^ -lm -o $@
 

@@ -24,7 +24,9 @@ build = {
   modules = {
     ["spline.core"] = {
       sources = {
+        "src/lua_opts.c",
         "src/lua_spline.c",
+        "src/lua_util.c",
         "src/spl_blend.c",
         "src/spl_c2.c",
         "src/spl_edit.c",

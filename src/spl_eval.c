@@ -9,26 +9,70 @@
 #include "spl_internal.h"
 
 
+size_t spl__index_doubles (size_t n) {
+  if (n - 1 > SPL__U32_MAX) return 0;
+  return ((n - 1) * sizeof(spl__u32) + sizeof(double) - 1) / sizeof(double);
+}
+
+
+void spl__build_index (spl_spline *s) {
+  const size_t n = s->n, m = spl__index_doubles(n) ? n - 1 : 0;
+  const double *T = SPL__KNOTS(s);
+  spl__u32 *idx = SPL__INDEX(s);
+  const double w = (T[n - 1] - T[0]) / (double)(m ? m : 1);
+  size_t b, k = 0;
+  s->nbuckets = m;
+  s->bucket_scale = m ? (double)m / (T[n - 1] - T[0]) : 0.0;
+  for (b = 0; b < m; b++) {  /* one sweep: the segment where bucket b starts */
+    const double tb = T[0] + w * (double)b;
+    while (k + 2 < n && T[k + 1] <= tb) k++;
+    idx[b] = (spl__u32)k;
+  }
+  if (m && spl__index_doubles(n) * sizeof(double) > m * sizeof(spl__u32))
+    idx[m] = 0;  /* the padding, so that every byte of a block is defined */
+}
+
+
+/* Binary search for the k in [lo, hi] with T_k <= t < T_{k+1} (the last
+** segment for t = T_n); T_lo <= t holds. */
+static size_t bisect (const double *T, size_t lo, size_t hi, double t) {
+  hi++;  /* invariant: T[lo] <= t < T[hi], or hi is past the last segment */
+  while (hi - lo > 1) {
+    const size_t mid = lo + (hi - lo) / 2;
+    if (T[mid] <= t) lo = mid; else hi = mid;
+  }
+  return lo;
+}
+
+
 /* The segment k with T_k <= t < T_{k+1} (the last segment for t = T_n),
-** for t inside the domain. Tries the cursor and its successor first. */
+** for t inside the domain: the cursor and its successor, then the bucket
+** index, then binary search within the bucket's segments. */
 static size_t find_segment (const spl_spline *s, double t, spl_cursor *cur) {
   const double *T = SPL__KNOTS(s);
   const size_t last = s->n - 2;  /* index of the last segment */
-  size_t lo, hi;
+  size_t k, lo, hi;
   if (cur != NULL) {
-    const size_t k = cur->seg;
+    k = cur->seg;
     if (k <= last && T[k] <= t && (t < T[k + 1] || k == last)) return k;
     if (k < last && T[k + 1] <= t && (t < T[k + 2] || k + 1 == last))
       return cur->seg = k + 1;
   }
   lo = 0;
-  hi = last + 1;  /* invariant: T[lo] <= t < T[hi], or t == T[n-1] */
-  while (hi - lo > 1) {
-    const size_t mid = lo + (hi - lo) / 2;
-    if (T[mid] <= t) lo = mid; else hi = mid;
+  hi = last;
+  if (s->nbuckets) {
+    const spl__u32 *idx = SPL__INDEX(s);
+    size_t b = (size_t)((t - T[0]) * s->bucket_scale);
+    if (b >= s->nbuckets) b = s->nbuckets - 1;
+    lo = idx[b];
+    hi = b + 1 < s->nbuckets ? idx[b + 1] : last;
+    /* rounding in b can miss by a bucket: then search everything */
+    if (T[lo] > t || (hi < last && t >= T[hi + 1])) { lo = 0; hi = last; }
   }
-  if (cur != NULL) cur->seg = lo;
-  return lo;
+  k = (hi - lo < 4) ? lo : bisect(T, lo, hi, t);
+  while (k < hi && T[k + 1] <= t) k++;
+  if (cur != NULL) cur->seg = k;
+  return k;
 }
 
 
@@ -176,17 +220,46 @@ spl_code spl_eval_upto (const spl_spline *s, double t, int maxorder,
 spl_code spl_eval_many (const spl_spline *s, const double *ts, size_t m,
                         int order, double *out, spl_status *st) {
   spl_cursor cur = SPL_CURSOR_INIT;
-  size_t i;
+  const double *T, *C;
+  double t0, t1;
+  size_t i, d, k = 0;
   spl_code rc = check_call(s, 0.0, order, st);
   if (rc != SPL_OK) return rc;
+  T = SPL__KNOTS(s);
+  C = SPL__COEFFS(s);
+  d = s->d;
+  t0 = T[0];
+  t1 = T[s->n - 1];
   for (i = 0; i < m; i++) {
-    if (!isfinite(ts[i]))
+    const double t = ts[i];
+    if (order == 0 && t >= t0 && t < t1) {
+      /* the hot path: inside the domain, a point, the segment usually the
+      ** previous one or the next */
+      const double *B;
+      double tau;
+      size_t j;
+      if (!(T[k] <= t && t < T[k + 1])) {
+        cur.seg = k;
+        k = find_segment(s, t, &cur);
+      }
+      B = C + 4 * d * k;
+      tau = t - T[k];
+      if (d == 1)
+        out[i] = B[0] + tau * (B[1] + tau * (B[2] + tau * B[3]));
+      else
+        for (j = 0; j < d; j++)
+          out[i * d + j] = B[j] + tau * (B[d + j] + tau * (B[2 * d + j]
+                                                     + tau * B[3 * d + j]));
+      continue;
+    }
+    if (!isfinite(t))
       return spl__fail(st, SPL_EDOMAIN, i, "t[%zu] is not finite (%g)",
-                       i + 1, ts[i]);
-    if ((rc = eval1(s, ts[i], order, out + i * s->d, &cur, st)) != SPL_OK) {
+                       i + 1, t);
+    if ((rc = eval1(s, t, order, out + i * d, &cur, st)) != SPL_OK) {
       if (st) st->index = i;
       return rc;
     }
+    k = cur.seg <= s->n - 2 ? cur.seg : 0;
   }
   return SPL_OK;
 }

@@ -36,15 +36,16 @@ spl_fit_opts spl_fit_opts_default (void) {
 
 size_t spl_size (size_t n, size_t d) {
   /* doubles: n knots + 2d end values + d undo + 3nd (points, tangents out
-  ** and in) + 4d(n-1) coefficients = n (1 + 7d) - d. The solve's scratch (4n-4
-  ** doubles and n bytes, spl_c2.c) fits in the tangents-in and coefficient
-  ** part, which holds d (5n-4) >= 5n-4 doubles. */
+  ** and in) + 4d(n-1) coefficients = n (1 + 7d) - d, then the index. The
+  ** solve's scratch (4n-4 doubles and n bytes, spl_c2.c) fits in the
+  ** tangents-in and coefficient part, which holds d (5n-4) >= 5n-4 doubles. */
   size_t per_point;
   if (n < 2 || d < 1) return 0;
-  if (d > (SIZE_MAX / sizeof(double) - 1) / 7) return 0;
-  per_point = 1 + 7 * d;
+  if (d > (SIZE_MAX / sizeof(double) - 2) / 7) return 0;
+  per_point = 2 + 7 * d;  /* with room for the index's n/2 doubles */
   if (n > (SIZE_MAX - SPL__HEADER) / sizeof(double) / per_point) return 0;
-  return SPL__HEADER + (n * per_point - d) * sizeof(double);
+  return SPL__HEADER
+         + (n * (1 + 7 * d) - d + spl__index_doubles(n)) * sizeof(double);
 }
 
 
@@ -281,10 +282,13 @@ void spl__ends_of (const spl_spline *s, spl_end ends[2]) {
 
 spl_code spl__knots_again (spl_spline *s, spl_status *st) {
   spl_fit_opts o = spl_fit_opts_default();
+  spl_code rc;
   o.param = s->param;
   o.alpha = s->alpha;
   o.t0 = s->t0;
-  return spl__make_knots(SPL__POINTS(s), s->n, s->d, &o, SPL__KNOTS(s), st);
+  rc = spl__make_knots(SPL__POINTS(s), s->n, s->d, &o, SPL__KNOTS(s), st);
+  if (rc == SPL_OK) spl__build_index(s);
+  return rc;
 }
 
 
@@ -317,6 +321,7 @@ spl_code spl_solve (spl_spline *s, const spl_fit_opts *opts,
            n * d * sizeof(double));
   }
   if ((rc = spl__refresh(s, 0, n - 1, 1, st)) != SPL_OK) return rc;
+  spl__build_index(s);
   s->solved = 1;
   return SPL_OK;
 }

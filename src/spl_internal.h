@@ -14,6 +14,7 @@
 **
 **   struct spl_spline | knots[n] | end values[2d] | undo[d] | points[n*d]
 **                     | tan_out[n*d] | tan_in[n*d] | coeffs[(n-1)*4*d]
+**                     | index[n-1] (uint32)
 **
 ** Segment k's coefficients are B_1[d] B_2[d] B_3[d] B_4[d], contiguous, so an
 ** evaluation touches one cache-friendly run. Everything is found from n and d
@@ -21,6 +22,11 @@
 ** header keeps the recipe (parameterisation, ends, rule), so an edit can
 ** refit without the caller's options; undo keeps the point an edit
 ** replaced until the edit has succeeded.
+**
+** The index maps t to a segment in O(1) on ordinary knots: the domain is cut
+** into nbuckets equal buckets and index[b] is the segment where bucket b
+** starts, so a lookup searches only the segments of one bucket (binary
+** search: never worse than searching them all).
 **
 ** While solving, tan_in and coeffs are not yet meaningful: that region (at
 ** least 5n-4 doubles) is the scratch for the tridiagonal factorisation, so a
@@ -40,6 +46,8 @@ struct spl_spline {
   spl_extrap extrap;
   spl_rule rule;
   double tension, continuity, bias;
+  size_t nbuckets;         /* 0: no index (too many segments for uint32) */
+  double bucket_scale;     /* nbuckets / (T_n - T_1) */
   double data[];           /* the arrays above, from here on */
 };
 
@@ -54,6 +62,13 @@ struct spl_spline {
 #define SPL__TIN(s)      (SPL__POINTS(s) + 2 * (s)->n * (s)->d)
 #define SPL__COEFFS(s)   (SPL__POINTS(s) + 3 * (s)->n * (s)->d)
 #define SPL__SCRATCH(s)  SPL__TIN(s)
+#define SPL__INDEX(s) \
+  ((spl__u32 *)(SPL__COEFFS(s) + 4 * (s)->d * ((s)->n - 1)))
+
+/* The index's element: 32 bits keep it small; splines of 2^32 segments or
+** more go without. */
+typedef unsigned int spl__u32;
+#define SPL__U32_MAX 4294967295u
 
 /* Knots are the user's (not recomputed from the points on an edit). */
 #define SPL__FIXED_KNOTS(s) \
@@ -111,5 +126,12 @@ spl_code spl__refresh (spl_spline *s, size_t lo, size_t hi, int knots_ready,
 
 /* Coefficients of segments lo..hi from points, tangents and knots. */
 void spl__make_coeffs (spl_spline *s, size_t lo, size_t hi);
+
+/* The segment index from the knots: whoever changes knots calls it
+** (spl_eval.c). */
+void spl__build_index (spl_spline *s);
+
+/* Doubles the index takes (0 when there is none). */
+size_t spl__index_doubles (size_t n);
 
 #endif

@@ -1,0 +1,287 @@
+/*
+** bench.c -- libspline against GSL on the same data in one process.
+** Not a test: timings are noisy, so every figure is a best of 5 and the
+** line that matters is the ratio measured in the same run.
+**
+**   bench: <workload> ours_ns=<x> gsl_ns=<y> ratio=<x/y>
+**
+** ns are per point. Build and run with `make bench` (GSL from Debian's
+** libgsl-dev, for the benchmark only; without it the GSL columns are
+** skipped with a message).
+*/
+#define _POSIX_C_SOURCE 199309L
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "spline.h"
+
+#ifdef HAVE_GSL
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_spline.h>
+#endif
+
+#define RUNS 5
+
+static double now (void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+
+/* Deterministic pseudo-random numbers in [0, 1). */
+static double rnd (unsigned long *x) {
+  *x = *x * 6364136223846793005UL + 1442695040888963407UL;
+  return (double)(*x >> 11) / 9007199254740992.0;
+}
+
+
+static volatile double sink;  /* keeps results alive */
+
+typedef struct data {
+  size_t n, m;
+  double *x, *y, *p3, *ts;
+} data;
+
+
+/* y(x) on uneven x; a 3-D curve; sorted or random parameters. */
+static void make_data (data *D, size_t n, size_t m, int sorted) {
+  unsigned long seed = 12345;
+  size_t i;
+  D->n = n;
+  D->m = m;
+  D->x = malloc(n * sizeof(double));
+  D->y = malloc(n * sizeof(double));
+  D->p3 = malloc(3 * n * sizeof(double));
+  D->ts = malloc(m * sizeof(double));
+  if (!D->x || !D->y || !D->p3 || !D->ts) { fprintf(stderr, "oom\n"); exit(1); }
+  for (i = 0; i < n; i++) {
+    D->x[i] = (double)i + 0.4 * sin((double)i);
+    D->y[i] = sin(0.01 * (double)i) + 0.1 * rnd(&seed);
+    D->p3[3 * i] = cos(0.001 * (double)i) * (1.0 + 0.1 * rnd(&seed));
+    D->p3[3 * i + 1] = sin(0.001 * (double)i);
+    D->p3[3 * i + 2] = 0.001 * (double)i;
+  }
+  for (i = 0; i < m; i++)
+    D->ts[i] = sorted ? D->x[n - 1] * (double)i / (double)(m - 1)
+                      : D->x[n - 1] * rnd(&seed);
+}
+
+
+static void free_data (data *D) {
+  free(D->x); free(D->y); free(D->p3); free(D->ts);
+}
+
+
+/* ---------------------------------------------------------------- ours */
+
+/* Cold: allocate, fit, free (page faults included: a fresh 64 MB block
+** comes from mmap every time). */
+static double ours_fit_cold (const data *D, size_t d) {
+  spl_fit_opts o = spl_fit_opts_default();
+  spl_spline *s;
+  double t;
+  if (d == 1) { o.param = SPL_PARAM_KNOTS; o.knots = D->x; }
+  t = now();
+  if (spl_fit(d == 1 ? D->y : D->p3, D->n, d, &o, NULL, NULL, &s, NULL)
+      != SPL_OK)
+    exit(2);
+  sink = spl_tangents_out(s)[D->n / 2];
+  spl_free(s);
+  return now() - t;
+}
+
+
+/* Warm: refit into the same block, as an engine refitting every frame
+** would (placement: no allocation at all). */
+static double ours_fit_warm (const data *D, size_t d, void *mem,
+                             size_t bytes) {
+  spl_fit_opts o = spl_fit_opts_default();
+  spl_spline *s;
+  double t;
+  if (d == 1) { o.param = SPL_PARAM_KNOTS; o.knots = D->x; }
+  t = now();
+  spl_place(mem, bytes, D->n, d, &s, NULL);
+  memcpy(spl_points_buffer(s), d == 1 ? D->y : D->p3,
+         D->n * d * sizeof(double));
+  if (spl_solve(s, &o, NULL) != SPL_OK) exit(2);
+  sink = spl_tangents_out(s)[D->n / 2];
+  return now() - t;
+}
+
+
+static spl_spline *ours_spline (const data *D) {
+  spl_fit_opts o = spl_fit_opts_default();
+  spl_spline *s;
+  o.param = SPL_PARAM_KNOTS;
+  o.knots = D->x;
+  if (spl_fit(D->y, D->n, 1, &o, NULL, NULL, &s, NULL) != SPL_OK) exit(2);
+  return s;
+}
+
+
+static double ours_eval (const data *D, const spl_spline *s, double *out) {
+  double t = now();
+  if (spl_eval_many(s, D->ts, D->m, 0, out, NULL) != SPL_OK) exit(3);
+  t = now() - t;
+  sink = out[D->m / 3];
+  return t;
+}
+
+
+/* ---------------------------------------------------------------- GSL */
+
+#ifdef HAVE_GSL
+/* GSL has no parametric curve: chord-length knots, then one 1-D spline per
+** coordinate (each with its own tridiagonal solve). gs[] are reused when
+** warm, allocated and freed here when cold. */
+static double gsl_fit (const data *D, size_t d, gsl_spline **gs, double *T,
+                       double *c) {
+  const size_t n = D->n;
+  const int cold = gs[0] == NULL;
+  double t = now();
+  size_t i, j;
+  if (d == 1) {
+    if (cold) gs[0] = gsl_spline_alloc(gsl_interp_cspline, n);
+    gsl_spline_init(gs[0], D->x, D->y, n);
+    sink = gsl_spline_eval_deriv(gs[0], D->x[n / 2], NULL);
+  }
+  else {
+    if (cold) {
+      T = malloc(n * sizeof(double));
+      c = malloc(n * sizeof(double));
+    }
+    T[0] = 0.0;
+    for (i = 1; i < n; i++) {
+      const double *a = D->p3 + 3 * (i - 1), *b = a + 3;
+      T[i] = T[i - 1] + sqrt((b[0] - a[0]) * (b[0] - a[0])
+                             + (b[1] - a[1]) * (b[1] - a[1])
+                             + (b[2] - a[2]) * (b[2] - a[2]));
+    }
+    for (j = 0; j < 3; j++) {
+      if (cold) gs[j] = gsl_spline_alloc(gsl_interp_cspline, n);
+      for (i = 0; i < n; i++) c[i] = D->p3[3 * i + j];
+      gsl_spline_init(gs[j], T, c, n);
+      sink = gsl_spline_eval_deriv(gs[j], T[n / 2], NULL);
+    }
+  }
+  if (cold) {
+    for (j = 0; j < d; j++) { gsl_spline_free(gs[j]); gs[j] = NULL; }
+    if (d > 1) { free(T); free(c); }
+  }
+  return now() - t;
+}
+
+
+static double gsl_eval (const data *D, gsl_spline *g, double *out) {
+  gsl_interp_accel *acc = gsl_interp_accel_alloc();
+  double t = now();
+  size_t i;
+  for (i = 0; i < D->m; i++) out[i] = gsl_spline_eval(g, D->ts[i], acc);
+  t = now() - t;
+  gsl_interp_accel_free(acc);
+  sink = out[D->m / 3];
+  return t;
+}
+#endif
+
+
+/* ---------------------------------------------------------------- runs */
+
+static void report (const char *name, double ours, double gsl, size_t per) {
+  const double o = 1e9 * ours / (double)per;
+  if (gsl > 0.0) {
+    const double g = 1e9 * gsl / (double)per;
+    printf("bench: %s ours_ns=%.2f gsl_ns=%.2f ratio=%.3f\n", name, o, g,
+           o / g);
+  }
+  else
+    printf("bench: %s ours_ns=%.2f gsl_ns=skipped ratio=skipped\n", name, o);
+  fflush(stdout);
+}
+
+
+#define BEST(var, expr) do { int r_; var = 1e30; \
+    for (r_ = 0; r_ < RUNS; r_++) { const double t_ = (expr); \
+      if (t_ < var) var = t_; } } while (0)
+
+
+int main (void) {
+  data D;
+  double ours, gsl = 0.0, *out;
+  spl_spline *s;
+#ifdef HAVE_GSL
+  gsl_spline *g;
+  gsl_set_error_handler_off();
+#else
+  printf("bench: GSL not found (install libgsl-dev): GSL columns skipped\n");
+#endif
+
+  make_data(&D, 1000000, 2, 1);
+  {
+    const size_t d_of[2] = {1, 3};
+    const char *const warm_name[2] = {"fit1d_1e6", "fit3d_1e6"};
+    const char *const cold_name[2] = {"fit1d_1e6_cold", "fit3d_1e6_cold"};
+    int w;
+    for (w = 0; w < 2; w++) {
+      const size_t d = d_of[w], bytes = spl_size(D.n, d);
+      void *mem = malloc(bytes);
+#ifdef HAVE_GSL
+      gsl_spline *gs[3] = {NULL, NULL, NULL};
+      double *T = malloc(D.n * sizeof(double)), *c = malloc(D.n * sizeof(double));
+      size_t j;
+#endif
+      if (mem == NULL) { fprintf(stderr, "oom\n"); return 1; }
+      BEST(ours, ours_fit_warm(&D, d, mem, bytes));
+#ifdef HAVE_GSL
+      for (j = 0; j < d; j++) gs[j] = gsl_spline_alloc(gsl_interp_cspline, D.n);
+      BEST(gsl, gsl_fit(&D, d, gs, T, c));
+      for (j = 0; j < d; j++) gsl_spline_free(gs[j]);
+      free(T);
+      free(c);
+#endif
+      report(warm_name[w], ours, gsl, D.n);
+      free(mem);
+      BEST(ours, ours_fit_cold(&D, d));
+#ifdef HAVE_GSL
+      {
+        gsl_spline *none[3] = {NULL, NULL, NULL};
+        BEST(gsl, gsl_fit(&D, d, none, NULL, NULL));
+      }
+#endif
+      report(cold_name[w], ours, gsl, D.n);
+    }
+    printf("bench: fit memory: the block, %.1f bytes per point for d = 1 "
+           "and %.1f for d = 3; no other allocation\n",
+           (double)spl_size(D.n, 1) / (double)D.n,
+           (double)spl_size(D.n, 3) / (double)D.n);
+  }
+  free_data(&D);
+
+  make_data(&D, 100000, 10000000, 1);
+  out = malloc(D.m * sizeof(double));
+  s = ours_spline(&D);
+  BEST(ours, ours_eval(&D, s, out));
+#ifdef HAVE_GSL
+  g = gsl_spline_alloc(gsl_interp_cspline, D.n);
+  gsl_spline_init(g, D.x, D.y, D.n);
+  BEST(gsl, gsl_eval(&D, g, out));
+#endif
+  report("eval_sorted_1e7", ours, gsl, D.m);
+  free_data(&D);
+
+  make_data(&D, 100000, 1000000, 0);
+  BEST(ours, ours_eval(&D, s, out));
+#ifdef HAVE_GSL
+  BEST(gsl, gsl_eval(&D, g, out));
+  gsl_spline_free(g);
+#endif
+  report("eval_random_1e6", ours, gsl, D.m);
+  spl_free(s);
+  free(out);
+  free_data(&D);
+  return 0;
+}
