@@ -37,11 +37,11 @@ B = build
 CORE_SRC = $(wildcard src/spl_*.c)
 CORE_OBJ = $(CORE_SRC:src/%.c=$(B)/obj/%.o)
 CORE_HDR = src/spline.h src/spl_internal.h src/spl_tridiag.h
-C_TESTS = scipy identities eval errors memory blend rules edit
+C_TESTS = scipy identities eval errors memory blend rules edit index
 C_TEST_BIN = $(C_TESTS:%=$(B)/test_%)
 
 .PHONY: all lib module test check test-c test-lua test-rock demo run-demo \
-        install uninstall clean
+        bench bench-lua install uninstall clean
 
 all: lib module
 
@@ -122,6 +122,24 @@ run-demo: all $(B)/quickstart_c
 
 $(B)/quickstart_c: examples/quickstart.c $(B)/libspline.a
 	$(CC) $(ALL_CFLAGS) -Isrc $< $(B)/libspline.a -lm -o $@
+
+# ---------------------------------------------------------------- bench
+
+# Not part of `make test`: timings are noisy. GSL (libgsl-dev) is for the
+# benchmark only; without it the GSL columns say "skipped".
+bench: lib
+	@if [ -f /usr/include/gsl/gsl_spline.h ]; then \
+	  $(CC) -std=c99 -O2 -DHAVE_GSL -Isrc bench/bench.c $(B)/libspline.a \
+	    -lgsl -lgslcblas -lm -o $(B)/bench; \
+	else \
+	  echo "bench: libgsl-dev not installed (apt-get install libgsl-dev)"; \
+	  $(CC) -std=c99 -O2 -Isrc bench/bench.c $(B)/libspline.a -lm \
+	    -o $(B)/bench; \
+	fi
+	@./$(B)/bench
+
+bench-lua: module
+	@$(LUA) bench/bench.lua
 
 # ---------------------------------------------------------------- install
 

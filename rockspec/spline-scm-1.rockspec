@@ -24,6 +24,7 @@ build = {
   modules = {
     ["spline.core"] = {
       sources = {
+        "src/lua_array.c",
         "src/lua_opts.c",
         "src/lua_spline.c",
         "src/lua_util.c",

@@ -121,21 +121,65 @@ static int l_blend (lua_State *L) {
 /* The values of s at t (number) or at every t of an array, for order 0..3.
 ** Shared by eval (order 0) and deriv. */
 static int eval_at (lua_State *L, const spl_spline *s, int order,
-                    const char *fname) {
+                    const char *fname, int oarg) {
   const size_t d = spl_dim(s);
+  const lspl_array *ta = lspl_test_array(L, 2);
   spl_status st;
-  if (lua_type(L, 2) == LUA_TTABLE) {
+  lua_settop(L, oarg);  /* temporaries go above the arguments */
+  if (ta != NULL) {  /* arrays in and out: one C call, no Lua value per t */
+    lspl_array *out = lspl_test_array(L, oarg);
+    if (ta->d != 1)
+      return lspl_argfail(L, 1, fname, "ts: an array of dimension 1 "
+                          "expected, got dimension %d", (int)ta->d);
+    if (out == NULL) {
+      if (!lua_isnoneornil(L, oarg))
+        return lspl_argfail(L, oarg - 1, fname, "out: spline.array expected, got "
+                            "%s", luaL_typename(L, oarg));
+      out = lspl_new_array(L, ta->m, d, fname);
+    }
+    else if (out->m != ta->m || out->d != d)
+      return lspl_argfail(L, oarg - 1, fname, "out is %d by %d, expected %d by %d",
+                          (int)out->m, (int)out->d, (int)ta->m, (int)d);
+    else
+      lua_pushvalue(L, oarg);
+    if (spl_eval_many(s, ta->v, ta->m, order, out->v, &st) != SPL_OK)
+      return lspl_argfail(L, 1, fname, "ts[%d]: %s", (int)st.index + 1,
+                          st.message);
+    return 1;
+  }
+  if (lua_type(L, 2) == LUA_TTABLE) {  /* into out, or a new table */
+    enum { CHUNK = 256 };  /* t values read, evaluated by the batch kernel */
     const size_t m = lua_rawlen(L, 2);
-    double *out = lspl_scratch(L, d);
-    spl_cursor cur = SPL_CURSOR_INIT;
-    size_t i;
-    lua_createtable(L, (int)m, 0);
-    for (i = 0; i < m; i++) {
-      const double t = lspl_number_at(L, 2, (lua_Integer)i + 1, 1, fname, "ts");
-      if (spl_eval(s, t, order, out, &cur, &st) != SPL_OK)
-        return lspl_argfail(L, 1, fname, "ts[%d]: %s", (int)i + 1, st.message);
-      lspl_push_point(L, out, d);
-      lua_rawseti(L, -2, (lua_Integer)i + 1);
+    double *tb = lspl_scratch(L, CHUNK), *vb = lspl_scratch(L, CHUNK * d);
+    size_t i0, i, j;
+    if (lua_istable(L, oarg)) lua_pushvalue(L, oarg);
+    else if (!lua_isnoneornil(L, oarg))
+      return lspl_argfail(L, oarg - 1, fname, "out: table expected, got %s",
+                          luaL_typename(L, oarg));
+    else lua_createtable(L, (int)m, 0);
+    for (i0 = 0; i0 < m; i0 += CHUNK) {
+      const size_t c = m - i0 < CHUNK ? m - i0 : CHUNK;
+      for (i = 0; i < c; i++)
+        tb[i] = lspl_number_at(L, 2, (lua_Integer)(i0 + i) + 1, 1, fname, "ts");
+      if (spl_eval_many(s, tb, c, order, vb, &st) != SPL_OK)
+        return lspl_argfail(L, 1, fname, "ts[%d]: %s",
+                            (int)(i0 + st.index) + 1, st.message);
+      for (i = 0; i < c; i++) {
+        const double *v = vb + i * d;
+        const lua_Integer at = (lua_Integer)(i0 + i) + 1;
+        if (d > 1 && lua_rawgeti(L, -1, at) == LUA_TTABLE
+            && lua_rawlen(L, -1) == d) {  /* the caller's point: reuse it */
+          for (j = 0; j < d; j++) {
+            lua_pushnumber(L, v[j]);
+            lua_rawseti(L, -2, (lua_Integer)j + 1);
+          }
+          lua_pop(L, 1);
+          continue;
+        }
+        if (d > 1) lua_pop(L, 1);
+        lspl_push_point(L, v, d);
+        lua_rawseti(L, -2, at);
+      }
     }
     return 1;
   }
@@ -160,9 +204,53 @@ static int eval_at (lua_State *L, const spl_spline *s, int order,
 }
 
 
+/* s:sample(m [, mode [, out]]): m points evenly spaced in t from T_1 to
+** T_n (both included, also when periodic); out a spline.array (m by d) or
+** a table to fill. */
+static int m_sample (lua_State *L) {
+  static const char *const modes[] = {"t", NULL};
+  const spl_spline *s = tospline(L, 1);
+  const lua_Integer m = luaL_checkinteger(L, 2);
+  const size_t d = spl_dim(s);
+  lspl_array *out;
+  double t0, t1, *v;
+  spl_cursor cur = SPL_CURSOR_INIT;
+  size_t i;
+  if (m < 2) return lspl_argfail(L, 1, "sample", "m must be >= 2, got %d", (int)m);
+  if (lspl_find_name(luaL_optstring(L, 3, "t"), modes) < 0)
+    return lspl_argfail(L, 2, "sample", "unknown mode '%s' (t)",
+                        lua_tostring(L, 3));
+  spl_domain(s, &t0, &t1);
+  out = lspl_test_array(L, 4);
+  if (out != NULL && (out->m != (size_t)m || out->d != d))
+    return lspl_argfail(L, 3, "sample", "out is %d by %d, expected %d by %d",
+                        (int)out->m, (int)out->d, (int)m, (int)d);
+  if (out == NULL && !lua_isnoneornil(L, 4))
+    return lspl_argfail(L, 3, "sample", "out: spline.array expected, got %s",
+                        luaL_typename(L, 4));
+  v = out ? NULL : lspl_scratch(L, d);
+  if (out == NULL) lua_createtable(L, (int)m, 0); else lua_pushvalue(L, 4);
+  for (i = 0; i < (size_t)m; i++) {
+    /* the last t is exactly T_n: for a periodic spline the closing point */
+    const double t = i + 1 == (size_t)m ? t1
+                   : t0 + (t1 - t0) * ((double)i / (double)(m - 1));
+    double *dst = out ? out->v + i * d : v;
+    if (i + 1 == (size_t)m && spl_end_of(s, 0) == SPL_END_PERIODIC)
+      memcpy(dst, spl_points(s) + (spl_count(s) - 1) * d, d * sizeof(double));
+    else
+      spl_eval(s, t, 0, dst, &cur, NULL);  /* t is finite and in range */
+    if (out == NULL) {
+      lspl_push_point(L, v, d);
+      lua_rawseti(L, -2, (lua_Integer)i + 1);
+    }
+  }
+  return 1;
+}
+
+
 /* s:eval(t) -> d numbers; s:eval(ts) -> array of points */
 static int m_eval (lua_State *L) {
-  return eval_at(L, tospline(L, 1), 0, "eval");
+  return eval_at(L, tospline(L, 1), 0, "eval", 3);
 }
 
 
@@ -173,8 +261,7 @@ static int m_deriv (lua_State *L) {
   if (order < 1 || order > 3)
     return lspl_argfail(L, 2, "deriv", "order must be 1, 2 or 3, got %d",
                    (int)order);
-  lua_settop(L, 2);
-  return eval_at(L, s, (int)order, "deriv");
+  return eval_at(L, s, (int)order, "deriv", 4);  /* out after the order */
 }
 
 
@@ -219,12 +306,13 @@ static int m_coefficients (lua_State *L) {
   const spl_spline *s = tospline(L, 1);
   const lua_Integer k = luaL_checkinteger(L, 2);
   const size_t d = spl_dim(s);
-  const double *B;
+  double *B;
   int i;
   if (k < 1 || (size_t)k >= spl_count(s))
     return lspl_argfail(L, 1, "coefficients", "segment %d out of range 1..%d",
                    (int)k, (int)spl_count(s) - 1);
-  B = spl_coeffs(s, (size_t)k - 1);
+  B = lspl_scratch(L, 4 * d);
+  spl_coeffs(s, (size_t)k - 1, B);
   for (i = 0; i < 4; i++) lspl_push_point(L, B + (size_t)i * d, d);
   return 4;
 }
@@ -461,7 +549,7 @@ static int m_tostring (lua_State *L) {
 
 /* s(t) is s:eval(t) */
 static int m_call (lua_State *L) {
-  return eval_at(L, tospline(L, 1), 0, "eval");
+  return eval_at(L, tospline(L, 1), 0, "eval", 3);
 }
 
 /* }====================================================== */
@@ -476,6 +564,7 @@ static const luaL_Reg methods[] = {
   {"tangents", m_tangents},
   {"coefficients", m_coefficients},
   {"segment", m_segment},
+  {"sample", m_sample},
   {"dim", m_dim},
   {"set", m_set},
   {"insert", m_insert},
@@ -518,5 +607,6 @@ LUAMOD_API int luaopen_spline_core (lua_State *L) {
   lua_pop(L, 1);
   lua_pushliteral(L, "spline " SPL_VERSION);
   lua_setfield(L, -2, "_VERSION");
+  lspl_open_array(L);
   return 1;
 }

@@ -21,6 +21,14 @@ typedef struct lspline {
 #define tolspline(L, i) ((lspline *)luaL_checkudata(L, i, SPLINE_T))
 #define tospline(L, i) (tolspline(L, i)->s)
 
+#define SPLINE_ARRAY_T "spline.array"
+
+/* spline.array: m points of dimension d, row-major, in the userdata. */
+typedef struct lspl_array {
+  size_t m, d;
+  double v[];
+} lspl_array;
+
 /* lua_util.c */
 int lspl_argfail (lua_State *L, int arg, const char *fname, const char *fmt,
                   ...);
@@ -40,5 +48,11 @@ void lspl_read_opts (lua_State *L, size_t n, size_t d, spl_fit_opts *fo);
 void lspl_set_label (lua_State *L, int obj, const spl_fit_opts *fo);
 int lspl_fit_error (lua_State *L, const spl_status *st,
                     const spl_fit_opts *fo);
+
+/* lua_array.c */
+lspl_array *lspl_new_array (lua_State *L, size_t m, size_t d,
+                            const char *fname);
+lspl_array *lspl_test_array (lua_State *L, int i);
+void lspl_open_array (lua_State *L);  /* into the module table on top */
 
 #endif

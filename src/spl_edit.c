@@ -168,10 +168,6 @@ spl_code spl_insert_into (const spl_spline *src, size_t k, const double *p,
   splice(SPL__POINTS(s), SPL__POINTS(src), n, d, k, (size_t)-1);
   splice(SPL__TOUT(s), SPL__TOUT(src), n, d, k, (size_t)-1);
   splice(SPL__TIN(s), SPL__TIN(src), n, d, k, (size_t)-1);
-  /* old segment k-1 becomes new k-1 and k: a hole of two */
-  for (j = 0; j + 1 < n; j++)
-    memcpy(SPL__COEFFS(s) + 4 * d * (j < k ? j : j + 1),
-           SPL__COEFFS(src) + 4 * d * j, 4 * d * sizeof(double));
   SPL__KNOTS(s)[k] = knot;
   memcpy(SPL__POINTS(s) + k * d, p, d * sizeof(double));
   for (j = 0; j < d; j++)
@@ -187,7 +183,7 @@ spl_code spl_insert_into (const spl_spline *src, size_t k, const double *p,
 
 spl_code spl_remove_into (const spl_spline *src, size_t k, void *mem,
                           size_t memsize, spl_spline **out, spl_status *st) {
-  size_t n, d, j;
+  size_t n, d;
   spl_spline *s;
   spl_code rc;
   if (out != NULL) *out = NULL;
@@ -201,11 +197,6 @@ spl_code spl_remove_into (const spl_spline *src, size_t k, void *mem,
   splice(SPL__POINTS(s), SPL__POINTS(src), n, d, (size_t)-1, k);
   splice(SPL__TOUT(s), SPL__TOUT(src), n, d, (size_t)-1, k);
   splice(SPL__TIN(s), SPL__TIN(src), n, d, (size_t)-1, k);
-  /* old segments k-1 and k merge into new k-1 (recomputed below) */
-  for (j = 0; j + 1 < n; j++)
-    if (j + 1 != k && j != k)
-      memcpy(SPL__COEFFS(s) + 4 * d * (j < k ? j : j - 1),
-             SPL__COEFFS(src) + 4 * d * j, 4 * d * sizeof(double));
   rc = spl__refresh(s, k > 0 ? k - 1 : 0, k < n - 1 ? k : n - 2, 0, st);
   if (rc != SPL_OK) return rc;
   spl__build_index(s);

@@ -76,17 +76,32 @@ static size_t find_segment (const spl_spline *s, double t, spl_cursor *cur) {
 }
 
 
-/* Derivative of the given order of segment seg at tau (Horner form). */
-static void cubic_at (const spl_spline *s, size_t seg, double tau, int order,
-                      double *out) {
+void spl__segment_coeffs (const spl_spline *s, size_t k, double *B) {
   const size_t d = s->d;
-  const double *B1 = SPL__COEFFS(s) + 4 * d * seg;
-  const double *B2 = B1 + d, *B3 = B2 + d, *B4 = B3 + d;
+  const double h = SPL__KNOTS(s)[k + 1] - SPL__KNOTS(s)[k];
+  const double *P = SPL__POINTS(s) + k * d;
+  const double *v0 = SPL__TOUT(s) + k * d, *v1 = SPL__TIN(s) + (k + 1) * d;
+  size_t j;
+  for (j = 0; j < d; j++) {  /* MATH.md, "One segment", with D = dP / h */
+    const double D = (P[d + j] - P[j]) / h;
+    B[j] = P[j];
+    B[d + j] = v0[j];
+    B[2 * d + j] = (3.0 * D - 2.0 * v0[j] - v1[j]) / h;
+    B[3 * d + j] = (v0[j] + v1[j] - 2.0 * D) / h / h;
+  }
+}
+
+
+/* Derivative of the given order at tau of the cubic with coefficients B
+** (Horner form). */
+static void horner (const double *B, size_t d, double tau, int order,
+                    double *out) {
+  const double *B2 = B + d, *B3 = B2 + d, *B4 = B3 + d;
   size_t j;
   switch (order) {
     case 0:
       for (j = 0; j < d; j++)
-        out[j] = B1[j] + tau * (B2[j] + tau * (B3[j] + tau * B4[j]));
+        out[j] = B[j] + tau * (B2[j] + tau * (B3[j] + tau * B4[j]));
       break;
     case 1:
       for (j = 0; j < d; j++)
@@ -98,6 +113,34 @@ static void cubic_at (const spl_spline *s, size_t seg, double tau, int order,
     default:
       for (j = 0; j < d; j++) out[j] = 6.0 * B4[j];
       break;
+  }
+}
+
+
+/* Derivative of the given order of segment seg at tau: one coordinate at a
+** time, so no buffer of size d is needed. */
+static void cubic_at (const spl_spline *s, size_t seg, double tau, int order,
+                      double *out) {
+  const size_t d = s->d;
+  double B[4];
+  size_t j;
+  if (d <= 8) {  /* the common case: all coefficients at once, on the stack */
+    double Bd[32];
+    spl__segment_coeffs(s, seg, Bd);
+    horner(Bd, d, tau, order, out);
+    return;
+  }
+  for (j = 0; j < d; j++) {
+    const double h = SPL__KNOTS(s)[seg + 1] - SPL__KNOTS(s)[seg];
+    const double *P = SPL__POINTS(s) + seg * d + j;
+    const double v0 = SPL__TOUT(s)[seg * d + j];
+    const double v1 = SPL__TIN(s)[(seg + 1) * d + j];
+    const double D = (P[d] - P[0]) / h;
+    B[0] = P[0];
+    B[1] = v0;
+    B[2] = (3.0 * D - 2.0 * v0 - v1) / h;
+    B[3] = (v0 + v1 - 2.0 * D) / h / h;
+    horner(B, 1, tau, order, out + j);
   }
 }
 
@@ -217,45 +260,77 @@ spl_code spl_eval_upto (const spl_spline *s, double t, int maxorder,
 }
 
 
+/* The sorted-sweep kernel for points of a 1-D spline: the segment's ends
+** and coefficients live in registers, and a t outside them either moves
+** to the right segment or (outside the domain, not finite) goes the slow
+** way. Returns how many t it did before one it could not (m if all). */
+static size_t sweep_1d (const spl_spline *s, const double *ts, size_t m,
+                        double *out, spl_cursor *cur) {
+  const double *T = SPL__KNOTS(s);
+  const double t0 = T[0], t1 = T[s->n - 1];
+  size_t i, k = cur->seg <= s->n - 2 ? cur->seg : 0;
+  double B[4], lo = T[k], hi = T[k + 1];
+  spl__segment_coeffs(s, k, B);
+  for (i = 0; i < m; i++) {
+    const double t = ts[i];
+    double u;
+    if (!(t >= lo && t < hi)) {
+      if (!(t >= t0 && t < t1)) break;
+      k = find_segment(s, t, cur);
+      spl__segment_coeffs(s, k, B);
+      lo = T[k];
+      hi = T[k + 1];
+    }
+    u = t - lo;
+    out[i] = B[0] + u * (B[1] + u * (B[2] + u * B[3]));
+  }
+  cur->seg = k;
+  return i;
+}
+
+
 spl_code spl_eval_many (const spl_spline *s, const double *ts, size_t m,
                         int order, double *out, spl_status *st) {
   spl_cursor cur = SPL_CURSOR_INIT;
-  const double *T, *C;
-  double t0, t1;
-  size_t i, d, k = 0;
+  const double *T;
+  double t0, t1, B[32];  /* the current segment's coefficients, d <= 8 */
+  size_t i, d, k = 0, have = (size_t)-1;
   spl_code rc = check_call(s, 0.0, order, st);
   if (rc != SPL_OK) return rc;
   T = SPL__KNOTS(s);
-  C = SPL__COEFFS(s);
   d = s->d;
   t0 = T[0];
   t1 = T[s->n - 1];
   for (i = 0; i < m; i++) {
     const double t = ts[i];
-    if (order == 0 && t >= t0 && t < t1) {
-      /* the hot path: inside the domain, a point, the segment usually the
-      ** previous one or the next */
-      const double *B;
-      double tau;
+    if (order == 0 && d == 1) {
+      const size_t done = sweep_1d(s, ts + i, m - i, out + i, &cur);
+      i += done;
+      if (i == m) break;
+    }
+    else if (order == 0 && d <= 8 && ts[i] >= t0 && ts[i] < t1) {
+      /* inside the domain, a point, the segment usually the previous one;
+      ** its coefficients are computed once per segment */
       size_t j;
+      double u;
       if (!(T[k] <= t && t < T[k + 1])) {
         cur.seg = k;
         k = find_segment(s, t, &cur);
       }
-      B = C + 4 * d * k;
-      tau = t - T[k];
-      if (d == 1)
-        out[i] = B[0] + tau * (B[1] + tau * (B[2] + tau * B[3]));
-      else
-        for (j = 0; j < d; j++)
-          out[i * d + j] = B[j] + tau * (B[d + j] + tau * (B[2 * d + j]
-                                                     + tau * B[3 * d + j]));
+      if (k != have) {
+        spl__segment_coeffs(s, k, B);
+        have = k;
+      }
+      u = t - T[k];
+      for (j = 0; j < d; j++)
+        out[i * d + j] = B[j] + u * (B[d + j] + u * (B[2 * d + j]
+                                                 + u * B[3 * d + j]));
       continue;
     }
-    if (!isfinite(t))
+    if (!isfinite(ts[i]))
       return spl__fail(st, SPL_EDOMAIN, i, "t[%zu] is not finite (%g)",
-                       i + 1, t);
-    if ((rc = eval1(s, t, order, out + i * d, &cur, st)) != SPL_OK) {
+                       i + 1, ts[i]);
+    if ((rc = eval1(s, ts[i], order, out + i * d, &cur, st)) != SPL_OK) {
       if (st) st->index = i;
       return rc;
     }

@@ -34,18 +34,22 @@ spl_fit_opts spl_fit_opts_default (void) {
 }
 
 
+size_t spl__slack (size_t n, size_t d) {
+  const size_t need = SPL__SCRATCH_NEED(n);
+  return n * d >= need ? 0 : need - n * d;
+}
+
+
 size_t spl_size (size_t n, size_t d) {
   /* doubles: n knots + 2d end values + d undo + 3nd (points, tangents out
-  ** and in) + 4d(n-1) coefficients = n (1 + 7d) - d, then the index. The
-  ** solve's scratch (4n-4 doubles and n bytes, spl_c2.c) fits in the
-  ** tangents-in and coefficient part, which holds d (5n-4) >= 5n-4 doubles. */
-  size_t per_point;
+  ** and in) + the slack + the index */
   if (n < 2 || d < 1) return 0;
-  if (d > (SIZE_MAX / sizeof(double) - 2) / 7) return 0;
-  per_point = 2 + 7 * d;  /* with room for the index's n/2 doubles */
-  if (n > (SIZE_MAX - SPL__HEADER) / sizeof(double) / per_point) return 0;
-  return SPL__HEADER
-         + (n * (1 + 7 * d) - d + spl__index_doubles(n)) * sizeof(double);
+  if (d > (SIZE_MAX / sizeof(double) - 8) / 4) return 0;
+  /* (3d + 6)(n + 1) doubles bound everything (slack <= 4.2n, index n/2) */
+  if (n + 1 > (SIZE_MAX - SPL__HEADER) / sizeof(double) / (3 * d + 6))
+    return 0;
+  return SPL__HEADER + (n + 3 * d + 3 * n * d + spl__slack(n, d)
+                        + spl__index_doubles(n)) * sizeof(double);
 }
 
 
@@ -82,6 +86,8 @@ spl_code spl_place (void *mem, size_t memsize, size_t n, size_t d,
   s->n = n;
   s->d = d;
   s->bytes = need;
+  /* defined bytes everywhere a solve may not write */
+  memset(SPL__TIN(s) + n * d, 0, spl__slack(n, d) * sizeof(double));
   *out = s;
   return SPL_OK;
 }
@@ -214,26 +220,6 @@ static spl_code close_curve (double *P, size_t n, size_t d, spl_status *st) {
   }
   memcpy(P + (n - 1) * d, P, d * sizeof(double));
   return SPL_OK;
-}
-
-
-void spl__make_coeffs (spl_spline *s, size_t lo, size_t hi) {
-  const size_t d = s->d;
-  const double *T = SPL__KNOTS(s), *P = SPL__POINTS(s);
-  const double *to = SPL__TOUT(s), *ti = SPL__TIN(s);
-  size_t k, j;
-  for (k = lo; k <= hi && k + 1 < s->n; k++) {
-    double *B = SPL__COEFFS(s) + 4 * d * k;
-    const double h = T[k + 1] - T[k];
-    for (j = 0; j < d; j++) {  /* MATH.md, "One segment", with D = dP/h */
-      const double D = (P[(k + 1) * d + j] - P[k * d + j]) / h;
-      const double v0 = to[k * d + j], v1 = ti[(k + 1) * d + j];
-      B[j] = P[k * d + j];
-      B[d + j] = v0;
-      B[2 * d + j] = (3.0 * D - 2.0 * v0 - v1) / h;
-      B[3 * d + j] = (v0 + v1 - 2.0 * D) / h / h;
-    }
-  }
 }
 
 
@@ -391,6 +377,8 @@ void spl_domain (const spl_spline *s, double *t_first, double *t_last) {
   if (t_last) *t_last = SPL__KNOTS(s)[s->n - 1];
 }
 
-const double *spl_coeffs (const spl_spline *s, size_t k) {
-  return (k + 1 < s->n) ? SPL__COEFFS(s) + 4 * s->d * k : NULL;
+spl_code spl_coeffs (const spl_spline *s, size_t k, double *B) {
+  if (s == NULL || B == NULL || !s->solved || k + 1 >= s->n) return SPL_EARG;
+  spl__segment_coeffs(s, k, B);
+  return SPL_OK;
 }

@@ -13,12 +13,14 @@
 ** One spline is one block:
 **
 **   struct spl_spline | knots[n] | end values[2d] | undo[d] | points[n*d]
-**                     | tan_out[n*d] | tan_in[n*d] | coeffs[(n-1)*4*d]
-**                     | index[n-1] (uint32)
+**                     | tan_out[n*d] | tan_in[n*d] | slack | index[n-1]
 **
-** Segment k's coefficients are B_1[d] B_2[d] B_3[d] B_4[d], contiguous, so an
-** evaluation touches one cache-friendly run. Everything is found from n and d
-** by offset (no stored pointers), so a block can be copied or moved. The
+** Segment coefficients B_1..B_4 are not stored: they follow from the two
+** points, the two tangents and h (MATH.md, "One segment") in a few flops,
+** and a sorted sweep computes them once per segment. Not storing them
+** halves the block (first-touch memory is what a fit mostly costs).
+** Everything is found from n and d by offset (no stored pointers), so a
+** block can be copied or moved. The
 ** header keeps the recipe (parameterisation, ends, rule), so an edit can
 ** refit without the caller's options; undo keeps the point an edit
 ** replaced until the edit has succeeded.
@@ -28,9 +30,10 @@
 ** starts, so a lookup searches only the segments of one bucket (binary
 ** search: never worse than searching them all).
 **
-** While solving, tan_in and coeffs are not yet meaningful: that region (at
-** least 5n-4 doubles) is the scratch for the tridiagonal factorisation, so a
-** fit needs no memory beyond the block.
+** While solving, tan_in is not yet meaningful: tan_in plus the slack (the
+** doubles that make it up to SPL__SCRATCH_NEED(n); none when d >= 5) is
+** the scratch for the tridiagonal factorisation, so a fit needs no memory
+** beyond the block.
 */
 struct spl_spline {
   size_t n, d;
@@ -60,10 +63,15 @@ struct spl_spline {
 #define SPL__POINTS(s)   ((s)->data + (s)->n + 3 * (s)->d)
 #define SPL__TOUT(s)     (SPL__POINTS(s) + (s)->n * (s)->d)
 #define SPL__TIN(s)      (SPL__POINTS(s) + 2 * (s)->n * (s)->d)
-#define SPL__COEFFS(s)   (SPL__POINTS(s) + 3 * (s)->n * (s)->d)
 #define SPL__SCRATCH(s)  SPL__TIN(s)
 #define SPL__INDEX(s) \
-  ((spl__u32 *)(SPL__COEFFS(s) + 4 * (s)->d * ((s)->n - 1)))
+  ((spl__u32 *)(SPL__TIN(s) + (s)->n * (s)->d + spl__slack((s)->n, (s)->d)))
+
+/* Scratch doubles the solve needs (spl_c2.c: 4n-4 doubles and n bytes for
+** the open system, 4(n-1) for the cyclic one), and the slack that tan_in
+** lacks of it. */
+#define SPL__SCRATCH_NEED(n) (4 * (n) + (n) / 8 + 1)
+size_t spl__slack (size_t n, size_t d);
 
 /* The index's element: 32 bits keep it small; splines of 2^32 segments or
 ** more go without. */
@@ -124,8 +132,8 @@ spl_code spl__c2_tangents (const double *knots, const double *points,
 spl_code spl__refresh (spl_spline *s, size_t lo, size_t hi, int knots_ready,
                        spl_status *st);
 
-/* Coefficients of segments lo..hi from points, tangents and knots. */
-void spl__make_coeffs (spl_spline *s, size_t lo, size_t hi);
+/* Segment k's coefficients B_1[d] B_2[d] B_3[d] B_4[d] into B (spl_eval.c). */
+void spl__segment_coeffs (const spl_spline *s, size_t k, double *B);
 
 /* The segment index from the knots: whoever changes knots calls it
 ** (spl_eval.c). */

@@ -4,7 +4,7 @@
 **
 ** MATH.md, "Formulas for the local rules". A local rule's tangent at a point
 ** depends only on its neighbours (two on each side for Akima), so an edit
-** recomputes a window of tangents and the segments around them; the C2
+** recomputes a window of tangents; the C2
 ** rule solves the whole system (spl_c2.c). Writing D_k = (P_{k+1} - P_k) /
 ** h_k for segment k:
 **   Catmull-Rom   P'_k = (h_k D_{k-1} + h_{k-1} D_k) / (h_{k-1} + h_k)
@@ -224,8 +224,8 @@ static spl_code local_tangents (spl_spline *s, size_t lo, size_t hi,
 }
 
 
-/* Periodic, local rule: tangents at points lo-r..hi+r (mod n-1) and the
-** segments around them; P_n shares P_1's tangent. */
+/* Periodic, local rule: tangents at points lo-r..hi+r (mod n-1); P_n
+** shares P_1's tangent. */
 static spl_code wrapped_window (spl_spline *s, size_t lo, size_t hi,
                                 size_t r, spl_status *st) {
   const size_t m = s->n - 1, d = s->d;
@@ -240,10 +240,6 @@ static spl_code wrapped_window (spl_spline *s, size_t lo, size_t hi,
       if ((rc = local_tangent(s, j % m, st)) != SPL_OK) return rc;
   memcpy(SPL__TOUT(s) + m * d, SPL__TOUT(s), d * sizeof(double));
   memcpy(SPL__TIN(s) + m * d, SPL__TIN(s), d * sizeof(double));
-  if (width >= m) spl__make_coeffs(s, 0, m - 1);
-  else
-    for (j = lo + m - r - 1; j <= hi + m + r; j++)
-      spl__make_coeffs(s, j % m, j % m);
   return SPL_OK;
 }
 
@@ -266,13 +262,10 @@ spl_code spl__refresh (spl_spline *s, size_t lo, size_t hi, int knots_ready,
                           SPL__TOUT(s), SPL__SCRATCH(s), st);
     if (rc != SPL_OK) return rc;
     memcpy(SPL__TIN(s), SPL__TOUT(s), n * s->d * sizeof(double));
-    spl__make_coeffs(s, 0, n - 2);
+    memset(SPL__TIN(s) + n * s->d, 0, spl__slack(n, s->d) * sizeof(double));
     return SPL_OK;
   }
-  if (s->rule == SPL_RULE_GIVEN) {  /* tangents as given: only B changes */
-    spl__make_coeffs(s, lo > 0 ? lo - 1 : 0, hi);
-    return SPL_OK;
-  }
+  if (s->rule == SPL_RULE_GIVEN) return SPL_OK;  /* tangents as given */
   if (s->wrap) {
     if (lo == n - 1) lo = 0;  /* P_n is P_1 */
     if (hi == n - 1) hi = n - 2;
@@ -285,7 +278,5 @@ spl_code spl__refresh (spl_spline *s, size_t lo, size_t hi, int knots_ready,
   whi = hi + r < n - 1 ? hi + r : n - 1;
   if (wlo <= 2) wlo = 0;
   if (whi + 3 >= n) whi = n - 1;
-  if ((rc = local_tangents(s, wlo, whi, st)) != SPL_OK) return rc;
-  spl__make_coeffs(s, wlo > 0 ? wlo - 1 : 0, whi);
-  return SPL_OK;
+  return local_tangents(s, wlo, whi, st);
 }

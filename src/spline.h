@@ -317,9 +317,10 @@ SPL_API const double *spl_points (const spl_spline *s);   /* n*d doubles */
 ** tangent rules such as Kochanek-Bartels make them differ. n*d doubles. */
 SPL_API const double *spl_tangents_out (const spl_spline *s);
 SPL_API const double *spl_tangents_in (const spl_spline *s);
-/* Segment k's coefficients B_1..B_4 (each d doubles, 4*d in all), in tau =
-** t - T_k. NULL when k >= n-1. */
-SPL_API const double *spl_coeffs (const spl_spline *s, size_t k);
+/* Segment k's coefficients B_1..B_4 (each d doubles, 4*d in all) into B,
+** in tau = t - T_k: the polynomial evaluation uses.
+** @return SPL_OK, SPL_EARG (k >= n-1, NULL, or not solved) */
+SPL_API spl_code spl_coeffs (const spl_spline *s, size_t k, double *B);
 SPL_API spl_param spl_param_of (const spl_spline *s);
 SPL_API spl_rule spl_rule_of (const spl_spline *s);
 SPL_API spl_end_kind spl_end_of (const spl_spline *s, int last);

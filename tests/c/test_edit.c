@@ -98,9 +98,11 @@ static void assert_same (const spl_spline *a, const spl_spline *b,
     assert_near(spl_tangents_in(a)[i], spl_tangents_in(b)[i], 1e-11);
   }
   for (i = 0; i + 1 < n; i++) {
+    double ba[4 * D], bb[4 * D];
     size_t j;
-    for (j = 0; j < 4 * D; j++)
-      assert_near(spl_coeffs(a, i)[j], spl_coeffs(b, i)[j], 1e-10);
+    assert_int_equal(spl_coeffs(a, i, ba), SPL_OK);
+    assert_int_equal(spl_coeffs(b, i, bb), SPL_OK);
+    for (j = 0; j < 4 * D; j++) assert_near(ba[j], bb[j], 1e-10);
   }
 }
 

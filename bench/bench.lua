@@ -1,0 +1,89 @@
+-- bench.lua: the Lua module against a plain-Lua spline (bench/pure.lua) on
+-- the same data in one process; ns per point, best of 3. Run by
+-- `make bench-lua`. Not a test: the speedups are what to read.
+package.path = "./lua/?.lua;./lua/?/init.lua;./bench/?.lua;" .. package.path
+package.cpath = "./build/?.so;" .. package.cpath
+local spline, pure = require "spline", require "pure"
+
+local N = 1000000
+local RUNS = 3
+
+local function best(f)
+  local b = math.huge
+  for _ = 1, RUNS do
+    collectgarbage()
+    collectgarbage()
+    local t = os.clock()
+    f()
+    b = math.min(b, os.clock() - t)
+  end
+  return b * 1e9 / N
+end
+
+local function report(name, ours, theirs)
+  if theirs then
+    print(("bench-lua: %s ours_ns=%.1f pure_ns=%.1f speedup=%.1f"):format(
+      name, ours, theirs, theirs / ours))
+  else
+    print(("bench-lua: %s ours_ns=%.1f"):format(name, ours))
+  end
+end
+
+-- the same 3-D curve for both
+local pts = {}
+for i = 1, N do
+  local a = 0.001 * i
+  pts[i] = { math.cos(a) * (1 + 0.05 * math.sin(7 * a)), math.sin(a), a }
+end
+
+local s, p
+report("fit_3d_1e6", best(function() s = spline.fit(pts) end),
+       best(function() p = pure.fit(pts) end))
+
+local t0, t1 = s:domain()
+local ts = {}
+for i = 1, N do ts[i] = t0 + (t1 - t0) * (i - 1) / (N - 1) end
+
+report("eval_scalar_3d", best(function()
+  local x, y, z
+  for i = 1, N do x, y, z = s:eval(ts[i]) end
+end), best(function()
+  local x, y, z
+  for i = 1, N do x, y, z = p:eval(ts[i]) end
+end))
+
+report("eval_table_3d", best(function() local r = s:eval(ts) end),
+       best(function()
+         local r = {}
+         for i = 1, N do r[i] = { p:eval(ts[i]) } end
+       end))
+
+local out = {}
+for i = 1, N do out[i] = { 0, 0, 0 } end
+report("eval_into_3d", best(function() s:eval(ts, out) end), best(function()
+  for i = 1, N do
+    local o = out[i]
+    o[1], o[2], o[3] = p:eval(ts[i])
+  end
+end))
+
+local tsa = spline.linspace(t0, t1, N)
+local buf = spline.array(N, 3)
+report("eval_array_3d", best(function() s:eval(tsa, buf) end))
+report("sample_array_3d", best(function() s:sample(N, "t", buf) end))
+
+-- y(x): 1-D data, results as numbers
+local xs, ys = {}, {}
+for i = 1, N do xs[i], ys[i] = i + 0.4 * math.sin(i), { math.sin(0.01 * i) } end
+local y1 = spline.fit(ys, { knots = xs })
+local p1 = pure.fit(ys)  -- chord lengths of 1-D points: the same knots here
+local ts1 = {}
+for i = 1, N do ts1[i] = xs[1] + (xs[N] - xs[1]) * (i - 1) / (N - 1) end
+report("eval_table_1d", best(function() local r = y1:eval(ts1) end),
+       best(function()
+         local r = {}
+         for i = 1, N do r[i] = p1:eval(ts1[i]) end
+       end))
+report("eval_array_1d", best(function()
+  y1:eval(spline.array(ts1), spline.array(N))
+end))
