@@ -41,13 +41,12 @@ int lspl_argfail (lua_State *L, int arg, const char *fname,
 
 /* t[i] as a number, or an error naming what[i]. Leaves the stack as is. */
 double lspl_number_at (lua_State *L, int t, lua_Integer i, int arg,
-                         const char *fname, const char *what) {
+                       const char *fname, const char *what) {
   double v;
-  lua_rawgeti(L, t, i);
+  if (lua_rawgeti(L, t, i) != LUA_TNUMBER)  /* no string coercion in data */
+    lspl_argfail(L, arg, fname, "%s[%d]: number expected, got %s", what,
+                 (int)i, luaL_typename(L, -1));
   v = (double)lua_tonumber(L, -1);
-  if (lua_type(L, -1) != LUA_TNUMBER)  /* no string coercion in data */
-    lspl_argfail(L, arg, fname, "%s[%d]: number expected, got %s", what, (int)i,
-            luaL_typename(L, -1));
   lua_pop(L, 1);
   return v;
 }

@@ -76,19 +76,25 @@ static size_t find_segment (const spl_spline *s, double t, spl_cursor *cur) {
 }
 
 
+/* B_1..B_4 of one coordinate: MATH.md, "One segment", written with D =
+** dP / h and one reciprocal of h for all coordinates. */
+static void coeffs1 (double p0, double p1, double v0, double v1, double ih,
+                     double *B, size_t stride) {
+  const double D = (p1 - p0) * ih;
+  B[0] = p0;
+  B[stride] = v0;
+  B[2 * stride] = (3.0 * D - 2.0 * v0 - v1) * ih;
+  B[3 * stride] = (v0 + v1 - 2.0 * D) * ih * ih;
+}
+
+
 void spl__segment_coeffs (const spl_spline *s, size_t k, double *B) {
   const size_t d = s->d;
-  const double h = SPL__KNOTS(s)[k + 1] - SPL__KNOTS(s)[k];
+  const double ih = 1.0 / (SPL__KNOTS(s)[k + 1] - SPL__KNOTS(s)[k]);
   const double *P = SPL__POINTS(s) + k * d;
   const double *v0 = SPL__TOUT(s) + k * d, *v1 = SPL__TIN(s) + (k + 1) * d;
   size_t j;
-  for (j = 0; j < d; j++) {  /* MATH.md, "One segment", with D = dP / h */
-    const double D = (P[d + j] - P[j]) / h;
-    B[j] = P[j];
-    B[d + j] = v0[j];
-    B[2 * d + j] = (3.0 * D - 2.0 * v0[j] - v1[j]) / h;
-    B[3 * d + j] = (v0[j] + v1[j] - 2.0 * D) / h / h;
-  }
+  for (j = 0; j < d; j++) coeffs1(P[j], P[d + j], v0[j], v1[j], ih, B + j, d);
 }
 
 
@@ -130,16 +136,11 @@ static void cubic_at (const spl_spline *s, size_t seg, double tau, int order,
     horner(Bd, d, tau, order, out);
     return;
   }
-  for (j = 0; j < d; j++) {
-    const double h = SPL__KNOTS(s)[seg + 1] - SPL__KNOTS(s)[seg];
+  for (j = 0; j < d; j++) {  /* as spl__segment_coeffs, coordinate j */
+    const double ih = 1.0 / (SPL__KNOTS(s)[seg + 1] - SPL__KNOTS(s)[seg]);
     const double *P = SPL__POINTS(s) + seg * d + j;
-    const double v0 = SPL__TOUT(s)[seg * d + j];
-    const double v1 = SPL__TIN(s)[(seg + 1) * d + j];
-    const double D = (P[d] - P[0]) / h;
-    B[0] = P[0];
-    B[1] = v0;
-    B[2] = (3.0 * D - 2.0 * v0 - v1) / h;
-    B[3] = (v0 + v1 - 2.0 * D) / h / h;
+    coeffs1(P[0], P[d], SPL__TOUT(s)[seg * d + j],
+            SPL__TIN(s)[(seg + 1) * d + j], ih, B, 1);
     horner(B, 1, tau, order, out + j);
   }
 }
@@ -276,7 +277,8 @@ static size_t sweep_1d (const spl_spline *s, const double *ts, size_t m,
     double u;
     if (!(t >= lo && t < hi)) {
       if (!(t >= t0 && t < t1)) break;
-      k = find_segment(s, t, cur);
+      if (t >= hi && t < T[k + 2]) k++;  /* the next segment: no search */
+      else k = find_segment(s, t, cur);
       spl__segment_coeffs(s, k, B);
       lo = T[k];
       hi = T[k + 1];
