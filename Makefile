@@ -37,7 +37,7 @@ B = build
 CORE_SRC = $(wildcard src/spl_*.c)
 CORE_OBJ = $(CORE_SRC:src/%.c=$(B)/obj/%.o)
 CORE_HDR = src/spline.h src/spl_internal.h src/spl_tridiag.h
-C_TESTS = scipy identities eval errors memory blend rules edit index
+C_TESTS = scipy identities eval errors memory blend rules edit index numbers
 C_TEST_BIN = $(C_TESTS:%=$(B)/test_%)
 
 .PHONY: all lib module test check test-c test-lua test-rock demo run-demo \

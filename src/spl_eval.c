@@ -76,72 +76,107 @@ static size_t find_segment (const spl_spline *s, double t, spl_cursor *cur) {
 }
 
 
-/* B_1..B_4 of one coordinate: MATH.md, "One segment", written with D =
-** dP / h and one reciprocal of h for all coordinates. */
-static void coeffs1 (double p0, double p1, double v0, double v1, double ih,
-                     double *B, size_t stride) {
-  const double D = (p1 - p0) * ih;
-  B[0] = p0;
-  B[stride] = v0;
-  B[2 * stride] = (3.0 * D - 2.0 * v0 - v1) * ih;
-  B[3 * stride] = (v0 + v1 - 2.0 * D) * ih * ih;
+/*
+** A segment is evaluated in its normalised parameter u = tau / h in [0, 1]:
+**     P(u) = C_1 + u (C_2 + u (C_3 + u C_4)),   C_k = B_k h^(k-1),
+** so C_1 = P_k, C_2 = h P'_k, C_3 = 3 dP - 2 h P'_k - h P'_{k+1},
+** C_4 = h P'_k + h P'_{k+1} - 2 dP (MATH.md, "One segment", times powers
+** of h). Every C_k is a difference of points, so it stays finite whatever
+** the scale, where B_4 ~ dP / h^3 overflows for h = 1e-300. Derivatives
+** with respect to t are those in u divided by h once per order.
+*/
+typedef struct span {
+  double h, ih;      /* length and 1/h (ih = 0 when 1/h overflows) */
+  double lo;         /* T_k */
+} span;
+
+
+static void ucoeffs1 (double p0, double p1, double v0, double v1, double h,
+                      double *C, size_t stride) {
+  const double dP = p1 - p0, a = h * v0, b = h * v1;
+  C[0] = p0;
+  C[stride] = a;
+  C[2 * stride] = 3.0 * dP - 2.0 * a - b;
+  C[3 * stride] = a + b - 2.0 * dP;
+}
+
+
+/* Segment k's u-form coefficients C_1[d] .. C_4[d] into C. */
+static void segment_ucoeffs (const spl_spline *s, size_t k, double *C,
+                             span *g) {
+  const size_t d = s->d;
+  const double *P = SPL__POINTS(s) + k * d;
+  const double *v0 = SPL__TOUT(s) + k * d, *v1 = SPL__TIN(s) + (k + 1) * d;
+  size_t j;
+  g->lo = SPL__KNOTS(s)[k];
+  g->h = SPL__KNOTS(s)[k + 1] - g->lo;
+  g->ih = 1.0 / g->h;
+  if (!isfinite(g->ih)) g->ih = 0.0;  /* a subnormal h: divide instead */
+  for (j = 0; j < d; j++) ucoeffs1(P[j], P[d + j], v0[j], v1[j], g->h, C + j, d);
+}
+
+
+static double u_of (const span *g, double tau) {
+  return g->ih != 0.0 ? tau * g->ih : tau / g->h;
 }
 
 
 void spl__segment_coeffs (const spl_spline *s, size_t k, double *B) {
   const size_t d = s->d;
-  const double ih = 1.0 / (SPL__KNOTS(s)[k + 1] - SPL__KNOTS(s)[k]);
-  const double *P = SPL__POINTS(s) + k * d;
-  const double *v0 = SPL__TOUT(s) + k * d, *v1 = SPL__TIN(s) + (k + 1) * d;
+  span g;
   size_t j;
-  for (j = 0; j < d; j++) coeffs1(P[j], P[d + j], v0[j], v1[j], ih, B + j, d);
-}
-
-
-/* Derivative of the given order at tau of the cubic with coefficients B
-** (Horner form). */
-static void horner (const double *B, size_t d, double tau, int order,
-                    double *out) {
-  const double *B2 = B + d, *B3 = B2 + d, *B4 = B3 + d;
-  size_t j;
-  switch (order) {
-    case 0:
-      for (j = 0; j < d; j++)
-        out[j] = B[j] + tau * (B2[j] + tau * (B3[j] + tau * B4[j]));
-      break;
-    case 1:
-      for (j = 0; j < d; j++)
-        out[j] = B2[j] + tau * (2.0 * B3[j] + tau * 3.0 * B4[j]);
-      break;
-    case 2:
-      for (j = 0; j < d; j++) out[j] = 2.0 * B3[j] + 6.0 * tau * B4[j];
-      break;
-    default:
-      for (j = 0; j < d; j++) out[j] = 6.0 * B4[j];
-      break;
+  segment_ucoeffs(s, k, B, &g);
+  for (j = 0; j < d; j++) {  /* B_k = C_k / h^(k-1) */
+    B[2 * d + j] = B[2 * d + j] / g.h / g.h;
+    B[3 * d + j] = B[3 * d + j] / g.h / g.h / g.h;
+    B[d + j] = SPL__TOUT(s)[k * d + j];
   }
 }
 
 
-/* Derivative of the given order of segment seg at tau: one coordinate at a
-** time, so no buffer of size d is needed. */
-static void cubic_at (const spl_spline *s, size_t seg, double tau, int order,
+/* Derivative of the given order with respect to t at u of the cubic with
+** u-form coefficients C (Horner form). */
+static void horner (const double *C, size_t d, double u, int order,
+                    const span *g, double *out) {
+  const double *C2 = C + d, *C3 = C2 + d, *C4 = C3 + d;
+  size_t j;
+  int r;
+  for (j = 0; j < d; j++) {
+    double v;
+    switch (order) {
+      case 0: v = C[j] + u * (C2[j] + u * (C3[j] + u * C4[j])); break;
+      case 1: v = C2[j] + u * (2.0 * C3[j] + u * 3.0 * C4[j]); break;
+      case 2: v = 2.0 * C3[j] + 6.0 * u * C4[j]; break;
+      default: v = 6.0 * C4[j]; break;
+    }
+    for (r = 0; r < order; r++) v /= g->h;
+    out[j] = v;
+  }
+}
+
+
+/* Derivative of the given order of segment k at tau: one coordinate at a
+** time when d is large, so no buffer of size d is needed. */
+static void cubic_at (const spl_spline *s, size_t k, double tau, int order,
                       double *out) {
   const size_t d = s->d;
-  double B[4];
+  span g;
   size_t j;
   if (d <= 8) {  /* the common case: all coefficients at once, on the stack */
-    double Bd[32];
-    spl__segment_coeffs(s, seg, Bd);
-    horner(Bd, d, tau, order, out);
+    double C[32];
+    segment_ucoeffs(s, k, C, &g);
+    horner(C, d, u_of(&g, tau), order, &g, out);
     return;
   }
-  for (j = 0; j < d; j++) {  /* as spl__segment_coeffs, coordinate j */
-    const double ih = 1.0 / (SPL__KNOTS(s)[seg + 1] - SPL__KNOTS(s)[seg]);
-    const double *P = SPL__POINTS(s) + seg * d + j;
-    coeffs1(P[0], P[d], SPL__TOUT(s)[seg * d + j],
-            SPL__TIN(s)[(seg + 1) * d + j], ih, B, 1);
-    horner(B, 1, tau, order, out + j);
+  g.lo = SPL__KNOTS(s)[k];
+  g.h = SPL__KNOTS(s)[k + 1] - g.lo;
+  g.ih = 0.0;
+  for (j = 0; j < d; j++) {  /* as segment_ucoeffs, coordinate j */
+    const double *P = SPL__POINTS(s) + k * d + j;
+    double C[4];
+    ucoeffs1(P[0], P[d], SPL__TOUT(s)[k * d + j],
+             SPL__TIN(s)[(k + 1) * d + j], g.h, C, 1);
+    horner(C, 1, tau / g.h, order, &g, out + j);
   }
 }
 
@@ -270,21 +305,21 @@ static size_t sweep_1d (const spl_spline *s, const double *ts, size_t m,
   const double *T = SPL__KNOTS(s);
   const double t0 = T[0], t1 = T[s->n - 1];
   size_t i, k = cur->seg <= s->n - 2 ? cur->seg : 0;
-  double B[4], lo = T[k], hi = T[k + 1];
-  spl__segment_coeffs(s, k, B);
+  double C[4], hi = T[k + 1];
+  span g;
+  segment_ucoeffs(s, k, C, &g);
   for (i = 0; i < m; i++) {
     const double t = ts[i];
     double u;
-    if (!(t >= lo && t < hi)) {
+    if (!(t >= g.lo && t < hi)) {
       if (!(t >= t0 && t < t1)) break;
       if (t >= hi && t < T[k + 2]) k++;  /* the next segment: no search */
       else k = find_segment(s, t, cur);
-      spl__segment_coeffs(s, k, B);
-      lo = T[k];
+      segment_ucoeffs(s, k, C, &g);
       hi = T[k + 1];
     }
-    u = t - lo;
-    out[i] = B[0] + u * (B[1] + u * (B[2] + u * B[3]));
+    u = u_of(&g, t - g.lo);
+    out[i] = C[0] + u * (C[1] + u * (C[2] + u * C[3]));
   }
   cur->seg = k;
   return i;
@@ -295,8 +330,9 @@ spl_code spl_eval_many (const spl_spline *s, const double *ts, size_t m,
                         int order, double *out, spl_status *st) {
   spl_cursor cur = SPL_CURSOR_INIT;
   const double *T;
-  double t0, t1, B[32];  /* the current segment's coefficients, d <= 8 */
+  double t0, t1, C[32];  /* the current segment's coefficients, d <= 8 */
   size_t i, d, k = 0, have = (size_t)-1;
+  span g;
   spl_code rc = check_call(s, 0.0, order, st);
   if (rc != SPL_OK) return rc;
   T = SPL__KNOTS(s);
@@ -306,27 +342,21 @@ spl_code spl_eval_many (const spl_spline *s, const double *ts, size_t m,
   for (i = 0; i < m; i++) {
     const double t = ts[i];
     if (order == 0 && d == 1) {
-      const size_t done = sweep_1d(s, ts + i, m - i, out + i, &cur);
-      i += done;
+      i += sweep_1d(s, ts + i, m - i, out + i, &cur);
       if (i == m) break;
     }
-    else if (order == 0 && d <= 8 && ts[i] >= t0 && ts[i] < t1) {
+    else if (order == 0 && d <= 8 && t >= t0 && t < t1) {
       /* inside the domain, a point, the segment usually the previous one;
       ** its coefficients are computed once per segment */
-      size_t j;
-      double u;
       if (!(T[k] <= t && t < T[k + 1])) {
         cur.seg = k;
         k = find_segment(s, t, &cur);
       }
       if (k != have) {
-        spl__segment_coeffs(s, k, B);
+        segment_ucoeffs(s, k, C, &g);
         have = k;
       }
-      u = t - T[k];
-      for (j = 0; j < d; j++)
-        out[i * d + j] = B[j] + u * (B[d + j] + u * (B[2 * d + j]
-                                                 + u * B[3 * d + j]));
+      horner(C, d, u_of(&g, t - g.lo), 0, &g, out + i * d);
       continue;
     }
     if (!isfinite(ts[i]))

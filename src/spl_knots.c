@@ -32,15 +32,27 @@ double spl__norm (const double *v, const double *w, size_t d) {
 }
 
 
+/* The largest coordinate accepted: DBL_MAX / 16, so that sums such as
+** 3 dP - 2 h P'_k - h P'_{k+1} in a segment's coefficients stay finite. */
+#define SPL__MAX_COORD 1.1235582092889474e307
+
+
 static spl_code check_points (const double *p, size_t n, size_t d,
                               spl_status *st) {
   size_t i, j;
   for (i = 0; i < n; i++)
-    for (j = 0; j < d; j++)
-      if (!isfinite(p[i * d + j]))
+    for (j = 0; j < d; j++) {
+      const double x = p[i * d + j];
+      if (!isfinite(x))
         return spl__fail(st, SPL_ENONFINITE, i,
                          "point %zu, coordinate %zu is not finite (%g)",
-                         i + 1, j + 1, p[i * d + j]);
+                         i + 1, j + 1, x);
+      if (fabs(x) > SPL__MAX_COORD)
+        return spl__fail(st, SPL_ENONFINITE, i,
+                         "point %zu, coordinate %zu (%g) is too large: "
+                         "coordinates must lie within +-%g", i + 1, j + 1,
+                         x, SPL__MAX_COORD);
+    }
   return SPL_OK;
 }
 
@@ -68,6 +80,26 @@ static spl_code given_knots (const double *k, size_t n, double *knots,
 }
 
 
+/* Near-duplicate points: two points whose every coordinate differs by at
+** most this many units in the last place of that coordinate differ only by
+** rounding, so their chord says nothing about the curve: the segment counts
+** as zero-length. Per coordinate, so that an axis of order 1e-8 beside one
+** of order 1e8 keeps its meaning. */
+#define SPL__DUP_ULPS 16.0
+
+
+static int near_duplicate (const double *p, size_t k, size_t d) {
+  size_t j;
+  for (j = 0; j < d; j++) {
+    const double a = p[k * d + j], b = p[(k + 1) * d + j];
+    const double m = fabs(a) > fabs(b) ? fabs(a) : fabs(b);
+    if (!(fabs(b - a) <= SPL__DUP_ULPS * 2.220446049250313e-16 * m))
+      return 0;
+  }
+  return 1;
+}
+
+
 /* The parameter length of segment k (0-based) from its two points. */
 static spl_code segment_length (const spl_fit_opts *o, const double *p,
                                 size_t d, size_t k, double *h,
@@ -84,7 +116,7 @@ static spl_code segment_length (const spl_fit_opts *o, const double *p,
     return SPL_OK;
   }
   len = spl__norm(p + (k + 1) * d, p + k * d, d);
-  if (len == 0.0)
+  if (len == 0.0 || near_duplicate(p, k, d))
     return spl__fail(st, SPL_EZEROLEN, k,
                      "segment %zu has zero length: points %zu and %zu "
                      "coincide", k + 1, k + 1, k + 2);
@@ -141,8 +173,11 @@ spl_code spl__make_knots (const double *points, size_t n, size_t d,
     double h = 0.0;
     if ((rc = segment_length(o, points, d, k, &h, st)) != SPL_OK) return rc;
     knots[k + 1] = knots[k] + h;
+    if (!isfinite(knots[k + 1]))
+      return spl__fail(st, SPL_ENONFINITE, k, "the knots overflow at "
+                       "segment %zu (%g + %g)", k + 1, knots[k], h);
     /* a length lost in rounding against a large knot leaves no segment */
-    if (!(knots[k + 1] > knots[k]) || !isfinite(knots[k + 1]))
+    if (!(knots[k + 1] > knots[k]))
       return spl__fail(st, SPL_EZEROLEN, k,
                        "segment %zu (length %g) vanishes against knot %g",
                        k + 1, h, knots[k]);

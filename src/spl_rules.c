@@ -244,8 +244,42 @@ static spl_code wrapped_window (spl_spline *s, size_t lo, size_t hi,
 }
 
 
+/* Finite data can still give tangents that overflow (coordinates near
+** DBL_MAX under uniform lengths, say): that is an error, never a curve of
+** infinities. */
+static spl_code check_tangents (const spl_spline *s, size_t lo, size_t hi,
+                                spl_status *st) {
+  const double *to = SPL__TOUT(s), *ti = SPL__TIN(s);
+  size_t i;
+  /* a local edit changed tangents near lo..hi only (the reach of the rules
+  ** plus the ends' formulas): checking there keeps the edit O(1) */
+  if (s->rule == SPL_RULE_C2 || s->wrap || lo < 4 || hi + 5 > s->n)
+    lo = 0, hi = s->n - 1;
+  else
+    lo -= 3, hi += 3;
+  for (i = lo * s->d; i < (hi + 1) * s->d; i++)
+    if (!isfinite(to[i]) || !isfinite(ti[i]))
+      return spl__fail(st, SPL_ENONFINITE, i / s->d,
+                       "the tangent at point %zu overflows (%g): the "
+                       "coordinates are too large for these segment lengths",
+                       i / s->d + 1, isfinite(to[i]) ? ti[i] : to[i]);
+  return SPL_OK;
+}
+
+
+static spl_code refresh (spl_spline *s, size_t lo, size_t hi,
+                         int knots_ready, spl_status *st);
+
+
 spl_code spl__refresh (spl_spline *s, size_t lo, size_t hi, int knots_ready,
                        spl_status *st) {
+  const spl_code rc = refresh(s, lo, hi, knots_ready, st);
+  return rc != SPL_OK ? rc : check_tangents(s, lo, hi, st);
+}
+
+
+static spl_code refresh (spl_spline *s, size_t lo, size_t hi,
+                         int knots_ready, spl_status *st) {
   const size_t n = s->n;
   const size_t r = (s->rule == SPL_RULE_AKIMA || s->rule == SPL_RULE_MAKIMA)
                    ? 2 : 1;  /* how far a point's influence reaches */

@@ -14,7 +14,7 @@ const char *spl_strerror (spl_code code) {
     case SPL_OK: return "no error";
     case SPL_ENOMEM: return "out of memory";
     case SPL_EARG: return "bad argument";
-    case SPL_ENONFINITE: return "number not finite";
+    case SPL_ENONFINITE: return "number not finite or too large";
     case SPL_EZEROLEN: return "zero-length segment";
     case SPL_EKNOTS: return "knots not strictly increasing";
     case SPL_EPERIODIC: return "curve cannot be closed";

@@ -51,7 +51,8 @@ typedef enum spl_code {
   SPL_OK = 0,
   SPL_ENOMEM,      /* the allocator returned NULL */
   SPL_EARG,        /* a bad argument: NULL, n < 2, d < 1, order, option... */
-  SPL_ENONFINITE,  /* a NaN or infinite number in the input */
+  SPL_ENONFINITE,  /* a NaN or infinite number in the input, a coordinate
+                      beyond +-DBL_MAX/16, or a result that would overflow */
   SPL_EZEROLEN,    /* a segment of zero (or non-positive) parameter length */
   SPL_EKNOTS,      /* knots not strictly increasing */
   SPL_EPERIODIC,   /* periodic/anticyclic requirements not met */
