@@ -37,7 +37,8 @@ B = build
 CORE_SRC = $(wildcard src/spl_*.c)
 CORE_OBJ = $(CORE_SRC:src/%.c=$(B)/obj/%.o)
 CORE_HDR = src/spline.h src/spl_internal.h src/spl_tridiag.h
-C_TESTS = scipy identities eval errors memory blend rules edit index numbers
+C_TESTS = scipy identities eval errors memory blend rules edit index numbers \
+          threads big
 C_TEST_BIN = $(C_TESTS:%=$(B)/test_%)
 
 .PHONY: all lib module test check test-c test-lua test-rock demo run-demo \
@@ -72,7 +73,12 @@ $(B)/spline/core.so: $(LUA_OBJ) $(CORE_OBJ)
 	$(CC) $(LIBFLAG) $^ -lm -o $@
 
 $(B)/test_%: tests/c/test_%.c tests/c/helpers.h tests/c/scipy_ref.h tests/c/scipy_rules.h $(B)/libspline.a
-	$(CC) $(ALL_CFLAGS) -Isrc $< $(B)/libspline.a -lcmocka -lm -o $@
+	$(CC) $(ALL_CFLAGS) -Isrc $< $(B)/libspline.a -lcmocka -lm -lpthread -o $@
+
+# The module under a failing allocator, in a C host (tests/c/test_lua_oom.c).
+$(B)/test_lua_oom: tests/c/test_lua_oom.c tests/c/helpers.h $(LUA_OBJ) $(B)/libspline.a
+	$(CC) $(ALL_CFLAGS) -Isrc -I$(LUA_INCDIR) $< $(LUA_OBJ) $(B)/libspline.a \
+	  -llua$(LUA_VERSION) -lcmocka -lm -o $@
 
 # ---------------------------------------------------------------- tests
 
@@ -80,8 +86,8 @@ test:
 	@sh tools/ensure-deps.sh $(TEST_PKGS)
 	@$(MAKE) --no-print-directory check
 
-check: all $(C_TEST_BIN)
-	@sh tools/run-tests.sh $(C_TEST_BIN:%=./%) \
+check: all $(C_TEST_BIN) $(B)/test_lua_oom
+	@sh tools/run-tests.sh $(C_TEST_BIN:%=./%) ./$(B)/test_lua_oom \
 	  "$(BUSTED) --lua=$(LUA) tests/spec" \
 	  "sh tools/check-readme-c.sh '$(CC)' '$(ALL_CFLAGS)' $(B)/libspline.a" \
 	  "$(MAKE) --no-print-directory test-rock"

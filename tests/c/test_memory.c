@@ -118,6 +118,45 @@ static void knots_for_matches_the_fit (void **state) {
 }
 
 
+/* Every call that allocates, failing at each of its allocations in turn:
+** a clean ENOMEM, nothing leaked, the spline it edits unchanged. */
+static void every_allocation_may_fail (void **state) {
+  static const double p[] = {0, 0, 1, 1, 2, 0, 3, 1, 4, 0};
+  const double q[2] = {2.5, 0.5};
+  int k, op;
+  (void)state;
+  for (op = 0; op < 3; op++)
+    for (k = 1; k <= 3; k++) {
+      counting c = {0, 0, 0, 0};
+      spl_spline *s = NULL, *before;
+      spl_status st;
+      spl_code rc;
+      if (op == 0) {
+        c.fail_at = k;
+        rc = spl_fit(p, 5, 2, NULL, count_alloc, &c, &s, &st);
+        assert_int_equal(rc, k == 1 ? SPL_ENOMEM : SPL_OK);
+        assert_true(k == 1 ? s == NULL : s != NULL);
+      }
+      else {
+        assert_int_equal(spl_fit(p, 5, 2, NULL, count_alloc, &c, &s, NULL),
+                         SPL_OK);
+        c.fail_at = c.allocs + k;
+        before = s;
+        rc = op == 1 ? spl_insert(&s, 2, q, 0.0, NULL, &st)
+                     : spl_remove(&s, 2, &st);
+        assert_int_equal(rc, k == 1 ? SPL_ENOMEM : SPL_OK);
+        if (k == 1) {
+          assert_true(s == before);
+          assert_int_equal(spl_count(s), 5);
+          assert_non_null(strstr(st.message, "out of memory"));
+        }
+      }
+      spl_free(s);
+      assert_int_equal(c.live, 0);
+    }
+}
+
+
 int main (void) {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(one_block_through_the_hook),
@@ -125,6 +164,7 @@ int main (void) {
     cmocka_unit_test(allocation_failure),
     cmocka_unit_test(placed_equals_allocated_and_allocates_nothing),
     cmocka_unit_test(knots_for_matches_the_fit),
+    cmocka_unit_test(every_allocation_may_fail),
   };
   return cmocka_run_group_tests_name("memory", tests, NULL, NULL);
 }
