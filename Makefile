@@ -42,7 +42,8 @@ C_TESTS = scipy identities eval errors memory blend rules edit index numbers \
 C_TEST_BIN = $(C_TESTS:%=$(B)/test_%)
 
 .PHONY: all lib module test check test-c test-lua test-rock demo run-demo \
-        bench bench-lua install uninstall clean
+        sanitize san-check tsan-check memcheck fuzz bench bench-lua install \
+        uninstall clean
 
 all: lib module
 
@@ -110,6 +111,61 @@ test-rock:
 	  LUA_PATH="$(CURDIR)/$(B)/rocktree/share/lua/$(LUA_VERSION)/?.lua;$(CURDIR)/$(B)/rocktree/share/lua/$(LUA_VERSION)/?/init.lua" \
 	  LUA_CPATH="$(CURDIR)/$(B)/rocktree/lib/lua/$(LUA_VERSION)/?.so" \
 	  $(LUA) $(CURDIR)/tests/rock_check.lua
+
+# ---------------------------------------------------------------- robustness
+
+# make sanitize: every cmocka suite and the busted specs under ASan and
+# UBSan (the module loaded into lua5.4 with the sanitizer runtime
+# preloaded), and the threads test under TSan. Built apart, in build/asan
+# and build/tsan.
+ASAN_FLAGS = -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined \
+             -fno-sanitize-recover=all
+TSAN_FLAGS = -O1 -g -fsanitize=thread
+SAN_PRELOAD = $$($(CC) -print-file-name=libasan.so) $$($(CC) -print-file-name=libubsan.so)
+
+sanitize:
+	@sh tools/ensure-deps.sh $(TEST_PKGS)
+	@$(MAKE) --no-print-directory B=$(B)/asan CFLAGS="$(ASAN_FLAGS)" san-check
+	@$(MAKE) --no-print-directory B=$(B)/tsan CFLAGS="$(TSAN_FLAGS)" tsan-check
+
+san-check: all $(C_TEST_BIN) $(B)/test_lua_oom
+	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  sh tools/run-tests.sh $(C_TEST_BIN:%=./%) ./$(B)/test_lua_oom \
+	  "LD_PRELOAD=\"$(SAN_PRELOAD)\" ASAN_OPTIONS=detect_leaks=0 $(BUSTED) --lua=$(LUA) --cpath='./$(B)/?.so' tests/spec"
+
+tsan-check: $(B)/test_threads
+	@TSAN_OPTIONS=halt_on_error=1 sh tools/run-tests.sh ./$(B)/test_threads
+
+# make memcheck: valgrind over the cmocka suites (but the 1e7-point one) and
+# a busted run: no error, no byte definitely or indirectly lost.
+VALGRIND = valgrind -q --error-exitcode=9 --leak-check=full \
+           --errors-for-leak-kinds=definite,indirect \
+           --show-leak-kinds=definite,indirect
+MEMCHECK_TESTS = $(filter-out $(B)/test_big,$(C_TEST_BIN)) $(B)/test_lua_oom
+
+memcheck: all $(MEMCHECK_TESTS)
+	@sh tools/ensure-deps.sh $(TEST_PKGS) valgrind
+	@sh tools/run-tests.sh $(MEMCHECK_TESTS:%="$(VALGRIND) ./%") \
+	  "$(VALGRIND) --trace-children=yes $(BUSTED) --lua=$(LUA) tests/spec"
+
+# make fuzz: the libFuzzer target (fuzz/fuzz_spline.c) with ASan and UBSan,
+# from a copy of the committed seed corpus, for FUZZ_SECONDS.
+FUZZ_SECONDS ?= 60
+FUZZ_CC ?= clang
+
+fuzz:
+	@sh tools/ensure-deps.sh clang libclang-rt-14-dev
+	@mkdir -p $(B)/fuzz-corpus
+	$(FUZZ_CC) -std=c99 -g -O1 -fsanitize=fuzzer,address,undefined \
+	  -fno-sanitize-recover=all -Isrc fuzz/fuzz_spline.c $(CORE_SRC) -lm \
+	  -o $(B)/fuzz_spline
+	@cp fuzz/corpus/* $(B)/fuzz-corpus/
+	./$(B)/fuzz_spline -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 \
+	  -artifact_prefix=$(B)/ $(B)/fuzz-corpus fuzz/corpus 2>&1 \
+	  | tee $(B)/fuzz.log | grep -E "^(#[0-9]+ *(INITED|DONE)|Done|stat::number_of_executed_units|==|SUMMARY)" ; \
+	  test $${PIPESTATUS:-0} = 0 && grep -q "^Done" $(B)/fuzz.log \
+	  && echo "fuzz: 1 passed, 0 failed"
 
 # ---------------------------------------------------------------- demo
 

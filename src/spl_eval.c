@@ -62,8 +62,10 @@ static size_t find_segment (const spl_spline *s, double t, spl_cursor *cur) {
   hi = last;
   if (s->nbuckets) {
     const spl__u32 *idx = SPL__INDEX(s);
-    size_t b = (size_t)((t - T[0]) * s->bucket_scale);
-    if (b >= s->nbuckets) b = s->nbuckets - 1;
+    /* compare before converting: a span that overflows gives NaN here */
+    const double x = (t - T[0]) * s->bucket_scale;
+    const size_t b = x >= 0.0 && x < (double)s->nbuckets ? (size_t)x
+                   : x >= (double)s->nbuckets ? s->nbuckets - 1 : 0;
     lo = idx[b];
     hi = b + 1 < s->nbuckets ? idx[b + 1] : last;
     /* rounding in b can miss by a bucket: then search everything */
@@ -113,6 +115,23 @@ static void segment_ucoeffs (const spl_spline *s, size_t k, double *C,
   g->ih = 1.0 / g->h;
   if (!isfinite(g->ih)) g->ih = 0.0;  /* a subnormal h: divide instead */
   for (j = 0; j < d; j++) ucoeffs1(P[j], P[d + j], v0[j], v1[j], g->h, C + j, d);
+}
+
+
+int spl__segment_bounded (const spl_spline *s, size_t k) {
+  const size_t d = s->d;
+  const double *P = SPL__POINTS(s) + k * d;
+  const double *v0 = SPL__TOUT(s) + k * d, *v1 = SPL__TIN(s) + (k + 1) * d;
+  const double h = SPL__KNOTS(s)[k + 1] - SPL__KNOTS(s)[k];
+  size_t j;
+  for (j = 0; j < d; j++) {
+    double C[4];
+    int r;
+    ucoeffs1(P[j], P[d + j], v0[j], v1[j], h, C, 1);
+    for (r = 0; r < 4; r++)
+      if (!(fabs(C[r]) <= SPL__MAX_COORD)) return 0;
+  }
+  return 1;
 }
 
 

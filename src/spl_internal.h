@@ -82,6 +82,11 @@ typedef unsigned int spl__u32;
 #define SPL__FIXED_KNOTS(s) \
   ((s)->param == SPL_PARAM_KNOTS || (s)->param == SPL_PARAM_LENGTHS)
 
+/* The largest coordinate, and the largest normalised segment coefficient
+** (spl_eval.c), accepted: DBL_MAX / 16, so that the sums in a segment's
+** coefficients and in Horner's rule stay finite. */
+#define SPL__MAX_COORD 1.1235582092889474e307
+
 /* A relative pivot below this (rows are normalised to a largest coefficient
 ** of 1) means the system is singular to working precision. */
 #define SPL__PIVOT_TOL (64.0 * 2.220446049250313e-16)
@@ -131,6 +136,10 @@ spl_code spl__c2_tangents (const double *knots, const double *points,
 ** is a whole fit (spl_rules.c). */
 spl_code spl__refresh (spl_spline *s, size_t lo, size_t hi, int knots_ready,
                        spl_status *st);
+
+/* 1 if segment k's normalised coefficients (u = tau / h) are all within
+** SPL__MAX_COORD: then its values stay finite over the segment. */
+int spl__segment_bounded (const spl_spline *s, size_t k);
 
 /* Segment k's coefficients B_1[d] B_2[d] B_3[d] B_4[d] into B (spl_eval.c). */
 void spl__segment_coeffs (const spl_spline *s, size_t k, double *B);

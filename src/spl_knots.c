@@ -32,11 +32,6 @@ double spl__norm (const double *v, const double *w, size_t d) {
 }
 
 
-/* The largest coordinate accepted: DBL_MAX / 16, so that sums such as
-** 3 dP - 2 h P'_k - h P'_{k+1} in a segment's coefficients stay finite. */
-#define SPL__MAX_COORD 1.1235582092889474e307
-
-
 static spl_code check_points (const double *p, size_t n, size_t d,
                               spl_status *st) {
   size_t i, j;

@@ -263,6 +263,13 @@ static spl_code check_tangents (const spl_spline *s, size_t lo, size_t hi,
                        "the tangent at point %zu overflows (%g): the "
                        "coordinates are too large for these segment lengths",
                        i / s->d + 1, isfinite(to[i]) ? ti[i] : to[i]);
+  for (i = lo > 0 ? lo - 1 : 0; i <= hi && i + 1 < s->n; i++)
+    if (!spl__segment_bounded(s, i))
+      return spl__fail(st, SPL_ENONFINITE, i,
+                       "segment %zu overflows: its tangents times its length "
+                       "(%g) exceed %g", i + 1,
+                       SPL__KNOTS(s)[i + 1] - SPL__KNOTS(s)[i],
+                       SPL__MAX_COORD);
   return SPL_OK;
 }
 

@@ -52,7 +52,11 @@ static void ten_million_points (void **state) {
                 "%zu bytes\n", c.peak, (double)c.peak / N, after - before);
   assert_int_equal(c.peak, spl_size(N, 1));  /* one block, nothing else */
   assert_true(c.peak <= 62u * N);
+#if !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
+  /* the process grew by the block and little else (sanitizers add their
+  ** own shadow memory, so only without them) */
   assert_true(after - before <= c.peak + (16u << 20));
+#endif
   for (i = 0; i < N; i += N / 97)
     assert_true(eval_ok(s, x[i], 0, out)[0] == y[i]);
   spl_free(s);

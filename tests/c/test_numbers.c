@@ -52,6 +52,7 @@ static void huge_tiny_and_subnormal_coordinates (void **state) {
 static void overflow_is_an_error_not_infinity (void **state) {
   static const double big[] = {1e308, -1e308, 1e308};
   static const double near_max[] = {0, 1e307, -1e307};
+  static const double large[] = {0, 5e305, -5e305};
   static const double far[] = {0, 0, 1e307, 0, 0, 1e307, 1e307, 1e307};
   spl_fit_opts o = spl_fit_opts_default();
   spl_spline *s;
@@ -62,8 +63,11 @@ static void overflow_is_an_error_not_infinity (void **state) {
   assert_fails(spl_fit(big, 3, 1, &o, NULL, NULL, &s, &st), st,
                SPL_ENONFINITE, "point 1, coordinate 1 (1e+308) is too large");
   assert_null(s);
-  o.param = SPL_PARAM_UNIFORM;  /* largest coordinates, steep: finite */
-  s = fit_ok(near_max, 3, 1, &o);
+  o.param = SPL_PARAM_UNIFORM;  /* steps of 1e307: the sums would overflow */
+  assert_fails(spl_fit(near_max, 3, 1, &o, NULL, NULL, &s, &st), st,
+               SPL_ENONFINITE, "segment 1 overflows: its tangents times its "
+               "length (1) exceed");
+  s = fit_ok(large, 3, 1, &o);  /* steps of 5e305: finite everywhere */
   for (i = 0; i <= 20; i++)
     assert_true(isfinite(eval_ok(s, 0.1 * (double)i, 0, out)[0]));
   spl_free(s);
