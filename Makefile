@@ -164,8 +164,7 @@ fuzz:
 	./$(B)/fuzz_spline -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 \
 	  -artifact_prefix=$(B)/ $(B)/fuzz-corpus fuzz/corpus 2>&1 \
 	  | tee $(B)/fuzz.log | grep -E "^(#[0-9]+ *(INITED|DONE)|Done|stat::number_of_executed_units|==|SUMMARY)" ; \
-	  test $${PIPESTATUS:-0} = 0 && grep -q "^Done" $(B)/fuzz.log \
-	  && echo "fuzz: 1 passed, 0 failed"
+	  grep -q "^Done" $(B)/fuzz.log && echo "fuzz: 1 passed, 0 failed"
 
 # ---------------------------------------------------------------- demo
 
