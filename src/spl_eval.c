@@ -103,6 +103,16 @@ static void ucoeffs1 (double p0, double p1, double v0, double v1, double h,
 }
 
 
+void spl__ucoeffs (const spl_spline *s, size_t k, double *C) {
+  const size_t d = s->d;
+  const double *P = SPL__POINTS(s) + k * d;
+  const double *v0 = SPL__TOUT(s) + k * d, *v1 = SPL__TIN(s) + (k + 1) * d;
+  const double h = SPL__KNOTS(s)[k + 1] - SPL__KNOTS(s)[k];
+  size_t j;
+  for (j = 0; j < d; j++) ucoeffs1(P[j], P[d + j], v0[j], v1[j], h, C + j, d);
+}
+
+
 /* Segment k's u-form coefficients C_1[d] .. C_4[d] into C. */
 static void segment_ucoeffs (const spl_spline *s, size_t k, double *C,
                              span *g) {

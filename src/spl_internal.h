@@ -141,6 +141,16 @@ spl_code spl__refresh (spl_spline *s, size_t lo, size_t hi, int knots_ready,
 ** SPL__MAX_COORD: then its values stay finite over the segment. */
 int spl__segment_bounded (const spl_spline *s, size_t k);
 
+/* Segment k's coefficients in its normalised parameter u = tau / h in
+** [0, 1]: P(u) = C_1 + u (C_2 + u (C_3 + u C_4)), each C_i d doubles, into
+** C[4d] (spl_eval.c). dP/du = h P'(t). */
+void spl__ucoeffs (const spl_spline *s, size_t k, double *C);
+
+/* The real roots of c[0] + c[1] x + ... + c[deg] x^deg in [lo, hi], deg <=
+** 5, ascending, into roots[]; returns how many (spl_poly.c). */
+int spl__poly_roots (const double *c, int deg, double lo, double hi,
+                     double *roots);
+
 /* Segment k's coefficients B_1[d] B_2[d] B_3[d] B_4[d] into B (spl_eval.c). */
 void spl__segment_coeffs (const spl_spline *s, size_t k, double *B);
 

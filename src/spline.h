@@ -303,6 +303,55 @@ SPL_API spl_code spl_locate (const spl_spline *s, double t, size_t *seg,
                              double *tau, spl_cursor *cur, spl_status *st);
 
 /* ------------------------------------------------------------------------
+** Geometry (never allocates; splines of d <= 64)
+** ---------------------------------------------------------------------- */
+
+/* The arc length between t0 and t1 (either order, both in the domain), by
+** adaptive 8-point Gauss-Legendre per segment: relative error below 1e-12.
+** @return SPL_OK, SPL_EDOMAIN, SPL_ESTATE, SPL_EARG */
+SPL_API spl_code spl_length (const spl_spline *s, double t0, double t1,
+                             double *len, spl_status *st);
+
+/* Cumulative arc length at each knot into cum[0..n-1] (cum[0] = 0,
+** cum[n-1] the whole length): the table spl_at_length searches. */
+SPL_API spl_code spl_length_table (const spl_spline *s, double *cum,
+                                   spl_status *st);
+
+/* The t at which the arc length from T_1 is L (0 <= L <= cum[n-1]): binary
+** search in the table, then Newton's method safeguarded by bisection, to
+** 1e-14 of the segment's length. @return SPL_OK, SPL_EDOMAIN */
+SPL_API spl_code spl_at_length (const spl_spline *s, const double *cum,
+                                double L, double *t, spl_status *st);
+
+/* The exact axis-aligned box of segment k (k < n-1), or of the whole curve
+** (k = (size_t)-1): lo[d], hi[d], from the roots of the derivative. */
+SPL_API spl_code spl_bounds (const spl_spline *s, size_t k, double *lo,
+                             double *hi, spl_status *st);
+
+/* The point of the curve (over its domain) nearest to q[d]: the global
+** minimum, from every root of (P(u) - q) . P'(u) per segment. boxes is
+** NULL (every segment is solved) or what spl_boxes filled: then groups and
+** segments whose box is farther than the best so far are skipped, so a
+** query on a long curve solves few segments. @return SPL_OK, SPL_EARG,
+** SPL_ENONFINITE (q) */
+SPL_API spl_code spl_closest (const spl_spline *s, const double *q,
+                              const double *boxes, double *t, double *dist,
+                              spl_status *st);
+
+/* Every segment's box (lo[d] then hi[d]), then one box per group of 32
+** segments, into boxes[spl_boxes_size(n, d)]: what spl_closest prunes
+** with. */
+SPL_API size_t spl_boxes_size (size_t n, size_t d);
+SPL_API spl_code spl_boxes (const spl_spline *s, double *boxes,
+                            spl_status *st);
+
+/* The curvature at t (d >= 2), and for d = 2 the signed curvature (positive
+** turning left) into *signed_k (may be NULL). @return SPL_OK, SPL_EARG
+** (d = 1), SPL_EDOMAIN */
+SPL_API spl_code spl_curvature (const spl_spline *s, double t, double *k,
+                                double *signed_k, spl_status *st);
+
+/* ------------------------------------------------------------------------
 ** Reading a spline (pointers stay valid while the spline lives)
 ** ---------------------------------------------------------------------- */
 
