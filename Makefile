@@ -172,7 +172,7 @@ demo:
 	@sh tools/ensure-deps.sh $(DEMO_PKGS)
 	@$(MAKE) --no-print-directory run-demo
 
-EXAMPLES = quickstart yx animation catmullrom
+EXAMPLES = quickstart yx animation catmullrom camera
 
 run-demo: all $(B)/quickstart_c
 	@for e in $(EXAMPLES); do echo "== examples/$$e.lua"; \
@@ -213,14 +213,15 @@ install: all
 	install -m 644 src/spline.h $(DESTDIR)$(INCDIR)/spline.h
 	install -m 755 $(B)/spline/core.so $(DESTDIR)$(LUA_CMODDIR)/spline/core.so
 	install -m 644 lua/spline/init.lua lua/spline/presets.lua \
-	  $(DESTDIR)$(LUA_MODDIR)/spline/
+	  lua/spline/frames.lua $(DESTDIR)$(LUA_MODDIR)/spline/
 
 uninstall:
 	rm -f $(DESTDIR)$(LIBDIR)/libspline.a $(DESTDIR)$(LIBDIR)/libspline.so \
 	  $(DESTDIR)$(LIBDIR)/libspline.so.0 $(DESTDIR)$(INCDIR)/spline.h \
 	  $(DESTDIR)$(LUA_CMODDIR)/spline/core.so \
 	  $(DESTDIR)$(LUA_MODDIR)/spline/init.lua \
-	  $(DESTDIR)$(LUA_MODDIR)/spline/presets.lua
+	  $(DESTDIR)$(LUA_MODDIR)/spline/presets.lua \
+	  $(DESTDIR)$(LUA_MODDIR)/spline/frames.lua
 
 clean:
 	rm -rf $(B)

@@ -25,6 +25,7 @@ build = {
     ["spline.core"] = {
       sources = {
         "src/lua_array.c",
+        "src/lua_geom.c",
         "src/lua_opts.c",
         "src/lua_spline.c",
         "src/lua_util.c",
@@ -46,6 +47,7 @@ build = {
     },
     spline = "lua/spline/init.lua",
     ["spline.presets"] = "lua/spline/presets.lua",
+    ["spline.frames"] = "lua/spline/frames.lua",
   },
 }
 test_dependencies = { "busted" }

@@ -16,7 +16,7 @@
 **
 ** User values of an lspline: 1 the description (param, ends, rule), 2 the
 ** block, 3 a Lua function that redoes edits when the fit was scripted (the
-** Lua layer's; nil otherwise).
+** Lua layer's; nil otherwise), 4 the geometry cache (lua_geom.c).
 */
 #include <math.h>
 #include <string.h>
@@ -38,7 +38,7 @@ static spl_spline *new_spline (lua_State *L, size_t n, size_t d) {
   spl_spline *s;
   void *mem;
   if (bytes == 0) lspl_argfail(L, 1, "fit", "too many points");
-  ls = (lspline *)lua_newuserdatauv(L, sizeof *ls, 3);  /* the object first */
+  ls = (lspline *)lua_newuserdatauv(L, sizeof *ls, 4);  /* the object first */
   ls->s = NULL;
   mem = lua_newuserdatauv(L, bytes, 0);
   spl_place(mem, bytes, n, d, &s, NULL);  /* cannot fail: size and alignment */
@@ -201,50 +201,6 @@ static int eval_at (lua_State *L, const spl_spline *s, int order,
     }
     return (int)d;
   }
-}
-
-
-/* s:sample(m [, mode [, out]]): m points evenly spaced in t from T_1 to
-** T_n (both included, also when periodic); out a spline.array (m by d) or
-** a table to fill. */
-static int m_sample (lua_State *L) {
-  static const char *const modes[] = {"t", NULL};
-  const spl_spline *s = tospline(L, 1);
-  const lua_Integer m = luaL_checkinteger(L, 2);
-  const size_t d = spl_dim(s);
-  lspl_array *out;
-  double t0, t1, *v;
-  spl_cursor cur = SPL_CURSOR_INIT;
-  size_t i;
-  if (m < 2) return lspl_argfail(L, 1, "sample", "m must be >= 2, got %d", (int)m);
-  if (lspl_find_name(luaL_optstring(L, 3, "t"), modes) < 0)
-    return lspl_argfail(L, 2, "sample", "unknown mode '%s' (t)",
-                        lua_tostring(L, 3));
-  spl_domain(s, &t0, &t1);
-  out = lspl_test_array(L, 4);
-  if (out != NULL && (out->m != (size_t)m || out->d != d))
-    return lspl_argfail(L, 3, "sample", "out is %d by %d, expected %d by %d",
-                        (int)out->m, (int)out->d, (int)m, (int)d);
-  if (out == NULL && !lua_isnoneornil(L, 4))
-    return lspl_argfail(L, 3, "sample", "out: spline.array expected, got %s",
-                        luaL_typename(L, 4));
-  v = out ? NULL : lspl_scratch(L, d);
-  if (out == NULL) lua_createtable(L, (int)m, 0); else lua_pushvalue(L, 4);
-  for (i = 0; i < (size_t)m; i++) {
-    /* the last t is exactly T_n: for a periodic spline the closing point */
-    const double t = i + 1 == (size_t)m ? t1
-                   : t0 + (t1 - t0) * ((double)i / (double)(m - 1));
-    double *dst = out ? out->v + i * d : v;
-    if (i + 1 == (size_t)m && spl_end_of(s, 0) == SPL_END_PERIODIC)
-      memcpy(dst, spl_points(s) + (spl_count(s) - 1) * d, d * sizeof(double));
-    else
-      spl_eval(s, t, 0, dst, &cur, NULL);  /* t is finite and in range */
-    if (out == NULL) {
-      lspl_push_point(L, v, d);
-      lua_rawseti(L, -2, (lua_Integer)i + 1);
-    }
-  }
-  return 1;
 }
 
 
@@ -419,6 +375,7 @@ static void adopt_block (lua_State *L, int blk, spl_spline *s) {
   lua_pushvalue(L, blk);
   lua_setiuservalue(L, 1, 2);
   tolspline(L, 1)->s = s;
+  lspl_forget_geometry(L, 1);
 }
 
 
@@ -431,6 +388,7 @@ static int m_set (lua_State *L) {
   p = lspl_scratch(L, spl_dim(s));
   lspl_read_point(L, 3, spl_dim(s), p, 2, "set", "point", 0);
   if (scripted_edit(L, "set", k, 3, 0)) return 1;
+  lspl_forget_geometry(L, 1);  /* (a failed set leaves s as it was) */
   if (spl_set_point(s, (size_t)k - 1, p, &st) != SPL_OK)
     return lspl_argfail(L, 2, "set", "%s", st.message);
   lua_settop(L, 1);
@@ -510,6 +468,7 @@ static int l_adopt (lua_State *L) {
   lua_getiuservalue(L, 2, 2);
   lua_setiuservalue(L, 1, 2);
   dst->s = src->s;
+  lspl_forget_geometry(L, 1);
   return 0;
 }
 
@@ -564,7 +523,6 @@ static const luaL_Reg methods[] = {
   {"tangents", m_tangents},
   {"coefficients", m_coefficients},
   {"segment", m_segment},
-  {"sample", m_sample},
   {"dim", m_dim},
   {"set", m_set},
   {"insert", m_insert},
@@ -601,6 +559,7 @@ LUAMOD_API int luaopen_spline_core (lua_State *L) {
   luaL_setfuncs(L, metamethods, 0);
   luaL_newlibtable(L, methods);
   luaL_setfuncs(L, methods, 0);
+  luaL_setfuncs(L, lspl_geometry_methods, 0);
   lua_pushvalue(L, -1);
   lua_setfield(L, -3, "__index");  /* metatable.__index = methods */
   lua_setfield(L, -3, "methods");  /* core.methods, for the Lua layer */

@@ -49,6 +49,11 @@ void lspl_set_label (lua_State *L, int obj, const spl_fit_opts *fo);
 int lspl_fit_error (lua_State *L, const spl_status *st,
                     const spl_fit_opts *fo);
 
+/* lua_geom.c: the geometry methods; the cached length table and boxes of
+** the object at index obj (user value 4) dropped after an edit */
+extern const luaL_Reg lspl_geometry_methods[];
+void lspl_forget_geometry (lua_State *L, int obj);
+
 /* lua_array.c */
 lspl_array *lspl_new_array (lua_State *L, size_t m, size_t d,
                             const char *fname);

@@ -6,6 +6,7 @@
 
 local core = require "spline.core"
 local presets = require "spline.presets"
+local frames = require "spline.frames"
 
 local spline = {
   _VERSION = core._VERSION,
@@ -243,5 +244,39 @@ function fit(points, opts)
 end
 
 spline.fit = fit
+
+--- A view of s by arc length: view:eval(distance) is the point that far
+-- along the curve from its start, for moving at constant speed (a camera,
+-- a game object at v units per second). On a closed curve distances wrap;
+-- on an open one they must lie in [0, view:length()].
+local View = {}
+View.__index = View
+
+function spline.methods.by_length(s)
+  return setmetatable({ s = s, total = s:length(), closed = s:closed() }, View)
+end
+
+function View:length() return self.total end
+
+spline.methods.frenet = frames.frenet
+spline.methods.frames = frames.frames
+
+--- The parameter t at distance d.
+function View:t(d)
+  if self.closed then d = d % self.total end
+  return self.s:at_length(d)
+end
+
+function View:eval(d) return self.s:eval(self:t(d)) end
+
+--- The unit tangent at distance d: the direction of motion.
+function View:direction(d)
+  local v = { self.s:deriv(self:t(d)) }
+  local len = 0
+  for i = 1, #v do len = len + v[i] * v[i] end
+  len = math.sqrt(len)
+  for i = 1, #v do v[i] = v[i] / len end
+  return table.unpack(v)
+end
 
 return spline

@@ -1,0 +1,216 @@
+/*
+** lua_geom.c -- the geometry methods of a spline object: length, the
+** inverse, sampling in t or in arc length, bounds, the nearest point,
+** curvature. The length table and the boxes a query needs are built on
+** first use and kept as the object's user value 4 (userdata, so the GC
+** owns them); every edit drops them.
+*/
+#include <math.h>
+#include <string.h>
+
+#include "lua_spline_int.h"
+
+
+void lspl_forget_geometry (lua_State *L, int obj) {
+  lua_pushnil(L);
+  lua_setiuservalue(L, obj, 4);
+}
+
+
+/* The cache table of the object at index 1, left on the stack. */
+static void cache (lua_State *L) {
+  if (lua_getiuservalue(L, 1, 4) != LUA_TTABLE) {
+    lua_pop(L, 1);
+    lua_newtable(L);
+    lua_pushvalue(L, -1);
+    lua_setiuservalue(L, 1, 4);
+  }
+}
+
+
+/* The cumulative length at each knot (n doubles), cached. */
+static const double *length_table (lua_State *L, const spl_spline *s) {
+  double *cum;
+  spl_status st;
+  cache(L);
+  if (lua_getfield(L, -1, "cum") == LUA_TUSERDATA) {
+    cum = (double *)lua_touserdata(L, -1);
+    lua_pop(L, 2);
+    return cum;
+  }
+  lua_pop(L, 1);
+  cum = lspl_scratch(L, spl_count(s));
+  if (spl_length_table(s, cum, &st) != SPL_OK)
+    lspl_argfail(L, 1, "length", "%s", st.message);
+  lua_setfield(L, -2, "cum");
+  lua_pop(L, 1);
+  return cum;
+}
+
+
+static const double *boxes (lua_State *L, const spl_spline *s) {
+  double *b;
+  spl_status st;
+  cache(L);
+  if (lua_getfield(L, -1, "boxes") == LUA_TUSERDATA) {
+    b = (double *)lua_touserdata(L, -1);
+    lua_pop(L, 2);
+    return b;
+  }
+  lua_pop(L, 1);
+  b = lspl_scratch(L, spl_boxes_size(spl_count(s), spl_dim(s)));
+  if (spl_boxes(s, b, &st) != SPL_OK)
+    lspl_argfail(L, 1, "closest", "%s", st.message);
+  lua_setfield(L, -2, "boxes");
+  lua_pop(L, 1);
+  return b;
+}
+
+
+/* s:length([t0, t1]) -> the arc length (default: the whole domain) */
+static int m_length (lua_State *L) {
+  const spl_spline *s = tospline(L, 1);
+  double t0, t1, len;
+  spl_status st;
+  spl_domain(s, &t0, &t1);
+  if (lua_isnoneornil(L, 2)) {
+    lua_pushnumber(L, length_table(L, s)[spl_count(s) - 1]);
+    return 1;
+  }
+  t0 = (double)luaL_checknumber(L, 2);
+  t1 = (double)luaL_optnumber(L, 3, t1);
+  if (spl_length(s, t0, t1, &len, &st) != SPL_OK)
+    return lspl_argfail(L, 1, "length", "%s", st.message);
+  lua_pushnumber(L, len);
+  return 1;
+}
+
+
+/* s:at_length(L) -> t */
+static int m_at_length (lua_State *L) {
+  const spl_spline *s = tospline(L, 1);
+  const double d = (double)luaL_checknumber(L, 2);
+  double t;
+  spl_status st;
+  if (spl_at_length(s, length_table(L, s), d, &t, &st) != SPL_OK)
+    return lspl_argfail(L, 1, "at_length", "%s", st.message);
+  lua_pushnumber(L, t);
+  return 1;
+}
+
+
+/* s:sample(m [, mode [, out]]): m points evenly spaced in t ("t", the
+** default) or in arc length ("length"), the first and the last at the two
+** ends of the domain (also when periodic); out a spline.array (m by d) to
+** fill. */
+static int m_sample (lua_State *L) {
+  static const char *const modes[] = {"t", "length", NULL};
+  const spl_spline *s = tospline(L, 1);
+  const lua_Integer m = luaL_checkinteger(L, 2);
+  const size_t d = spl_dim(s), n = spl_count(s);
+  const int mode = lspl_find_name(luaL_optstring(L, 3, "t"), modes);
+  const double *cum = NULL;
+  lspl_array *out;
+  double t0, t1, *v;
+  spl_cursor cur = SPL_CURSOR_INIT;
+  spl_status st;
+  size_t i;
+  if (m < 2) return lspl_argfail(L, 1, "sample", "m must be >= 2, got %d", (int)m);
+  if (mode < 0)
+    return lspl_argfail(L, 2, "sample", "unknown mode '%s' (t or length)",
+                        lua_tostring(L, 3));
+  spl_domain(s, &t0, &t1);
+  out = lspl_test_array(L, 4);
+  if (out != NULL && (out->m != (size_t)m || out->d != d))
+    return lspl_argfail(L, 3, "sample", "out is %d by %d, expected %d by %d",
+                        (int)out->m, (int)out->d, (int)m, (int)d);
+  if (out == NULL && !lua_isnoneornil(L, 4))
+    return lspl_argfail(L, 3, "sample", "out: spline.array expected, got %s",
+                        luaL_typename(L, 4));
+  lua_settop(L, 4);
+  if (mode == 1) cum = length_table(L, s);
+  v = out ? NULL : lspl_scratch(L, d);
+  if (out == NULL) lua_createtable(L, (int)m, 0); else lua_pushvalue(L, 4);
+  for (i = 0; i < (size_t)m; i++) {
+    double *dst = out ? out->v + i * d : v;
+    double t = t0 + (t1 - t0) * ((double)i / (double)(m - 1));
+    if (mode == 1 && i > 0 && i + 1 < (size_t)m
+        && spl_at_length(s, cum, cum[n - 1] * ((double)i / (double)(m - 1)),
+                         &t, &st) != SPL_OK)
+      return lspl_argfail(L, 1, "sample", "%s", st.message);
+    if (i + 1 == (size_t)m)  /* exactly the last point (closing, if periodic) */
+      memcpy(dst, spl_points(s) + (n - 1) * d, d * sizeof(double));
+    else
+      spl_eval(s, t, 0, dst, &cur, NULL);  /* t is finite and in range */
+    if (out == NULL) {
+      lspl_push_point(L, v, d);
+      lua_rawseti(L, -2, (lua_Integer)i + 1);
+    }
+  }
+  return 1;
+}
+
+
+/* s:bounds() -> lo, hi (points; numbers when d = 1) */
+static int m_bounds (lua_State *L) {
+  const spl_spline *s = tospline(L, 1);
+  const size_t d = spl_dim(s);
+  double *lo = lspl_scratch(L, 2 * d);
+  spl_status st;
+  if (spl_bounds(s, (size_t)-1, lo, lo + d, &st) != SPL_OK)
+    return lspl_argfail(L, 1, "bounds", "%s", st.message);
+  lspl_push_point(L, lo, d);
+  lspl_push_point(L, lo + d, d);
+  return 2;
+}
+
+
+/* s:closest(p) -> t, distance */
+static int m_closest (lua_State *L) {
+  const spl_spline *s = tospline(L, 1);
+  const size_t d = spl_dim(s);
+  double *q, t, dist;
+  spl_status st;
+  lua_settop(L, 2);
+  q = lspl_scratch(L, d);
+  lspl_read_point(L, 2, d, q, 1, "closest", "point", 0);
+  if (spl_closest(s, q, boxes(L, s), &t, &dist, &st) != SPL_OK)
+    return lspl_argfail(L, 1, "closest", "%s", st.message);
+  lua_pushnumber(L, t);
+  lua_pushnumber(L, dist);
+  return 2;
+}
+
+
+/* s:curvature(t) -> k [, signed k when d = 2] */
+static int m_curvature (lua_State *L) {
+  const spl_spline *s = tospline(L, 1);
+  const double t = (double)luaL_checknumber(L, 2);
+  double k, sk;
+  spl_status st;
+  if (spl_curvature(s, t, &k, &sk, &st) != SPL_OK)
+    return lspl_argfail(L, 1, "curvature", "%s", st.message);
+  lua_pushnumber(L, k);
+  if (spl_dim(s) != 2) return 1;
+  lua_pushnumber(L, sk);
+  return 2;
+}
+
+
+/* s:closed() -> true for a periodic spline */
+static int m_closed (lua_State *L) {
+  lua_pushboolean(L, spl_end_of(tospline(L, 1), 0) == SPL_END_PERIODIC);
+  return 1;
+}
+
+
+const luaL_Reg lspl_geometry_methods[] = {
+  {"length", m_length},
+  {"at_length", m_at_length},
+  {"sample", m_sample},
+  {"bounds", m_bounds},
+  {"closest", m_closest},
+  {"curvature", m_curvature},
+  {"closed", m_closed},
+  {NULL, NULL}
+};
