@@ -213,7 +213,7 @@ install: all
 	install -m 644 src/spline.h $(DESTDIR)$(INCDIR)/spline.h
 	install -m 755 $(B)/spline/core.so $(DESTDIR)$(LUA_CMODDIR)/spline/core.so
 	install -m 644 lua/spline/init.lua lua/spline/presets.lua \
-	  lua/spline/frames.lua $(DESTDIR)$(LUA_MODDIR)/spline/
+	  lua/spline/frames.lua lua/spline/cut.lua $(DESTDIR)$(LUA_MODDIR)/spline/
 
 uninstall:
 	rm -f $(DESTDIR)$(LIBDIR)/libspline.a $(DESTDIR)$(LIBDIR)/libspline.so \
@@ -221,7 +221,8 @@ uninstall:
 	  $(DESTDIR)$(LUA_CMODDIR)/spline/core.so \
 	  $(DESTDIR)$(LUA_MODDIR)/spline/init.lua \
 	  $(DESTDIR)$(LUA_MODDIR)/spline/presets.lua \
-	  $(DESTDIR)$(LUA_MODDIR)/spline/frames.lua
+	  $(DESTDIR)$(LUA_MODDIR)/spline/frames.lua \
+	  $(DESTDIR)$(LUA_MODDIR)/spline/cut.lua
 
 clean:
 	rm -rf $(B)

@@ -41,6 +41,7 @@ build = {
         "src/spl_rules.c",
         "src/spl_status.c",
         "src/spl_tridiag.c",
+        "src/spl_yx.c",
       },
       incdirs = { "src" },
       libraries = { "m" },
@@ -48,6 +49,7 @@ build = {
     spline = "lua/spline/init.lua",
     ["spline.presets"] = "lua/spline/presets.lua",
     ["spline.frames"] = "lua/spline/frames.lua",
+    ["spline.cut"] = "lua/spline/cut.lua",
   },
 }
 test_dependencies = { "busted" }

@@ -197,6 +197,41 @@ static int m_curvature (lua_State *L) {
 }
 
 
+/* s:roots(y) -> an array of every t where the 1-D spline equals y */
+static int m_roots (lua_State *L) {
+  const spl_spline *s = tospline(L, 1);
+  const double y = (double)luaL_checknumber(L, 2);
+  size_t count, i;
+  double *ts;
+  spl_status st;
+  if (spl_roots(s, y, NULL, 0, &count, &st) != SPL_OK)
+    return lspl_argfail(L, 1, "roots", "%s", st.message);
+  ts = lspl_scratch(L, count);
+  spl_roots(s, y, ts, count, &count, NULL);
+  lua_createtable(L, (int)count, 0);
+  for (i = 0; i < count; i++) {
+    lua_pushnumber(L, ts[i]);
+    lua_rawseti(L, -2, (lua_Integer)i + 1);
+  }
+  return 1;
+}
+
+
+/* s:integral([t0, t1]) -> the integral of the 1-D spline */
+static int m_integral (lua_State *L) {
+  const spl_spline *s = tospline(L, 1);
+  double t0, t1, I;
+  spl_status st;
+  spl_domain(s, &t0, &t1);
+  t0 = (double)luaL_optnumber(L, 2, t0);
+  t1 = (double)luaL_optnumber(L, 3, t1);
+  if (spl_integral(s, t0, t1, &I, &st) != SPL_OK)
+    return lspl_argfail(L, 1, "integral", "%s", st.message);
+  lua_pushnumber(L, I);
+  return 1;
+}
+
+
 /* s:closed() -> true for a periodic spline */
 static int m_closed (lua_State *L) {
   lua_pushboolean(L, spl_end_of(tospline(L, 1), 0) == SPL_END_PERIODIC);
@@ -212,5 +247,7 @@ const luaL_Reg lspl_geometry_methods[] = {
   {"closest", m_closest},
   {"curvature", m_curvature},
   {"closed", m_closed},
+  {"roots", m_roots},
+  {"integral", m_integral},
   {NULL, NULL}
 };

@@ -351,6 +351,18 @@ SPL_API spl_code spl_boxes (const spl_spline *s, double *boxes,
 SPL_API spl_code spl_curvature (const spl_spline *s, double t, double *k,
                                 double *signed_k, spl_status *st);
 
+/* For a 1-D spline y(x): every t in the domain where the spline equals y,
+** ascending, into ts[0..cap-1]; *count is how many there are (it may
+** exceed cap: call again with more room). A segment equal to y all along
+** gives its start. @return SPL_OK, SPL_EARG (d != 1), SPL_ENONFINITE */
+SPL_API spl_code spl_roots (const spl_spline *s, double y, double *ts,
+                            size_t cap, size_t *count, spl_status *st);
+
+/* For a 1-D spline: the integral from t0 to t1 (both in the domain; t1 < t0
+** gives the negative), exact for the piecewise cubic. */
+SPL_API spl_code spl_integral (const spl_spline *s, double t0, double t1,
+                               double *I, spl_status *st);
+
 /* ------------------------------------------------------------------------
 ** Reading a spline (pointers stay valid while the spline lives)
 ** ---------------------------------------------------------------------- */

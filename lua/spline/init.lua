@@ -7,6 +7,7 @@
 local core = require "spline.core"
 local presets = require "spline.presets"
 local frames = require "spline.frames"
+local cut = require "spline.cut"
 
 local spline = {
   _VERSION = core._VERSION,
@@ -260,6 +261,8 @@ function View:length() return self.total end
 
 spline.methods.frenet = frames.frenet
 spline.methods.frames = frames.frames
+spline.methods.flatten = cut.flatten
+function spline.methods.split(s, t) return cut.split(s, t, fit) end
 
 --- The parameter t at distance d.
 function View:t(d)

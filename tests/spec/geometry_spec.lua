@@ -183,3 +183,75 @@ describe("frames", function()
     end)
   end)
 end)
+
+describe("split, flatten, roots and integrals", function()
+  local s = spline.fit(PATH, { tangents = "kb", continuity = -0.3 })
+
+  it("splits into two splines that trace the same curve", function()
+    local t0, t1 = s:domain()
+    for _, t in ipairs { 3.3, s:knots()[3], 0.01, t1 - 0.01 } do
+      local a, b = s:split(t)
+      assert.are.equal(t, select(2, a:domain()))
+      assert.are.equal(t, (b:domain()))
+      for i = 0, 40 do
+        local x = t0 + (t - t0) * i / 40
+        near({ a:eval(x) }, { s:eval(x) }, 1e-12)
+        local y = t + (t1 - t) * i / 40
+        near({ b:eval(y) }, { s:eval(y) }, 1e-12)
+      end
+    end
+    fails_with("t must lie inside the domain", function() return s:split(t0) end)
+  end)
+
+  it("flattens within the tolerance", function()
+    for _, tol in ipairs { 0.1, 0.01, 1e-4 } do
+      local line = s:flatten(tol)
+      assert.are.same(PATH[1], line[1])
+      near(line[#line], PATH[#PATH], 1e-12)
+      -- every sample of the curve is within tol of the polyline
+      for _, p in ipairs(s:sample(2000)) do
+        local best = math.huge
+        for i = 1, #line - 1 do
+          local a, b = line[i], line[i + 1]
+          local ab = (b[1] - a[1]) * (p[1] - a[1]) + (b[2] - a[2]) * (p[2] - a[2])
+          local ll = (b[1] - a[1]) ^ 2 + (b[2] - a[2]) ^ 2
+          local u = ll > 0 and math.max(0, math.min(1, ab / ll)) or 0
+          best = math.min(best, math.sqrt((a[1] + u * (b[1] - a[1]) - p[1]) ^ 2
+                                          + (a[2] + u * (b[2] - a[2]) - p[2]) ^ 2))
+        end
+        assert.is_true(best <= tol * (1 + 1e-9))
+      end
+    end
+    assert.is_true(#s:flatten(1e-4) > #s:flatten(0.1))
+    fails_with("tolerance must be a positive number, got 0", function()
+      return s:flatten(0)
+    end)
+  end)
+
+  it("finds every x where y(x) = y, and integrates", function()
+    local x = { 0, 1, 2, 3, 4, 5 }
+    local y = spline.fit({ 0, 2, -1, 1, 3, 0 }, { knots = x })
+    local r = y:roots(0.5)
+    assert.is_true(#r >= 4)
+    for i, t in ipairs(r) do
+      near(y:eval(t), 0.5, 1e-12)
+      if i > 1 then assert.is_true(t > r[i - 1]) end
+    end
+    assert.are.same({}, y:roots(100))
+    -- the integral of a reproduced cubic, against its antiderivative
+    local function p(t) return 1 + t - 0.5 * t * t + 0.1 * t ^ 3 end
+    local ys = {}
+    for i, t in ipairs(x) do ys[i] = p(t) end
+    local c = spline.fit(ys, { knots = x, ends = "notaknot" })
+    local function P(t) return t + t * t / 2 - t ^ 3 / 6 + 0.025 * t ^ 4 end
+    near(c:integral(), P(5) - P(0), 1e-12)
+    near(c:integral(1.5, 3.7), P(3.7) - P(1.5), 1e-12)
+    near(c:integral(3.7, 1.5), P(1.5) - P(3.7), 1e-12)
+    fails_with("roots needs a 1-D spline (got d = 2)", function()
+      return s:roots(1)
+    end)
+    fails_with("the integral needs a 1-D spline", function()
+      return s:integral()
+    end)
+  end)
+end)
