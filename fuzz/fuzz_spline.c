@@ -98,6 +98,37 @@ static void check_spline (const spl_spline *s, bytes *b) {
   }
   if (spl_eval_many(s, ts, 8, 0, many, NULL) == SPL_OK && scale < 1e300)
     CHECK(all_finite(many, 8 * d));
+  {  /* geometry: length and its inverse, bounds, the nearest point */
+    double cum[40], len, t, lo[4], hi[4], q[4], dist, boxes[2 * 4 * 40], kk;
+    double roots[64];
+    size_t cnt;
+    CHECK(spl_length_table(s, cum, NULL) == SPL_OK);
+    CHECK(spl_length(s, t0, t1, &len, NULL) == SPL_OK);
+    if (scale < 1e300) {
+      CHECK(isfinite(len) && len >= 0.0 && isfinite(cum[n - 1]));
+      if (spl_at_length(s, cum, cum[n - 1] * (double)byte(b) / 255.0, &t,
+                        NULL) == SPL_OK)
+        CHECK(t >= t0 && t <= t1);
+    }
+    CHECK(spl_bounds(s, (size_t)-1, lo, hi, NULL) == SPL_OK);
+    for (j = 0; j < d; j++) q[j] = number(b);
+    CHECK(spl_boxes_size(n, d) <= sizeof boxes / sizeof boxes[0]);
+    CHECK(spl_boxes(s, boxes, NULL) == SPL_OK);
+    if (spl_closest(s, q, boxes, &t, &dist, NULL) == SPL_OK) {
+      double t2, dist2;
+      CHECK(t >= t0 && t <= t1 && dist >= 0.0);
+      CHECK(spl_closest(s, q, NULL, &t2, &dist2, NULL) == SPL_OK);
+      /* the same minimum, to the precision the curve's own magnitude
+      ** allows (a point shared by two segments may differ in the last
+      ** bit as computed from either; coordinates of 1e132 beside a query
+      ** 1e30 away leave fewer digits) */
+      CHECK(fabs(dist2 - dist) <= 1e-9 * (dist + scale));
+    }
+    if (d >= 2) (void)spl_curvature(s, ts[0], &kk, NULL, NULL);
+    if (d == 1 && spl_roots(s, number(b), roots, 64, &cnt, NULL) == SPL_OK)
+      for (i = 0; i < cnt && i < 64; i++) CHECK(roots[i] >= t0 && roots[i] <= t1);
+    if (d == 1) (void)spl_integral(s, ts[1], ts[2], &len, NULL);
+  }
   {  /* outside the domain, by every extrapolation: never a crash */
     const double far = t1 + (t1 - t0) * (double)byte(b);
     spl_status st;

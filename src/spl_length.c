@@ -5,9 +5,9 @@
 ** |dP/du| du, so a segment's length is the integral of |Q(u)| over u,
 ** Q(u) = C_2 + 2 C_3 u + 3 C_4 u^2: free of the segment's scale. It is
 ** integrated by adaptive 8-point Gauss-Legendre: exact for a polynomial of
-** degree 15, split in halves until two halves agree with the whole to
-** SPL__LEN_TOL relative (a depth limit stops at cusps, where |Q| has a
-** kink). The inverse solves length(u) = L per segment by Newton's method
+** degree 15, split in halves until the halves agree with the whole to
+** SPL__LEN_TOL of the segment's length (a depth limit stops at cusps,
+** where |Q| has a kink). The inverse solves length(u) = L per segment by Newton's method
 ** (the derivative is |Q|) safeguarded by bisection.
 */
 #include <math.h>
@@ -15,8 +15,8 @@
 
 #include "spl_internal.h"
 
-#define SPL__LEN_TOL 1e-13   /* per piece; the totals are within 1e-12 */
-#define SPL__LEN_DEPTH 40
+#define SPL__LEN_TOL 1e-13   /* relative, per segment */
+#define SPL__LEN_DEPTH 30
 
 /* 8-point Gauss-Legendre on [-1, 1] (Abramowitz & Stegun, table 25.4). */
 static const double gl_x[4] = {0.1834346424956498, 0.5255324099163290,
@@ -62,13 +62,22 @@ static double gl8 (const speed *v, double a, double b) {
 }
 
 
+/* Halves until two halves agree with the whole to tol (absolute: each half
+** gets half of it, so the errors sum to at most the tolerance asked of the
+** whole segment, and a cusp costs a few levels, not a tree). */
 static double adapt (const speed *v, double a, double b, double whole,
-                     int depth) {
+                     double tol, int depth) {
   const double m = 0.5 * (a + b);
   const double l = gl8(v, a, m), r = gl8(v, m, b);
-  if (depth == 0 || fabs(l + r - whole) <= SPL__LEN_TOL * fabs(l + r))
-    return l + r;
-  return adapt(v, a, m, l, depth - 1) + adapt(v, m, b, r, depth - 1);
+  if (depth == 0 || fabs(l + r - whole) <= tol) return l + r;
+  return adapt(v, a, m, l, 0.5 * tol, depth - 1)
+       + adapt(v, m, b, r, 0.5 * tol, depth - 1);
+}
+
+
+static double integrate (const speed *v, double a, double b) {
+  const double whole = gl8(v, a, b);
+  return adapt(v, a, b, whole, SPL__LEN_TOL * fabs(whole), SPL__LEN_DEPTH);
 }
 
 
@@ -80,7 +89,7 @@ static double piece (const spl_spline *s, size_t k, double a, double b,
   v.C = C;
   v.d = s->d;
   if (b <= a) return 0.0;
-  return adapt(&v, a, b, gl8(&v, a, b), SPL__LEN_DEPTH);
+  return integrate(&v, a, b);
 }
 
 
@@ -167,8 +176,7 @@ spl_code spl_at_length (const spl_spline *s, const double *cum, double L,
   v.d = s->d;
   u = target / seg;  /* the chord guess */
   for (it = 0; it < 100; it++) {
-    const double f = adapt(&v, 0.0, u, gl8(&v, 0.0, u), SPL__LEN_DEPTH)
-                     - target;
+    const double f = integrate(&v, 0.0, u) - target;
     const double df = speed_at(&v, u);
     double nu;
     if (fabs(f) <= 1e-14 * seg) break;

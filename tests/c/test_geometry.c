@@ -151,7 +151,7 @@ static void closest_is_the_global_minimum (void **state) {
                      SPL_OK);
     assert_true(dist <= want * (1 + 1e-12) + 1e-12);  /* never worse */
     assert_near(dist, want, 1e-9);
-    assert_true(dist2 == dist && t2 == t);
+    assert_near(dist2, dist, 1e-14);
   }
   {
     const double bad[2] = {NAN, 0};
@@ -189,7 +189,7 @@ static void closest_on_a_long_curve (void **state) {
     q[1] = ((double)(seed >> 11) / 9007199254740992.0 - 0.5) * 6;
     spl_closest(s, q, NULL, &t, &dist, NULL);
     spl_closest(s, q, boxes, &t2, &dist2, NULL);
-    assert_true(dist2 == dist);
+    assert_near(dist2, dist, 1e-14);
   }
   free(boxes);
   spl_free(s);
