@@ -28,42 +28,41 @@ static void cache (lua_State *L) {
 }
 
 
-/* The cumulative length at each knot (n doubles), cached. */
-static const double *length_table (lua_State *L, const spl_spline *s) {
-  double *cum;
+typedef spl_code (*fill_fn) (const spl_spline *s, double *out,
+                             spl_status *st);
+
+
+/* The cached array `key` of `count` doubles, made by fill on first use. */
+static const double *cached (lua_State *L, const spl_spline *s,
+                             const char *key, size_t count, fill_fn fill,
+                             const char *fname) {
+  double *v;
   spl_status st;
   cache(L);
-  if (lua_getfield(L, -1, "cum") == LUA_TUSERDATA) {
-    cum = (double *)lua_touserdata(L, -1);
+  if (lua_getfield(L, -1, key) == LUA_TUSERDATA) {
+    v = (double *)lua_touserdata(L, -1);
     lua_pop(L, 2);
-    return cum;
+    return v;
   }
   lua_pop(L, 1);
-  cum = lspl_scratch(L, spl_count(s));
-  if (spl_length_table(s, cum, &st) != SPL_OK)
-    lspl_argfail(L, 1, "length", "%s", st.message);
-  lua_setfield(L, -2, "cum");
+  v = lspl_scratch(L, count);
+  if (fill(s, v, &st) != SPL_OK) lspl_argfail(L, 1, fname, "%s", st.message);
+  lua_setfield(L, -2, key);
   lua_pop(L, 1);
-  return cum;
+  return v;
 }
 
 
+/* The cumulative length at each knot (n doubles). */
+static const double *length_table (lua_State *L, const spl_spline *s) {
+  return cached(L, s, "cum", spl_count(s), spl_length_table, "length");
+}
+
+
+/* Every segment's box and the group boxes spl_closest prunes with. */
 static const double *boxes (lua_State *L, const spl_spline *s) {
-  double *b;
-  spl_status st;
-  cache(L);
-  if (lua_getfield(L, -1, "boxes") == LUA_TUSERDATA) {
-    b = (double *)lua_touserdata(L, -1);
-    lua_pop(L, 2);
-    return b;
-  }
-  lua_pop(L, 1);
-  b = lspl_scratch(L, spl_boxes_size(spl_count(s), spl_dim(s)));
-  if (spl_boxes(s, b, &st) != SPL_OK)
-    lspl_argfail(L, 1, "closest", "%s", st.message);
-  lua_setfield(L, -2, "boxes");
-  lua_pop(L, 1);
-  return b;
+  return cached(L, s, "boxes", spl_boxes_size(spl_count(s), spl_dim(s)),
+                spl_boxes, "closest");
 }
 
 

@@ -15,7 +15,7 @@
 #define GROUP 32  /* segments per group box, for pruning nearest points */
 
 
-static spl_code check (const spl_spline *s, spl_status *st) {
+spl_code spl__check_geometry (const spl_spline *s, spl_status *st) {
   if (s == NULL) return spl__fail(st, SPL_EARG, 0, "spline is NULL");
   if (!s->solved)
     return spl__fail(st, SPL_ESTATE, 0, "the spline has not been solved");
@@ -58,7 +58,7 @@ spl_code spl_bounds (const spl_spline *s, size_t k, double *lo, double *hi,
                      spl_status *st) {
   size_t j, a, b, i;
   spl_code rc;
-  if ((rc = check(s, st)) != SPL_OK) return rc;
+  if ((rc = spl__check_geometry(s, st)) != SPL_OK) return rc;
   if (k != (size_t)-1 && k + 1 >= s->n)
     return spl__fail(st, SPL_EARG, k, "segment %zu is out of range 1..%zu",
                      k + 1, s->n - 1);
@@ -81,7 +81,7 @@ spl_code spl_boxes (const spl_spline *s, double *boxes, spl_status *st) {
   double *group;
   size_t k, j;
   spl_code rc;
-  if ((rc = check(s, st)) != SPL_OK) return rc;
+  if ((rc = spl__check_geometry(s, st)) != SPL_OK) return rc;
   group = boxes + 2 * d * m;
   for (k = 0; k < m; k++) {
     double *lo = boxes + 2 * d * k, *hi = lo + d;
@@ -160,7 +160,7 @@ spl_code spl_closest (const spl_spline *s, const double *q,
   double best = INFINITY, bu = 0.0;
   size_t bk = 0, k, g, j;
   spl_code rc;
-  if ((rc = check(s, st)) != SPL_OK) return rc;
+  if ((rc = spl__check_geometry(s, st)) != SPL_OK) return rc;
   for (j = 0; j < d; j++)
     if (!isfinite(q[j]))
       return spl__fail(st, SPL_ENONFINITE, j, "coordinate %zu of the query "
@@ -207,7 +207,7 @@ spl_code spl_curvature (const spl_spline *s, double t, double *k,
   const double *v = D + (s ? s->d : 0), *a = v + (s ? s->d : 0);
   size_t j, d;
   spl_code rc;
-  if ((rc = check(s, st)) != SPL_OK) return rc;
+  if ((rc = spl__check_geometry(s, st)) != SPL_OK) return rc;
   d = s->d;
   if (d < 2)
     return spl__fail(st, SPL_EARG, 0, "curvature needs d >= 2 (got 1)");

@@ -137,6 +137,10 @@ spl_code spl__c2_tangents (const double *knots, const double *points,
 spl_code spl__refresh (spl_spline *s, size_t lo, size_t hi, int knots_ready,
                        spl_status *st);
 
+/* SPL_OK if s can take a geometric query: solved, d <= 64 (the stack
+** buffers' size) (spl_bounds.c). */
+spl_code spl__check_geometry (const spl_spline *s, spl_status *st);
+
 /* 1 if segment k's normalised coefficients (u = tau / h) are all within
 ** SPL__MAX_COORD: then its values stay finite over the segment. */
 int spl__segment_bounded (const spl_spline *s, size_t k);

@@ -93,17 +93,6 @@ static double piece (const spl_spline *s, size_t k, double a, double b,
 }
 
 
-static spl_code check_solved (const spl_spline *s, spl_status *st) {
-  if (s == NULL) return spl__fail(st, SPL_EARG, 0, "spline is NULL");
-  if (!s->solved)
-    return spl__fail(st, SPL_ESTATE, 0, "the spline has not been solved");
-  if (s->d > 64)
-    return spl__fail(st, SPL_EARG, 0, "arc length takes d <= 64 (got %zu)",
-                     s->d);
-  return SPL_OK;
-}
-
-
 /* t as (segment, u) inside the domain. */
 static void where (const spl_spline *s, double t, size_t *k, double *u) {
   double tau;
@@ -119,7 +108,7 @@ spl_code spl_length (const spl_spline *s, double t0, double t1, double *len,
   double C[4 * 64], lo, hi, total = 0.0, ua, ub;
   size_t ka, kb, k;
   spl_code rc;
-  if ((rc = check_solved(s, st)) != SPL_OK) return rc;
+  if ((rc = spl__check_geometry(s, st)) != SPL_OK) return rc;
   spl_domain(s, &lo, &hi);
   if (!(t0 >= lo && t0 <= hi) || !(t1 >= lo && t1 <= hi))
     return spl__fail(st, SPL_EDOMAIN, 0, "the range [%g, %g] is not inside "
@@ -141,7 +130,7 @@ spl_code spl_length_table (const spl_spline *s, double *cum, spl_status *st) {
   double C[4 * 64];
   size_t k;
   spl_code rc;
-  if ((rc = check_solved(s, st)) != SPL_OK) return rc;
+  if ((rc = spl__check_geometry(s, st)) != SPL_OK) return rc;
   cum[0] = 0.0;
   for (k = 0; k + 1 < s->n; k++) cum[k + 1] = cum[k] + piece(s, k, 0.0, 1.0, C);
   return SPL_OK;
@@ -156,7 +145,7 @@ spl_code spl_at_length (const spl_spline *s, const double *cum, double L,
   speed v;
   int it;
   spl_code rc;
-  if ((rc = check_solved(s, st)) != SPL_OK) return rc;
+  if ((rc = spl__check_geometry(s, st)) != SPL_OK) return rc;
   if (!(L >= 0.0 && L <= cum[n - 1]))
     return spl__fail(st, SPL_EDOMAIN, 0, "the distance %g is outside [0, "
                      "%g], the curve's length", L, cum[n - 1]);
