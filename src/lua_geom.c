@@ -150,13 +150,20 @@ static int m_sample (lua_State *L) {
 }
 
 
-/* s:bounds() -> lo, hi (points; numbers when d = 1) */
+/* s:bounds([k]) -> lo, hi (points; numbers when d = 1): of the whole curve,
+** or of segment k */
 static int m_bounds (lua_State *L) {
   const spl_spline *s = tospline(L, 1);
   const size_t d = spl_dim(s);
-  double *lo = lspl_scratch(L, 2 * d);
+  const lua_Integer k = luaL_optinteger(L, 2, 0);
+  double *lo;
   spl_status st;
-  if (spl_bounds(s, (size_t)-1, lo, lo + d, &st) != SPL_OK)
+  if (k < 0 || (size_t)k >= spl_count(s))
+    return lspl_argfail(L, 1, "bounds", "segment %d out of range 1..%d",
+                        (int)k, (int)spl_count(s) - 1);
+  lo = lspl_scratch(L, 2 * d);
+  if (spl_bounds(s, k == 0 ? (size_t)-1 : (size_t)k - 1, lo, lo + d, &st)
+      != SPL_OK)
     return lspl_argfail(L, 1, "bounds", "%s", st.message);
   lspl_push_point(L, lo, d);
   lspl_push_point(L, lo + d, d);

@@ -81,6 +81,16 @@ describe("bounds, closest, curvature", function()
     end
     near(lo, slo, 1e-7)
     near(hi, shi, 1e-7)
+    local k = s:knots()
+    for seg = 1, #k - 1 do  -- each segment's box holds its samples
+      local a, b = s:bounds(seg)
+      for i = 0, 200 do
+        local x, y = s:eval(k[seg] + (k[seg + 1] - k[seg]) * i / 200)
+        assert.is_true(x >= a[1] - 1e-12 and x <= b[1] + 1e-12)
+        assert.is_true(y >= a[2] - 1e-12 and y <= b[2] + 1e-12)
+      end
+    end
+    fails_with("segment 7 out of range 1..6", function() return s:bounds(7) end)
     local a, b = spline.fit({ 0, 2, -1, 1 }):bounds()
     assert.are.equal("number", type(a))
     assert.is_true(a <= -1 and b >= 2)
