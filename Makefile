@@ -30,7 +30,8 @@ CWARNS = -Wall -Wextra -pedantic -Wmissing-prototypes -Wstrict-prototypes \
          -Wshadow -Wcast-align -Wpointer-arith -Wc++-compat -Wformat=2
 ALL_CFLAGS = -std=c99 $(CWARNS) $(CFLAGS) -fPIC
 
-TEST_PKGS = gcc make lua5.4 liblua5.4-dev libcmocka-dev lua-busted luarocks
+TEST_PKGS = gcc g++ make pkg-config lua5.4 liblua5.4-dev libcmocka-dev \
+            lua-busted luarocks
 DEMO_PKGS = gcc make lua5.4 liblua5.4-dev
 
 B = build
@@ -42,7 +43,7 @@ C_TESTS = scipy identities eval errors memory blend rules edit index numbers \
 C_TEST_BIN = $(C_TESTS:%=$(B)/test_%)
 
 .PHONY: all lib module test check test-c test-lua test-rock demo run-demo \
-        sanitize san-check tsan-check memcheck fuzz bench bench-lua install \
+        sanitize san-check tsan-check memcheck fuzz embed bench bench-lua install \
         uninstall clean
 
 all: lib module
@@ -91,7 +92,9 @@ check: all $(C_TEST_BIN) $(B)/test_lua_oom
 	@sh tools/run-tests.sh $(C_TEST_BIN:%=./%) ./$(B)/test_lua_oom \
 	  "$(BUSTED) --lua=$(LUA) tests/spec" \
 	  "sh tools/check-readme-c.sh '$(CC)' '$(ALL_CFLAGS)' $(B)/libspline.a" \
-	  "$(MAKE) --no-print-directory test-rock"
+	  "$(MAKE) --no-print-directory test-rock" \
+	  "sh tests/install_check.sh '$(MAKE)' $(LUA)" \
+	  "$(MAKE) --no-print-directory embed"
 
 test-c: $(C_TEST_BIN)
 	@sh tools/run-tests.sh $(C_TEST_BIN:%=./%)
@@ -184,6 +187,17 @@ run-demo: all $(B)/quickstart_c
 $(B)/quickstart_c: examples/quickstart.c $(B)/libspline.a
 	$(CC) $(ALL_CFLAGS) -Isrc $< $(B)/libspline.a -lm -o $@
 
+# The embedding example: Lua and the module linked in statically.
+LUA_STATIC ?= /usr/lib/x86_64-linux-gnu/liblua$(LUA_VERSION).a
+
+$(B)/embed_host: examples/embed/host.c $(LUA_OBJ) $(B)/libspline.a
+	$(CC) $(ALL_CFLAGS) -I$(LUA_INCDIR) $< $(LUA_OBJ) $(B)/libspline.a \
+	  $(LUA_STATIC) -lm -ldl -o $@
+
+embed: $(B)/embed_host
+	@./$(B)/embed_host examples/embed/level.lua lua \
+	  && echo "embed: 1 passed, 0 failed"
+
 # ---------------------------------------------------------------- bench
 
 # Not part of `make test`: timings are noisy. GSL (libgsl-dev) is for the
@@ -205,6 +219,11 @@ bench-lua: module
 # ---------------------------------------------------------------- install
 
 install: all
+	install -d $(DESTDIR)$(LIBDIR)/pkgconfig
+	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@LIBDIR@|$(LIBDIR)|' \
+	  -e 's|@INCDIR@|$(INCDIR)|' \
+	  -e "s|@VERSION@|$$(sed -n 's/^#define SPL_VERSION \"\(.*\)\"/\1/p' src/spline.h)|" \
+	  spline.pc.in > $(DESTDIR)$(LIBDIR)/pkgconfig/spline.pc
 	install -d $(DESTDIR)$(LIBDIR) $(DESTDIR)$(INCDIR) \
 	  $(DESTDIR)$(LUA_CMODDIR)/spline $(DESTDIR)$(LUA_MODDIR)/spline
 	install -m 644 $(B)/libspline.a $(DESTDIR)$(LIBDIR)/libspline.a
@@ -216,7 +235,8 @@ install: all
 	  lua/spline/frames.lua lua/spline/cut.lua $(DESTDIR)$(LUA_MODDIR)/spline/
 
 uninstall:
-	rm -f $(DESTDIR)$(LIBDIR)/libspline.a $(DESTDIR)$(LIBDIR)/libspline.so \
+	rm -f $(DESTDIR)$(LIBDIR)/pkgconfig/spline.pc \
+	  $(DESTDIR)$(LIBDIR)/libspline.a $(DESTDIR)$(LIBDIR)/libspline.so \
 	  $(DESTDIR)$(LIBDIR)/libspline.so.0 $(DESTDIR)$(INCDIR)/spline.h \
 	  $(DESTDIR)$(LUA_CMODDIR)/spline/core.so \
 	  $(DESTDIR)$(LUA_MODDIR)/spline/init.lua \
