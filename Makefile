@@ -232,7 +232,8 @@ install: all
 	install -m 644 src/spline.h $(DESTDIR)$(INCDIR)/spline.h
 	install -m 755 $(B)/spline/core.so $(DESTDIR)$(LUA_CMODDIR)/spline/core.so
 	install -m 644 lua/spline/init.lua lua/spline/presets.lua \
-	  lua/spline/frames.lua lua/spline/cut.lua $(DESTDIR)$(LUA_MODDIR)/spline/
+	  lua/spline/frames.lua lua/spline/cut.lua lua/spline/recipe.lua \
+	  $(DESTDIR)$(LUA_MODDIR)/spline/
 
 uninstall:
 	rm -f $(DESTDIR)$(LIBDIR)/pkgconfig/spline.pc \
@@ -242,7 +243,8 @@ uninstall:
 	  $(DESTDIR)$(LUA_MODDIR)/spline/init.lua \
 	  $(DESTDIR)$(LUA_MODDIR)/spline/presets.lua \
 	  $(DESTDIR)$(LUA_MODDIR)/spline/frames.lua \
-	  $(DESTDIR)$(LUA_MODDIR)/spline/cut.lua
+	  $(DESTDIR)$(LUA_MODDIR)/spline/cut.lua \
+	  $(DESTDIR)$(LUA_MODDIR)/spline/recipe.lua
 
 clean:
 	rm -rf $(B)

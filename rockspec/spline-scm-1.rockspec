@@ -50,6 +50,7 @@ build = {
     ["spline.presets"] = "lua/spline/presets.lua",
     ["spline.frames"] = "lua/spline/frames.lua",
     ["spline.cut"] = "lua/spline/cut.lua",
+    ["spline.recipe"] = "lua/spline/recipe.lua",
   },
 }
 test_dependencies = { "busted" }

@@ -372,6 +372,28 @@ spl_end_kind spl_end_of (const spl_spline *s, int last) {
   return s->end_kind[last ? 1 : 0];
 }
 
+void spl_recipe (const spl_spline *s, spl_fit_opts *o) {
+  spl_end ends[2];
+  *o = spl_fit_opts_default();
+  o->param = SPL__FIXED_KNOTS(s) ? SPL_PARAM_KNOTS : s->param;
+  o->knots = SPL__KNOTS(s);
+  o->alpha = s->alpha;
+  o->t0 = s->t0;
+  spl__ends_of(s, ends);
+  o->first = ends[0];
+  o->last = ends[1];
+  o->extrapolate = s->extrap;
+  o->rule = s->rule;
+  o->tension = s->tension;
+  o->continuity = s->continuity;
+  o->bias = s->bias;
+  if (s->rule == SPL_RULE_GIVEN) {
+    o->tangents = SPL__TOUT(s);
+    o->tangents_in = SPL__TIN(s);
+  }
+}
+
+
 void spl_domain (const spl_spline *s, double *t_first, double *t_last) {
   if (t_first) *t_first = SPL__KNOTS(s)[0];
   if (t_last) *t_last = SPL__KNOTS(s)[s->n - 1];

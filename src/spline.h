@@ -388,6 +388,12 @@ SPL_API spl_rule spl_rule_of (const spl_spline *s);
 SPL_API spl_end_kind spl_end_of (const spl_spline *s, int last);
 SPL_API spl_extrap spl_extrap_of (const spl_spline *s);
 
+/* The options that rebuild s from spl_points(s): spl_fit(spl_points(s), n,
+** d, &opts, ...) gives the same spline. Pointers in opts (knots, end
+** values, given tangents) point into s. Scripted pieces appear as the data
+** they produced: explicit knots, end rows, given tangents. */
+SPL_API void spl_recipe (const spl_spline *s, spl_fit_opts *opts);
+
 /* ------------------------------------------------------------------------
 ** Blending functions (MATH.md, "Blending functions")
 ** ---------------------------------------------------------------------- */

@@ -8,6 +8,7 @@ local core = require "spline.core"
 local presets = require "spline.presets"
 local frames = require "spline.frames"
 local cut = require "spline.cut"
+local recipe = require "spline.recipe"
 
 local spline = {
   _VERSION = core._VERSION,
@@ -245,6 +246,15 @@ function fit(points, opts)
 end
 
 spline.fit = fit
+
+--- The text of a spline's recipe (versioned; docs/lua.md).
+spline.dump = recipe.dump
+
+--- The spline a recipe's text describes. Never runs code from the text.
+function spline.load(text)
+  local r = recipe.parse(text)
+  return fit(r.points, r)
+end
 
 --- A view of s by arc length: view:eval(distance) is the point that far
 -- along the curve from its start, for moving at constant speed (a camera,

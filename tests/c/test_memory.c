@@ -157,6 +157,40 @@ static void every_allocation_may_fail (void **state) {
 }
 
 
+/* spl_recipe gives back options that rebuild the same spline, for every
+** kind of recipe. */
+static void recipe_rebuilds_the_spline (void **state) {
+  static const double p[] = {0, 0, 1, 2, 3, 3, 4, 1, 6, 0};
+  static const double knots[] = {0, 1, 2.5, 3, 5}, v[] = {1, -1};
+  static const double tan[] = {1, 0, 0, 1, 1, 1, -1, 0, 0, -1};
+  spl_fit_opts o[4];
+  size_t c, i;
+  (void)state;
+  for (c = 0; c < 4; c++) o[c] = spl_fit_opts_default();
+  o[1].param = SPL_PARAM_KNOTS; o[1].knots = knots;
+  o[1].first.kind = SPL_END_ROW; o[1].first.a = 1; o[1].first.b = 0.5;
+  o[1].first.value = v; o[1].last.kind = SPL_END_NOTAKNOT;
+  o[2].rule = SPL_RULE_KB; o[2].continuity = 0.4; o[2].param = SPL_PARAM_POWER;
+  o[2].alpha = 0.3; o[2].t0 = 7; o[2].extrapolate = SPL_EXTRAP_LINEAR;
+  o[3].rule = SPL_RULE_GIVEN; o[3].tangents = tan; o[3].last.kind = SPL_END_SECOND;
+  o[3].last.value = v;
+  for (c = 0; c < 4; c++) {
+    spl_spline *a = fit_ok(p, 5, 2, &o[c]), *b;
+    spl_fit_opts r;
+    spl_recipe(a, &r);
+    b = fit_ok(spl_points(a), 5, 2, &r);
+    for (i = 0; i < 5; i++) assert_true(spl_knots(a)[i] == spl_knots(b)[i]);
+    for (i = 0; i < 10; i++) {
+      assert_true(spl_tangents_out(a)[i] == spl_tangents_out(b)[i]);
+      assert_true(spl_tangents_in(a)[i] == spl_tangents_in(b)[i]);
+    }
+    assert_int_equal(spl_extrap_of(b), spl_extrap_of(a));
+    spl_free(a);
+    spl_free(b);
+  }
+}
+
+
 int main (void) {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(one_block_through_the_hook),
@@ -165,6 +199,7 @@ int main (void) {
     cmocka_unit_test(placed_equals_allocated_and_allocates_nothing),
     cmocka_unit_test(knots_for_matches_the_fit),
     cmocka_unit_test(every_allocation_may_fail),
+    cmocka_unit_test(recipe_rebuilds_the_spline),
   };
   return cmocka_run_group_tests_name("memory", tests, NULL, NULL);
 }
