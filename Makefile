@@ -43,7 +43,8 @@ C_TESTS = scipy identities eval errors memory blend rules edit index numbers \
 C_TEST_BIN = $(C_TESTS:%=$(B)/test_%)
 
 .PHONY: all lib module test check test-c test-lua test-rock demo run-demo \
-        sanitize san-check tsan-check memcheck fuzz embed bench bench-lua install \
+        sanitize san-check tsan-check memcheck fuzz embed plots-check pictures \
+        bench bench-lua install \
         uninstall clean
 
 all: lib module
@@ -94,7 +95,8 @@ check: all $(C_TEST_BIN) $(B)/test_lua_oom
 	  "sh tools/check-readme-c.sh '$(CC)' '$(ALL_CFLAGS)' $(B)/libspline.a" \
 	  "$(MAKE) --no-print-directory test-rock" \
 	  "sh tests/install_check.sh '$(MAKE)' $(LUA)" \
-	  "$(MAKE) --no-print-directory embed"
+	  "$(MAKE) --no-print-directory embed" \
+	  "$(MAKE) --no-print-directory plots-check"
 
 test-c: $(C_TEST_BIN)
 	@sh tools/run-tests.sh $(C_TEST_BIN:%=./%)
@@ -197,6 +199,22 @@ $(B)/embed_host: examples/embed/host.c $(LUA_OBJ) $(B)/libspline.a
 embed: $(B)/embed_host
 	@./$(B)/embed_host examples/embed/level.lua lua \
 	  && echo "embed: 1 passed, 0 failed"
+
+# The pictures: examples/plot.lua writes SVGs; `make pictures` renders the
+# committed PNGs (Debian's librsvg2-bin); `make test` checks the script runs.
+plots-check: module
+	@mkdir -p $(B)/plots
+	@LUA_PATH="./lua/?.lua;./lua/?/init.lua" LUA_CPATH="./$(B)/?.so" \
+	  $(LUA) examples/plot.lua $(B)/plots >/dev/null
+	@for f in params ends periodic rules; do \
+	  grep -q "</svg>" $(B)/plots/$$f.svg || exit 1; done
+	@echo "plots: 1 passed, 0 failed"
+
+pictures: module
+	@sh tools/ensure-deps.sh librsvg2-bin
+	LUA_PATH="./lua/?.lua;./lua/?/init.lua" LUA_CPATH="./$(B)/?.so" \
+	  $(LUA) examples/plot.lua docs/img
+	for f in docs/img/*.svg; do rsvg-convert -w 640 "$$f" -o "$${f%.svg}.png"; done
 
 # ---------------------------------------------------------------- bench
 
