@@ -1,10 +1,16 @@
 # Makefile -- libspline (the C core, no Lua needed) and the Lua 5.4 module
-# "spline" (spline.core in C, spline and spline.presets in Lua).
+# "spline" (spline.core in C, lua/spline/*.lua on top).
 #
 #   make            the static and shared core, and the Lua module
-#   make test       installs what is missing, then every test (cmocka,
-#                   busted under Lua 5.4, the rockspec in a scratch tree)
+#   make test       installs what is missing, then every test: the cmocka
+#                   suites, the busted specs under Lua 5.4, the rockspec in
+#                   a scratch tree, an install check, the embedding host
 #   make demo       installs what is missing, then runs the examples
+#   make sanitize   the tests under ASan + UBSan, the threads test under TSan
+#   make memcheck   the tests under valgrind
+#   make fuzz       the libFuzzer target for FUZZ_SECONDS (default 60)
+#   make bench, make bench-lua   timings (never part of make test)
+#   make embed, make pictures    the static host; the README's PNGs
 #   make install    PREFIX=/usr/local DESTDIR= (both honoured)
 #   make uninstall, make clean
 #
