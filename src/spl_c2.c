@@ -112,7 +112,7 @@ static spl_code open_tangents (const double *T, const double *P, size_t n,
                                size_t d, const spl_end ends[2], double *tan,
                                double *scratch, spl_status *st) {
   /* scratch: dl[n-1] dg[n] du[n-1] du2[n-2] piv[n bytes]: 4n-4 doubles and
-  ** n bytes, within the 5n-4 doubles of tan_in + coeffs (spl_internal.h) */
+  ** n bytes, within tan_in plus the slack (SPL__SCRATCH_NEED) */
   double *dl = scratch, *dg = dl + (n - 1), *du = dg + n, *du2 = du + (n - 1);
   unsigned char *piv = (unsigned char *)(du2 + (n - 2));
   const int parabola = n == 3 && ends[0].kind == SPL_END_NOTAKNOT

@@ -1,6 +1,7 @@
 /*
 ** spl_rules.c -- the tangent rules, and the one path every fit and edit
-** takes: knots, then tangents by the rule, then segment coefficients.
+** takes: knots, then tangents by the rule (the evaluator derives each
+** segment's coefficients from them).
 **
 ** MATH.md, "Formulas for the local rules". A local rule's tangent at a point
 ** depends only on its neighbours (two on each side for Akima), so an edit
