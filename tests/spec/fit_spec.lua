@@ -143,11 +143,7 @@ describe("spline.fit", function()
 
     it("closes a curve whose last point is the first up to rounding",
        function()
-      local pts = {}
-      for i = 0, 8 do
-        local a = 2 * math.pi * i / 8
-        pts[#pts + 1] = { math.cos(a), math.sin(a) }
-      end
+      local pts = support.ellipse(8, 1, 1)
       local s = spline.fit(pts, { ends = "periodic", param = "centripetal" })
       assert.are.same(s:points()[1], s:points()[9])
     end)

@@ -36,11 +36,7 @@ describe("arc length", function()
 
   it("gives a view that moves at constant speed, wrapping when closed",
      function()
-    local loop = {}
-    for i = 0, 12 do
-      local a = 2 * math.pi * i / 12
-      loop[#loop + 1] = { 3 * math.cos(a), 2 * math.sin(a) }
-    end
+    local loop = support.ellipse(12, 3, 2)
     local c = spline.fit(loop, { ends = "periodic", param = "centripetal" })
     local view = c:by_length()
     local L = view:length()
@@ -122,11 +118,7 @@ describe("bounds, closest, curvature", function()
   end)
 
   it("gives curvature, signed in 2-D", function()
-    local circle = {}
-    for i = 0, 64 do
-      local a = 2 * math.pi * i / 64
-      circle[#circle + 1] = { 2 * math.cos(a), 2 * math.sin(a) }
-    end
+    local circle = support.ellipse(64, 2, 2)
     local c = spline.fit(circle, { ends = "periodic" })
     local k, sk = c:curvature(1.0)
     near(k, 0.5, 1e-3)
@@ -168,11 +160,7 @@ describe("frames", function()
 
   it("keeps rotation-minimising frames from twisting on a planar loop",
      function()
-    local c = {}
-    for i = 0, 32 do
-      local a = 2 * math.pi * i / 32
-      c[#c + 1] = { math.cos(a), math.sin(a), 0 }
-    end
+    local c = support.ellipse(32, 1, 1, 0)
     local s = spline.fit(c, { ends = "periodic" })
     for _, f in ipairs(s:frames(100, "length", { 0, 0, 1 })) do
       near(f.normal, { 0, 0, 1 }, 1e-9)  -- the plane's normal throughout

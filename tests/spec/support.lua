@@ -28,6 +28,18 @@ function support.near(a, b, tol)
   end
 end
 
+-- m + 1 points round an ellipse (radii rx, ry), the last equal to the
+-- first, counter-clockwise; with z given, 3-D points in the plane z.
+function support.ellipse(m, rx, ry, z)
+  local pts = {}
+  for i = 0, m do
+    local a = 2 * math.pi * i / m
+    pts[#pts + 1] = z and { rx * math.cos(a), ry * math.sin(a), z }
+                      or { rx * math.cos(a), ry * math.sin(a) }
+  end
+  return pts
+end
+
 -- Pack multiple returns (the coordinates of a point) into an array.
 function support.pack(...) return { ... } end
 
