@@ -6,6 +6,7 @@
 #                   suites, the busted specs under Lua 5.4, the rockspec in
 #                   a scratch tree, an install check, the embedding host
 #   make demo       installs what is missing, then runs the examples
+#   make test-compat  the specs under Lua 5.3, 5.1 and LuaJIT 2.1
 #   make sanitize   the tests under ASan + UBSan, the threads test under TSan
 #   make memcheck   the tests under valgrind
 #   make fuzz       the libFuzzer target for FUZZ_SECONDS (default 60)
@@ -49,7 +50,8 @@ C_TESTS = scipy identities eval errors memory blend rules edit index numbers \
 C_TEST_BIN = $(C_TESTS:%=$(B)/test_%)
 
 .PHONY: all lib module test check test-c test-lua test-rock demo run-demo \
-        sanitize san-check tsan-check memcheck fuzz embed plots-check pictures \
+        test-compat sanitize san-check tsan-check memcheck fuzz embed \
+        plots-check pictures \
         bench bench-lua install \
         uninstall clean
 
@@ -66,7 +68,7 @@ $(B)/obj/%.o: src/%.c $(CORE_HDR)
 LUA_SRC = $(wildcard src/lua_*.c)
 LUA_OBJ = $(LUA_SRC:src/%.c=$(B)/obj/%.o)
 
-$(B)/obj/lua_%.o: src/lua_%.c src/lua_spline_int.h src/spline.h
+$(B)/obj/lua_%.o: src/lua_%.c src/lua_spline_int.h src/lua_compat.h src/spline.h
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) -I$(LUA_INCDIR) -c $< -o $@
 
@@ -122,6 +124,23 @@ test-rock:
 	  LUA_PATH="$(CURDIR)/$(B)/rocktree/share/lua/$(LUA_VERSION)/?.lua;$(CURDIR)/$(B)/rocktree/share/lua/$(LUA_VERSION)/?/init.lua" \
 	  LUA_CPATH="$(CURDIR)/$(B)/rocktree/lib/lua/$(LUA_VERSION)/?.so" \
 	  $(LUA) $(CURDIR)/tests/rock_check.lua
+
+# make test-compat: the module built against Lua 5.3, 5.1 and LuaJIT 2.1
+# (src/lua_compat.h), and the busted specs under each.
+COMPAT_PKGS = lua5.3 liblua5.3-dev lua5.1 liblua5.1-0-dev luajit \
+              libluajit-5.1-dev lua-busted
+COMPAT = 5.3:lua5.3:/usr/include/lua5.3 5.1:lua5.1:/usr/include/lua5.1 \
+         jit:luajit:/usr/include/luajit-2.1
+
+test-compat:
+	@sh tools/ensure-deps.sh $(COMPAT_PKGS)
+	@for c in $(COMPAT); do \
+	  v=$${c%%:*}; rest=$${c#*:}; lua=$${rest%%:*}; inc=$${rest#*:}; \
+	  mkdir -p $(B)/compat-$$v/spline; \
+	  $(CC) -std=c99 $(CWARNS) -O2 -fPIC $(LIBFLAG) -Isrc -I$$inc \
+	    $(LUA_SRC) $(CORE_SRC) -lm -o $(B)/compat-$$v/spline/core.so || exit 1; \
+	done
+	@sh tools/run-tests.sh $(foreach c,$(COMPAT),"$(word 2,$(subst :, ,$(c))) -e 'print(\"compat: \" .. (jit and jit.version or _VERSION))' && $(BUSTED) --lua=$(word 2,$(subst :, ,$(c))) --cpath='./$(B)/compat-$(word 1,$(subst :, ,$(c)))/?.so' tests/spec")
 
 # ---------------------------------------------------------------- robustness
 

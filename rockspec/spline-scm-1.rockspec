@@ -17,7 +17,7 @@ description = {
   license = "MIT",
 }
 dependencies = {
-  "lua >= 5.4, < 5.5",
+  "lua >= 5.1, < 5.5",  -- 5.4; 5.3, 5.1 and LuaJIT through src/lua_compat.h
 }
 build = {
   type = "builtin",

@@ -176,7 +176,8 @@ static const double *read_tangents (lua_State *L, int t, size_t n, size_t d,
   t = lua_absindex(L, t);
   if (lua_rawlen(L, t) != n)
     lspl_argfail(L, 2, "fit", "%s has %d tangents, expected %d",
-            lua_pushlstring(L, what, strlen(what) - 4),  /* less "[%d]" */
+            (lua_pushlstring(L, what, strlen(what) - 4),  /* less "[%d]" */
+             lua_tostring(L, -1)),
             (int)lua_rawlen(L, t), (int)n);
   v = lspl_scratch(L, n * d);
   lua_insert(L, t);  /* below the table: it stays alive */

@@ -184,8 +184,13 @@ static int eval_at (lua_State *L, const spl_spline *s, int order,
     return 1;
   }
   else {
-    const double t = (double)luaL_checknumber(L, 2);
+    /* checked here, not by luaL_checknumber: the same message whichever
+    ** Lua (LuaJIT does not see a method call in a closure) */
+    const double t = (double)lua_tonumber(L, 2);
     size_t j;
+    if (lua_type(L, 2) != LUA_TNUMBER)
+      return lspl_argfail(L, 1, fname, "number expected, got %s",
+                          luaL_typename(L, 2));
     luaL_checkstack(L, (int)d + 2, "too many coordinates");
     if (d <= 16) {  /* the common case: no temporary at all */
       double out[16];

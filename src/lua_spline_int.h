@@ -10,6 +10,7 @@
 #include "lua.h"
 #include "lauxlib.h"
 
+#include "lua_compat.h"
 #include "spline.h"
 
 #define SPLINE_T "spline"  /* the metatable's name, seen in messages */

@@ -39,9 +39,10 @@ local function raise(msg)
   error(msg, level)
 end
 
--- Raise "bad argument #arg to 'fit' (msg)".
-local function fail(arg, msg, ...)
-  raise(("bad argument #%d to 'fit' (%s)"):format(arg, msg:format(...)))
+-- Raise "bad argument #n to 'fit' (msg)". (Not named arg: Lua 5.1 gives a
+-- vararg function an implicit local of that name.)
+local function fail(n, msg, ...)
+  raise(("bad argument #%d to 'fit' (%s)"):format(n, msg:format(...)))
 end
 
 local function names_of(t)

@@ -3,7 +3,7 @@ local spline = require "spline"
 
 local function lua_blocks(path)
   local f = assert(io.open(path))
-  local text = f:read("a")
+  local text = f:read("*a")
   f:close()
   local blocks = {}
   for body in text:gmatch("```lua\n(.-)```") do blocks[#blocks + 1] = body end
@@ -20,7 +20,13 @@ for _, path in ipairs { "README.md", "docs/lua.md" } do
       it("example " .. i .. " runs", function()
         local env = setmetatable({ spline = spline, print = function() end },
                                  { __index = _G })
-        local chunk = assert(load(code, path .. " example " .. i, "t", env))
+        local chunk
+        if setfenv then  -- Lua 5.1 and LuaJIT
+          chunk = assert(loadstring(code, path .. " example " .. i))
+          setfenv(chunk, env)
+        else
+          chunk = assert(load(code, path .. " example " .. i, "t", env))
+        end
         chunk()
       end)
     end
