@@ -207,18 +207,14 @@ static int m_curvature (lua_State *L) {
 static int m_roots (lua_State *L) {
   const spl_spline *s = tospline(L, 1);
   const double y = (double)luaL_checknumber(L, 2);
-  size_t count, i;
+  size_t count;
   double *ts;
   spl_status st;
   if (spl_roots(s, y, NULL, 0, &count, &st) != SPL_OK)
     return lspl_argfail(L, 1, "roots", "%s", st.message);
   ts = lspl_scratch(L, count);
   spl_roots(s, y, ts, count, &count, NULL);
-  lua_createtable(L, (int)count, 0);
-  for (i = 0; i < count; i++) {
-    lua_pushnumber(L, ts[i]);
-    lua_rawseti(L, -2, (lua_Integer)i + 1);
-  }
+  lspl_push_points(L, ts, count, 1);
   return 1;
 }
 

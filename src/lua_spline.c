@@ -73,7 +73,7 @@ static int l_fit (lua_State *L) {
 static int l_knots_for (lua_State *L) {
   spl_fit_opts fo;
   spl_status st;
-  size_t n, d, i;
+  size_t n, d;
   double *p, *k;
   d = lspl_points_dim(L, &n);
   p = lspl_scratch(L, n * d);
@@ -82,11 +82,7 @@ static int l_knots_for (lua_State *L) {
   lspl_read_opts(L, n, d, &fo);
   if (spl_knots_for(p, n, d, &fo, k, &st) != SPL_OK)
     return lspl_fit_error(L, &st, &fo);
-  lua_createtable(L, (int)n, 0);
-  for (i = 0; i < n; i++) {
-    lua_pushnumber(L, k[i]);
-    lua_rawseti(L, -2, (lua_Integer)i + 1);
-  }
+  lspl_push_points(L, k, n, 1);
   return 1;
 }
 
