@@ -174,7 +174,7 @@ spl_code spl_insert_into (const spl_spline *src, size_t k, const double *p,
     SPL__TOUT(s)[k * d + j] = SPL__TIN(s)[k * d + j] =
       tangent != NULL ? tangent[j] : 0.0;
   if ((rc = spl__refresh(s, k, k, 0, st)) != SPL_OK) return rc;
-  spl__build_index(s);
+  if (SPL__FIXED_KNOTS(s)) spl__build_index(s);  /* else refresh rebuilt it */
   s->solved = 1;
   *out = s;
   return SPL_OK;
@@ -199,7 +199,7 @@ spl_code spl_remove_into (const spl_spline *src, size_t k, void *mem,
   splice(SPL__TIN(s), SPL__TIN(src), n, d, (size_t)-1, k);
   rc = spl__refresh(s, k > 0 ? k - 1 : 0, k < n - 1 ? k : n - 2, 0, st);
   if (rc != SPL_OK) return rc;
-  spl__build_index(s);
+  if (SPL__FIXED_KNOTS(s)) spl__build_index(s);  /* else refresh rebuilt it */
   s->solved = 1;
   *out = s;
   return SPL_OK;

@@ -142,6 +142,20 @@ static void index_follows_edits (void **state) {
     assert_int_equal(k, reference_segment(spl_knots(s), 41, t));
   }
   spl_free(s);
+  /* chord lengths: an edit recomputes the knots, and the index with them */
+  for (i = 0; i < 40; i++) y[i] = (double)i + 0.3 * (double)(i % 3);
+  s = fit_ok(y, 40, 1, NULL);
+  pt[0] = 30.25;
+  assert_int_equal(spl_insert(&s, 30, pt, 0.0, NULL, NULL), SPL_OK);
+  assert_int_equal(spl_remove(&s, 5, NULL), SPL_OK);
+  for (i = 0; i < 200; i++) {
+    double t1, t;
+    spl_domain(s, NULL, &t1);
+    t = t1 * rnd(&seed);
+    assert_int_equal(spl_locate(s, t, &k, NULL, NULL, NULL), SPL_OK);
+    assert_int_equal(k, reference_segment(spl_knots(s), 40, t));
+  }
+  spl_free(s);
 }
 
 
