@@ -44,12 +44,13 @@ DEMO_PKGS = gcc make lua5.4 liblua5.4-dev
 B = build
 CORE_SRC = $(wildcard src/spl_*.c)
 CORE_OBJ = $(CORE_SRC:src/%.c=$(B)/obj/%.o)
-CORE_HDR = src/spline.h src/spl_internal.h src/spl_tridiag.h
+CORE_HDR = src/spline.h $(wildcard src/spl_*.h)
 C_TESTS = scipy identities eval errors memory blend rules edit index numbers \
-          threads big geometry
+          threads big geometry attach
 C_TEST_BIN = $(C_TESTS:%=$(B)/test_%)
 
 .PHONY: all lib module test check test-c test-lua test-rock demo run-demo \
+        layers-check eval-only-check \
         test-compat sanitize san-check tsan-check memcheck fuzz embed \
         plots-check pictures \
         bench bench-lua install \
@@ -66,13 +67,15 @@ $(B)/obj/%.o: src/%.c $(CORE_HDR)
 
 # The binding's files are the only ones that see a Lua header.
 LUA_SRC = $(wildcard src/lua_*.c)
+LUA_MODS = $(wildcard lua/spline/*.lua)
 LUA_OBJ = $(LUA_SRC:src/%.c=$(B)/obj/%.o)
 
-$(B)/obj/lua_%.o: src/lua_%.c src/lua_spline_int.h src/lua_compat.h src/spline.h
+$(B)/obj/lua_%.o: src/lua_%.c src/lua_binding.h src/lua_compat.h src/spline.h
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) -I$(LUA_INCDIR) -c $< -o $@
 
 $(B)/libspline.a: $(CORE_OBJ)
+	@rm -f $@
 	$(AR) rcs $@ $(CORE_OBJ)
 
 $(B)/libspline.so: $(CORE_OBJ)
@@ -91,6 +94,26 @@ $(B)/test_lua_oom: tests/c/test_lua_oom.c tests/c/helpers.h $(LUA_OBJ) $(B)/libs
 	$(CC) $(ALL_CFLAGS) -Isrc -I$(LUA_INCDIR) $< $(LUA_OBJ) $(B)/libspline.a \
 	  -llua$(LUA_VERSION) -lcmocka -lm -o $@
 
+# The layers (src/LAYERS): every object's dependencies run down them.
+layers-check: $(CORE_OBJ) $(LUA_OBJ)
+	@sh tools/check-layers.sh src/LAYERS $(CORE_OBJ) $(LUA_OBJ)
+
+# An evaluate-only program linked from the evaluation layers alone: a block
+# baked by the whole library must evaluate the same, bit for bit.
+EVAL_ONLY_OBJ = $(addprefix $(B)/obj/,spl_status.o spl_kinds.o spl_block.o \
+                  spl_knots.o \
+                  spl_segment.o spl_index.o spl_eval.o spl_attach.o)
+
+$(B)/eval_only: tests/c/eval_only.c $(EVAL_ONLY_OBJ)
+	$(CC) $(ALL_CFLAGS) -Isrc $< $(EVAL_ONLY_OBJ) -lm -o $@
+
+$(B)/bake: tests/c/bake.c $(B)/libspline.a
+	$(CC) $(ALL_CFLAGS) -Isrc $< $(B)/libspline.a -lm -o $@
+
+eval-only-check: $(B)/eval_only $(B)/bake
+	@./$(B)/bake $(B)/baked.block $(B)/baked.values
+	@./$(B)/eval_only $(B)/baked.block $(B)/baked.values
+
 # ---------------------------------------------------------------- tests
 
 test:
@@ -98,7 +121,10 @@ test:
 	@$(MAKE) --no-print-directory check
 
 check: all $(C_TEST_BIN) $(B)/test_lua_oom
-	@sh tools/run-tests.sh $(C_TEST_BIN:%=./%) ./$(B)/test_lua_oom \
+	@sh tools/run-tests.sh \
+	  "$(MAKE) --no-print-directory layers-check" \
+	  "$(MAKE) --no-print-directory eval-only-check" \
+	  $(C_TEST_BIN:%=./%) ./$(B)/test_lua_oom \
 	  "$(BUSTED) --lua=$(LUA) tests/spec" \
 	  "sh tools/check-readme-c.sh '$(CC)' '$(ALL_CFLAGS)' $(B)/libspline.a" \
 	  "$(MAKE) --no-print-directory test-rock" \
@@ -115,6 +141,9 @@ test-lua: module
 # The rockspec, built offline from a copy of the sources (luarocks' builtin
 # backend compiles in place) into a scratch tree, then required from there.
 test-rock:
+	@for f in $(CORE_SRC) $(LUA_SRC) $(LUA_MODS); do \
+	  grep -q "\"$$f\"" rockspec/spline-scm-1.rockspec \
+	    || { echo "rockspec: $$f is not listed"; exit 1; }; done
 	@rm -rf $(B)/rocksrc $(B)/rocktree && mkdir -p $(B)/rocksrc
 	@cp -r src lua rockspec $(B)/rocksrc/
 	@cd $(B)/rocksrc && $(LUAROCKS) --lua-version $(LUA_VERSION) \
@@ -274,20 +303,14 @@ install: all
 	ln -sf libspline.so.0 $(DESTDIR)$(LIBDIR)/libspline.so
 	install -m 644 src/spline.h $(DESTDIR)$(INCDIR)/spline.h
 	install -m 755 $(B)/spline/core.so $(DESTDIR)$(LUA_CMODDIR)/spline/core.so
-	install -m 644 lua/spline/init.lua lua/spline/presets.lua \
-	  lua/spline/frames.lua lua/spline/cut.lua lua/spline/recipe.lua \
-	  $(DESTDIR)$(LUA_MODDIR)/spline/
+	install -m 644 $(LUA_MODS) $(DESTDIR)$(LUA_MODDIR)/spline/
 
 uninstall:
 	rm -f $(DESTDIR)$(LIBDIR)/pkgconfig/spline.pc \
 	  $(DESTDIR)$(LIBDIR)/libspline.a $(DESTDIR)$(LIBDIR)/libspline.so \
 	  $(DESTDIR)$(LIBDIR)/libspline.so.0 $(DESTDIR)$(INCDIR)/spline.h \
 	  $(DESTDIR)$(LUA_CMODDIR)/spline/core.so \
-	  $(DESTDIR)$(LUA_MODDIR)/spline/init.lua \
-	  $(DESTDIR)$(LUA_MODDIR)/spline/presets.lua \
-	  $(DESTDIR)$(LUA_MODDIR)/spline/frames.lua \
-	  $(DESTDIR)$(LUA_MODDIR)/spline/cut.lua \
-	  $(DESTDIR)$(LUA_MODDIR)/spline/recipe.lua
+	  $(LUA_MODS:lua/spline/%=$(DESTDIR)$(LUA_MODDIR)/spline/%)
 
 clean:
 	rm -rf $(B)

@@ -159,7 +159,7 @@ int LLVMFuzzerTestOneInput (const uint8_t *data, size_t size) {
   o.first.b = number(&b);
   o.last.a = number(&b);
   o.last.b = number(&b);
-  o.rule = (spl_rule)(byte(&b) % 8);
+  o.rule = (spl_rule)(byte(&b) % 9);
   o.tension = number(&b);
   o.continuity = number(&b);
   o.bias = number(&b);
@@ -199,6 +199,18 @@ int LLVMFuzzerTestOneInput (const uint8_t *data, size_t size) {
       if (rc != SPL_OK) CHECK(st.message[0] != '\0');
       CHECK(spl_is_solved(s));
       check_spline(s, &b);
+    }
+    {  /* a baked copy, maybe damaged in one byte: refused, or a spline */
+      const size_t bytes = spl_size(spl_count(s), d);
+      double *mem = (double *)malloc(bytes);
+      spl_spline *c, *a;
+      CHECK(mem != NULL);
+      CHECK(spl_copy(s, mem, bytes, &c, &st) == SPL_OK);
+      if (byte(&b) & 1)
+        ((uint8_t *)mem)[(size_t)byte(&b) * 7 % bytes] = (uint8_t)byte(&b);
+      if (spl_attach(mem, bytes, &a, &st) == SPL_OK) check_spline(a, &b);
+      else CHECK(st.message[0] != '\0');
+      free(mem);
     }
     spl_free(s);
   }

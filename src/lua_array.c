@@ -8,7 +8,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "lua_spline_int.h"
+#include "lua_binding.h"
 
 
 static lspl_array *check_array (lua_State *L, int i) {

@@ -1,29 +1,30 @@
 /*
 ** lua_geom.c -- the geometry methods of a spline object: length, the
 ** inverse, sampling in t or in arc length, bounds, the nearest point,
-** curvature. The length table and the boxes a query needs are built on
-** first use and kept as the object's user value 4 (userdata, so the GC
-** owns them); every edit drops them.
+** curvature, y(x) roots and integrals. The length table and the boxes a
+** query needs are built on first use and kept in the object's cache (user
+** value LSPL_UV_CACHE: userdata, so the GC owns them); every edit drops
+** them.
 */
 #include <math.h>
 #include <string.h>
 
-#include "lua_spline_int.h"
+#include "lua_binding.h"
 
 
 void lspl_forget_geometry (lua_State *L, int obj) {
   lua_pushnil(L);
-  lua_setiuservalue(L, obj, 4);
+  lua_setiuservalue(L, obj, LSPL_UV_CACHE);
 }
 
 
 /* The cache table of the object at index 1, left on the stack. */
 static void cache (lua_State *L) {
-  if (lua_getiuservalue(L, 1, 4) != LUA_TTABLE) {
+  if (lua_getiuservalue(L, 1, LSPL_UV_CACHE) != LUA_TTABLE) {
     lua_pop(L, 1);
     lua_newtable(L);
     lua_pushvalue(L, -1);
-    lua_setiuservalue(L, 1, 4);
+    lua_setiuservalue(L, 1, LSPL_UV_CACHE);
   }
 }
 
@@ -234,105 +235,6 @@ static int m_integral (lua_State *L) {
 }
 
 
-static void set_point_field (lua_State *L, const char *key, const double *p,
-                             size_t d) {
-  lspl_push_point(L, p, d);
-  lua_setfield(L, -2, key);
-}
-
-
-/* One end of a recipe as spline.fit takes it. */
-static void push_end (lua_State *L, const spl_end *e, size_t d) {
-  switch (e->kind) {
-    case SPL_END_NOTAKNOT: lua_pushliteral(L, "notaknot"); return;
-    case SPL_END_CLAMPED:
-      lua_createtable(L, 0, 1);
-      set_point_field(L, "tangent", e->value, d);
-      return;
-    case SPL_END_SECOND:
-      lua_createtable(L, 0, 1);
-      set_point_field(L, "second", e->value, d);
-      return;
-    case SPL_END_ROW:
-      lua_createtable(L, 0, 3);
-      lua_pushnumber(L, e->a);
-      lua_setfield(L, -2, "a");
-      lua_pushnumber(L, e->b);
-      lua_setfield(L, -2, "b");
-      set_point_field(L, "r", e->value, d);
-      return;
-    default: lua_pushliteral(L, "natural"); return;
-  }
-}
-
-
-/* s:recipe() -> the plain table spline.fit takes back for the same curve:
-** points, param or knots, ends, tangents and their numbers, extrapolate.
-** Scripted pieces appear as the data they made (knots, rows, tangents). */
-static int m_recipe (lua_State *L) {
-  static const char *const rules[] = {"c2", "catmullrom", "cardinal", "kb",
-                                      "akima", "makima", "pchip"};
-  static const char *const extraps[] = {"cubic", "linear", "clamp", "nan",
-                                        "error"};
-  const spl_spline *s = tospline(L, 1);
-  const size_t n = spl_count(s), d = spl_dim(s);
-  spl_fit_opts o;
-  spl_recipe(s, &o);
-  lua_createtable(L, 0, 10);
-  lspl_push_points(L, spl_points(s), n, d);
-  lua_setfield(L, -2, "points");
-  switch (o.param) {
-    case SPL_PARAM_KNOTS:
-      lspl_push_points(L, o.knots, n, 1);
-      lua_setfield(L, -2, "knots");
-      break;
-    case SPL_PARAM_POWER: lua_pushnumber(L, o.alpha); lua_setfield(L, -2, "param"); break;
-    case SPL_PARAM_UNIFORM: lua_pushliteral(L, "uniform"); lua_setfield(L, -2, "param"); break;
-    case SPL_PARAM_CENTRIPETAL: lua_pushliteral(L, "centripetal"); lua_setfield(L, -2, "param"); break;
-    default: lua_pushliteral(L, "chord"); lua_setfield(L, -2, "param"); break;
-  }
-  if (o.first.kind == SPL_END_PERIODIC) lua_pushliteral(L, "periodic");
-  else if (o.first.kind == SPL_END_ANTICYCLIC) lua_pushliteral(L, "anticyclic");
-  else if (o.rule == SPL_RULE_GIVEN || o.rule == SPL_RULE_AKIMA
-           || o.rule == SPL_RULE_MAKIMA || o.rule == SPL_RULE_PCHIP)
-    lua_pushnil(L);  /* these rules make their own end tangents */
-  else {
-    lua_createtable(L, 2, 0);
-    push_end(L, &o.first, d);
-    lua_rawseti(L, -2, 1);
-    push_end(L, &o.last, d);
-    lua_rawseti(L, -2, 2);
-  }
-  lua_setfield(L, -2, "ends");
-  if (o.rule == SPL_RULE_GIVEN) {
-    lspl_push_points(L, o.tangents, n, d);
-    lua_setfield(L, -2, "tangents");
-    lspl_push_points(L, o.tangents_in, n, d);
-    lua_setfield(L, -2, "tangents_in");
-  }
-  else {
-    lua_pushstring(L, rules[o.rule]);
-    lua_setfield(L, -2, "tangents");
-  }
-  lua_pushnumber(L, o.tension);
-  lua_setfield(L, -2, "tension");
-  lua_pushnumber(L, o.continuity);
-  lua_setfield(L, -2, "continuity");
-  lua_pushnumber(L, o.bias);
-  lua_setfield(L, -2, "bias");
-  lua_pushstring(L, extraps[o.extrapolate]);
-  lua_setfield(L, -2, "extrapolate");
-  return 1;
-}
-
-
-/* s:closed() -> true for a periodic spline */
-static int m_closed (lua_State *L) {
-  lua_pushboolean(L, spl_end_of(tospline(L, 1), 0) == SPL_END_PERIODIC);
-  return 1;
-}
-
-
 const luaL_Reg lspl_geometry_methods[] = {
   {"length", m_length},
   {"at_length", m_at_length},
@@ -340,8 +242,6 @@ const luaL_Reg lspl_geometry_methods[] = {
   {"bounds", m_bounds},
   {"closest", m_closest},
   {"curvature", m_curvature},
-  {"closed", m_closed},
-  {"recipe", m_recipe},
   {"roots", m_roots},
   {"integral", m_integral},
   {NULL, NULL}

@@ -1,13 +1,15 @@
 /*
-** lua_opts.c -- Lua option tables into spl_fit_opts, the messages that say
-** which option a core error is about, and the description __tostring
-** shows. Temporaries (lengths, knots, end values, tangents) are userdata
-** left on the stack until the fit is done.
+** lua_opts.c -- Lua option tables into spl_fit_opts, a core status into
+** the message a Lua user reads (built from the status's fields: which
+** input, which end), and the description __tostring shows. Names come
+** from the core's descriptors (spl_rule_info_of, spl_end_info_of, ...).
+** Temporaries (lengths, knots, end values, tangents) are userdata left on
+** the stack until the fit is done.
 */
 #include <math.h>
 #include <string.h>
 
-#include "lua_spline_int.h"
+#include "lua_binding.h"
 
 
 /*
@@ -16,32 +18,62 @@
 ** =======================================================
 */
 
-static const char *const param_names[] = {"chord", "uniform", "centripetal",
-                                          NULL};
-static const spl_param param_kinds[] = {SPL_PARAM_CHORD, SPL_PARAM_UNIFORM,
-                                        SPL_PARAM_CENTRIPETAL};
-static const char *const extrap_names[] = {"cubic", "linear", "clamp",
-                                           "nan", "error", NULL};
-static const char *const end_names[] = {"natural", "notaknot", "periodic",
-                                        "anticyclic", NULL};
-static const char *const rule_names[] = {"c2", "catmullrom", "cardinal",
-                                         "kb", "akima", "makima", "pchip",
-                                         NULL};
-static const spl_end_kind end_kinds[] = {SPL_END_NATURAL, SPL_END_NOTAKNOT,
-                                         SPL_END_PERIODIC,
-                                         SPL_END_ANTICYCLIC};
+/* The value of an enum whose names name() gives, by name; -1 if none. */
+static int find_named (const char *name, const char *(*named) (int)) {
+  int i;
+  const char *v;
+  for (i = 0; (v = named(i)) != NULL; i++)
+    if (strcmp(v, name) == 0) return i;
+  return -1;
+}
+
+static const char *param_named (int i) {
+  return spl_param_name((spl_param)i);
+}
+
+static const char *extrap_named (int i) {
+  return spl_extrap_name((spl_extrap)i);
+}
+
+static const char *end_named (int i) {
+  const spl_end_info *e = spl_end_info_of((spl_end_kind)i);
+  return e ? e->name : NULL;
+}
+
+static const char *rule_named (int i) {
+  const spl_rule_info *r = spl_rule_info_of((spl_rule)i);
+  return r ? r->name : NULL;
+}
+
+
+/* A rule that opts.tangents may name: any but the given tangents (which
+** are an array). SPL_RULE_GIVEN when name is none of them. */
+spl_rule lspl_rule_named (const char *name) {
+  const int r = find_named(name, rule_named);
+  return r < 0 ? SPL_RULE_GIVEN : (spl_rule)r;
+}
+
+
+/* An end kind a string may name: those that carry no value. */
+static int end_by_name (const char *name) {
+  const int k = find_named(name, end_named);
+  return k >= 0 && spl_end_info_of((spl_end_kind)k)->key == NULL ? k : -1;
+}
 
 
 /* opts.param: a name, an exponent alpha, or n-1 lengths. */
-static void read_param (lua_State *L, int o, size_t n, spl_fit_opts *fo) {
+static void read_param (lua_State *L, const lspl_who *who, int o, size_t n,
+                        spl_fit_opts *fo) {
   lua_getfield(L, o, "param");
   if (lua_isnil(L, -1)) fo->param = SPL_PARAM_CHORD;
   else if (lua_type(L, -1) == LUA_TSTRING) {
-    const int i = lspl_find_name(lua_tostring(L, -1), param_names);
-    if (i < 0)
-      lspl_argfail(L, 2, "fit", "opts.param: unknown parameterisation '%s'",
+    /* the parameterisations a name gives whole: not alpha, lengths, knots */
+    const int i = find_named(lua_tostring(L, -1), param_named);
+    if (i < 0 || i == SPL_PARAM_POWER || i == SPL_PARAM_LENGTHS
+        || i == SPL_PARAM_KNOTS)
+      lspl_argfail(L, who->opts, who->fname, "opts.param: unknown parameterisation '%s'",
               lua_tostring(L, -1));
-    fo->param = param_kinds[i];
+    fo->param = (spl_param)i;
   }
   else if (lua_type(L, -1) == LUA_TNUMBER) {
     fo->param = SPL_PARAM_POWER;
@@ -52,36 +84,37 @@ static void read_param (lua_State *L, int o, size_t n, spl_fit_opts *fo) {
     double *len;
     size_t k;
     if (lua_rawlen(L, t) != n - 1)
-      lspl_argfail(L, 2, "fit", "opts.param has %d lengths, expected %d",
+      lspl_argfail(L, who->opts, who->fname, "opts.param has %d lengths, expected %d",
               (int)lua_rawlen(L, t), (int)n - 1);
     len = lspl_scratch(L, n - 1);
     for (k = 0; k + 1 < n; k++)
-      len[k] = lspl_number_at(L, t, (lua_Integer)k + 1, 2, "fit", "opts.param");
+      len[k] = lspl_number_at(L, t, (lua_Integer)k + 1, who->opts, who->fname, "opts.param");
     fo->param = SPL_PARAM_LENGTHS;
     fo->lengths = len;
     lua_insert(L, -2);  /* keep the lengths alive below the table */
   }
   else
-    lspl_argfail(L, 2, "fit", "opts.param: name, number or array of lengths "
+    lspl_argfail(L, who->opts, who->fname, "opts.param: name, number or array of lengths "
             "expected, got %s", luaL_typename(L, -1));
   lua_pop(L, 1);
 }
 
 
 /* opts.knots: n strictly increasing numbers (the core checks the order). */
-static void read_knots (lua_State *L, int o, size_t n, spl_fit_opts *fo) {
+static void read_knots (lua_State *L, const lspl_who *who, int o, size_t n,
+                        spl_fit_opts *fo) {
   double *k;
   size_t i;
   if (lua_getfield(L, o, "knots") == LUA_TNIL) { lua_pop(L, 1); return; }
   if (!lua_istable(L, -1))
-    lspl_argfail(L, 2, "fit", "opts.knots: array of numbers expected, got %s",
+    lspl_argfail(L, who->opts, who->fname, "opts.knots: array of numbers expected, got %s",
             luaL_typename(L, -1));
   if (lua_rawlen(L, -1) != n)
-    lspl_argfail(L, 2, "fit", "opts.knots has %d knots, expected %d",
+    lspl_argfail(L, who->opts, who->fname, "opts.knots has %d knots, expected %d",
             (int)lua_rawlen(L, -1), (int)n);
   k = lspl_scratch(L, n);
   for (i = 0; i < n; i++)
-    k[i] = lspl_number_at(L, -2, (lua_Integer)i + 1, 2, "fit", "opts.knots");
+    k[i] = lspl_number_at(L, -2, (lua_Integer)i + 1, who->opts, who->fname, "opts.knots");
   fo->param = SPL_PARAM_KNOTS;
   fo->knots = k;
   lua_insert(L, -2);
@@ -92,31 +125,30 @@ static void read_knots (lua_State *L, int o, size_t n, spl_fit_opts *fo) {
 /* One end: "natural", "notaknot", {tangent = v}, {second = v}, or
 ** {a = , b = , r = } for the row a P'_end + b P'_neighbour = r. The value
 ** goes to val (d doubles). */
-static void read_end (lua_State *L, int e, size_t d, spl_end *end,
-                      double *val, const char *what) {
-  static const char *const fields[] = {"tangent", "second", "r"};
-  static const spl_end_kind kinds[] = {SPL_END_CLAMPED, SPL_END_SECOND,
-                                       SPL_END_ROW};
+static void read_end (lua_State *L, const lspl_who *who, int e, size_t d,
+                      spl_end *end, double *val, const char *what) {
+  const spl_end_info *info;
   int i;
   e = lua_absindex(L, e);
   if (lua_type(L, e) == LUA_TSTRING) {
-    i = lspl_find_name(lua_tostring(L, e), end_names);
-    if (i < 0 || i >= 2)
-      lspl_argfail(L, 2, "fit", "%s: %s '%s'", what, i < 0 ? "unknown end "
+    i = end_by_name(lua_tostring(L, e));
+    if (i < 0 || spl_end_info_of((spl_end_kind)i)->both)
+      lspl_argfail(L, who->opts, who->fname, "%s: %s '%s'", what, i < 0 ? "unknown end "
               "condition" : "this closes the curve, use opts.ends =",
               lua_tostring(L, e));
-    end->kind = end_kinds[i];
+    end->kind = (spl_end_kind)i;
     return;
   }
   if (!lua_istable(L, e))
-    lspl_argfail(L, 2, "fit", "%s: name or table expected, got %s", what,
+    lspl_argfail(L, who->opts, who->fname, "%s: name or table expected, got %s", what,
             luaL_typename(L, e));
-  for (i = 0; i < 3; i++) {
-    if (lua_getfield(L, e, fields[i]) != LUA_TNIL) {
-      const char *vname = lua_pushfstring(L, "%s.%s", what, fields[i]);
-      lspl_read_point(L, -2, d, val, 2, "fit", vname, 0);
+  for (i = 0; (info = spl_end_info_of((spl_end_kind)i)) != NULL; i++) {
+    if (info->key == NULL) continue;  /* the kinds with a value, by its key */
+    if (lua_getfield(L, e, info->key) != LUA_TNIL) {
+      const char *vname = lua_pushfstring(L, "%s.%s", what, info->key);
+      lspl_read_point(L, -2, d, val, who->opts, who->fname, vname, 0);
       lua_pop(L, 2);
-      end->kind = kinds[i];
+      end->kind = (spl_end_kind)i;
       end->value = val;
       if (end->kind == SPL_END_ROW) {
         lua_getfield(L, e, "a");
@@ -124,7 +156,7 @@ static void read_end (lua_State *L, int e, size_t d, spl_end *end,
         end->a = (double)lua_tonumber(L, -2);
         end->b = (double)lua_tonumber(L, -1);
         if (lua_type(L, -2) != LUA_TNUMBER || lua_type(L, -1) != LUA_TNUMBER)
-          lspl_argfail(L, 2, "fit", "%s: the row needs numbers a and b (got %s "
+          lspl_argfail(L, who->opts, who->fname, "%s: the row needs numbers a and b (got %s "
                   "and %s)", what, luaL_typename(L, -2),
                   luaL_typename(L, -1));
         lua_pop(L, 2);
@@ -133,49 +165,51 @@ static void read_end (lua_State *L, int e, size_t d, spl_end *end,
     }
     lua_pop(L, 1);
   }
-  lspl_argfail(L, 2, "fit", "%s: expected a field tangent, second or r", what);
+  lspl_argfail(L, who->opts, who->fname, "%s: expected a field tangent, second or r", what);
 }
 
 
 /* opts.ends: a name for both ends, or {first, last}. */
-static void read_ends (lua_State *L, int o, size_t d, spl_fit_opts *fo) {
+static void read_ends (lua_State *L, const lspl_who *who, int o, size_t d,
+                       spl_fit_opts *fo) {
   double *val;
   int t = lua_getfield(L, o, "ends");
   if (t == LUA_TNIL) { lua_pop(L, 1); return; }
   if (t == LUA_TSTRING) {
-    const int i = lspl_find_name(lua_tostring(L, -1), end_names);
+    const int i = end_by_name(lua_tostring(L, -1));
     if (i < 0)
-      lspl_argfail(L, 2, "fit", "opts.ends: unknown end condition '%s'",
+      lspl_argfail(L, who->opts, who->fname, "opts.ends: unknown end condition '%s'",
               lua_tostring(L, -1));
-    fo->first.kind = fo->last.kind = end_kinds[i];
+    fo->first.kind = fo->last.kind = (spl_end_kind)i;
     lua_pop(L, 1);
     return;
   }
   if (t != LUA_TTABLE)
-    lspl_argfail(L, 2, "fit", "opts.ends: name or {first, last} expected, got %s",
+    lspl_argfail(L, who->opts, who->fname, "opts.ends: name or {first, last} expected, got %s",
             luaL_typename(L, -1));
   if (lua_rawlen(L, -1) != 2)
-    lspl_argfail(L, 2, "fit", "opts.ends has %d elements, expected 2 (first, "
+    lspl_argfail(L, who->opts, who->fname, "opts.ends has %d elements, expected 2 (first, "
             "last)", (int)lua_rawlen(L, -1));
   val = lspl_scratch(L, 2 * d);
   lua_insert(L, -2);  /* the values live below the ends table */
   lua_rawgeti(L, -1, 1);
-  read_end(L, -1, d, &fo->first, val, "opts.ends[1]");
+  read_end(L, who, -1, d, &fo->first, val, "opts.ends[1]");
   lua_pop(L, 1);
   lua_rawgeti(L, -1, 2);
-  read_end(L, -1, d, &fo->last, val + d, "opts.ends[2]");
+  read_end(L, who, -1, d, &fo->last, val + d, "opts.ends[2]");
   lua_pop(L, 2);
 }
 
 
 /* n tangents (an array of points) at t into a temporary array. */
-static const double *read_tangents (lua_State *L, int t, size_t n, size_t d,
+static const double *read_tangents (lua_State *L, const lspl_who *who,
+                                    int t, size_t n, size_t d,
                                     const char *what) {
   double *v;
   size_t i;
   t = lua_absindex(L, t);
   if (lua_rawlen(L, t) != n)
-    lspl_argfail(L, 2, "fit", "%s has %d tangents, expected %d",
+    lspl_argfail(L, who->opts, who->fname, "%s has %d tangents, expected %d",
             (lua_pushlstring(L, what, strlen(what) - 4),  /* less "[%d]" */
              lua_tostring(L, -1)),
             (int)lua_rawlen(L, t), (int)n);
@@ -183,7 +217,8 @@ static const double *read_tangents (lua_State *L, int t, size_t n, size_t d,
   lua_insert(L, t);  /* below the table: it stays alive */
   for (i = 0; i < n; i++) {
     lua_rawgeti(L, t + 1, (lua_Integer)i + 1);
-    lspl_read_point(L, -1, d, v + i * d, 2, "fit", what, (int)i + 1);
+    lspl_read_point(L, -1, d, v + i * d, who->opts, who->fname, what,
+                    (int)i + 1);
     lua_pop(L, 1);
   }
   return v;
@@ -192,8 +227,8 @@ static const double *read_tangents (lua_State *L, int t, size_t n, size_t d,
 
 /* opts.tangents: a rule's name, or n tangents (opts.tangents_in: the
 ** arriving ones, if they differ); opts.tension, continuity, bias. */
-static void read_rule (lua_State *L, int o, size_t n, size_t d,
-                       spl_fit_opts *fo) {
+static void read_rule (lua_State *L, const lspl_who *who, int o, size_t n,
+                       size_t d, spl_fit_opts *fo) {
   static const char *const tcb[] = {"tension", "continuity", "bias"};
   double *dst[3];
   int t, i;
@@ -203,7 +238,7 @@ static void read_rule (lua_State *L, int o, size_t n, size_t d,
   for (i = 0; i < 3; i++) {
     if (lua_getfield(L, o, tcb[i]) != LUA_TNIL) {
       if (lua_type(L, -1) != LUA_TNUMBER)
-        lspl_argfail(L, 2, "fit", "opts.%s: number expected, got %s", tcb[i],
+        lspl_argfail(L, who->opts, who->fname, "opts.%s: number expected, got %s", tcb[i],
                 luaL_typename(L, -1));
       *dst[i] = (double)lua_tonumber(L, -1);
     }
@@ -211,42 +246,43 @@ static void read_rule (lua_State *L, int o, size_t n, size_t d,
   }
   t = lua_getfield(L, o, "tangents");
   if (t == LUA_TSTRING) {
-    const int r = lspl_find_name(lua_tostring(L, -1), rule_names);
-    if (r < 0)
-      lspl_argfail(L, 2, "fit", "opts.tangents: unknown tangent rule '%s'",
+    const spl_rule r = lspl_rule_named(lua_tostring(L, -1));
+    if (r == SPL_RULE_GIVEN)
+      lspl_argfail(L, who->opts, who->fname, "opts.tangents: unknown tangent rule '%s'",
               lua_tostring(L, -1));
-    fo->rule = (spl_rule)r;
+    fo->rule = r;
   }
   else if (t == LUA_TTABLE) {  /* the temporaries stay, the tables go */
     fo->rule = SPL_RULE_GIVEN;
-    fo->tangents = read_tangents(L, -1, n, d, "opts.tangents[%d]");
+    fo->tangents = read_tangents(L, who, -1, n, d, "opts.tangents[%d]");
     lua_pop(L, 1);
     if (lua_getfield(L, o, "tangents_in") == LUA_TTABLE)
-      fo->tangents_in = read_tangents(L, -1, n, d, "opts.tangents_in[%d]");
+      fo->tangents_in = read_tangents(L, who, -1, n, d, "opts.tangents_in[%d]");
     lua_pop(L, 1);
     return;
   }
   else if (t != LUA_TNIL)
-    lspl_argfail(L, 2, "fit", "opts.tangents: rule name or array of tangents "
+    lspl_argfail(L, who->opts, who->fname, "opts.tangents: rule name or array of tangents "
             "expected, got %s", luaL_typename(L, -1));
   lua_pop(L, 1);
 }
 
 
-void lspl_read_opts (lua_State *L, size_t n, size_t d, spl_fit_opts *fo) {
+void lspl_read_opts (lua_State *L, const lspl_who *who, size_t n, size_t d,
+                     spl_fit_opts *fo) {
   *fo = spl_fit_opts_default();
   if (lua_isnoneornil(L, 2)) return;
   luaL_checktype(L, 2, LUA_TTABLE);
-  read_param(L, 2, n, fo);
-  read_knots(L, 2, n, fo);
-  read_ends(L, 2, d, fo);
-  read_rule(L, 2, n, d, fo);
+  read_param(L, who, 2, n, fo);
+  read_knots(L, who, 2, n, fo);
+  read_ends(L, who, 2, d, fo);
+  read_rule(L, who, 2, n, d, fo);
   lua_getfield(L, 2, "extrapolate");
   if (!lua_isnil(L, -1)) {
     const char *name = lua_tostring(L, -1);
-    const int i = name ? lspl_find_name(name, extrap_names) : -1;
+    const int i = name ? find_named(name, extrap_named) : -1;
     if (i < 0)
-      lspl_argfail(L, 2, "fit", "opts.extrapolate: unknown mode '%s' (cubic, "
+      lspl_argfail(L, who->opts, who->fname, "opts.extrapolate: unknown mode '%s' (cubic, "
               "linear, clamp, nan or error)", luaL_tolstring(L, -1, NULL));
     fo->extrapolate = (spl_extrap)i;
   }
@@ -256,54 +292,39 @@ void lspl_read_opts (lua_State *L, size_t n, size_t d, spl_fit_opts *fo) {
 /* }====================================================== */
 
 
-/* Which argument a core error is about, and the message as Lua users
-** should read it (the core's "first end: ..." is opts.ends[1] here). */
-static int blame (const spl_status *st, const spl_fit_opts *fo,
-                  const char **prefix, const char **msg) {
-  static const char *const sides[2][2] = {{"first end: ", "opts.ends[1]: "},
-                                          {"last end: ", "opts.ends[2]: "}};
-  int i;
-  *prefix = "";
-  *msg = st->message;
-  for (i = 0; i < 2; i++)
-    if (strncmp(st->message, sides[i][0], strlen(sides[i][0])) == 0) {
-      *prefix = sides[i][1];
-      *msg = st->message + strlen(sides[i][0]);
-      return 2;
-    }
-  if (st->code == SPL_EKNOTS
-      || (fo->param == SPL_PARAM_KNOTS && strncmp(st->message, "knot", 4) == 0))
-    *prefix = "opts.knots: ";
-  else if (fo->param == SPL_PARAM_LENGTHS && st->code == SPL_EZEROLEN)
-    *prefix = "opts.param: ";
-  else if (strncmp(st->message, "alpha", 5) == 0)
-    *prefix = "opts.param: ";
-  else if (strncmp(st->message, "tension", 7) == 0
-           || strncmp(st->message, "continuity", 10) == 0
-           || strncmp(st->message, "bias", 4) == 0)
-    *prefix = "opts.";
-  else if (strncmp(st->message, "given tangent", 13) == 0
-           || strncmp(st->message, "arriving tangent", 16) == 0)
-    *prefix = "opts.tangents: ";
-  else if (st->code == SPL_ESINGULAR || st->code == SPL_EPERIODIC
-           || strstr(st->message, " ends ") != NULL)
-    *prefix = "opts.ends: ";
-  else
-    return 1;
-  return 2;
+/* The Lua name of the input a fit's status is about, and the argument it
+** belongs to (1 the points, 2 the options); NULL for the points. */
+static const char *input_name (lua_State *L, const lspl_who *who,
+                               const spl_status *st, int *arg) {
+  *arg = who->opts;
+  switch (st->field) {
+    case SPL_FIELD_PARAM: case SPL_FIELD_LENGTHS: return "opts.param";
+    case SPL_FIELD_KNOTS: return "opts.knots";
+    case SPL_FIELD_T0: return "opts.t0";
+    case SPL_FIELD_ENDS:
+      return st->item == SPL_ITEM_END
+             ? lua_pushfstring(L, "opts.ends[%d]", (int)st->index + 1)
+             : "opts.ends";
+    case SPL_FIELD_EXTRAPOLATE: return "opts.extrapolate";
+    case SPL_FIELD_RULE: case SPL_FIELD_TANGENTS: case SPL_FIELD_TANGENTS_IN:
+      return "opts.tangents";
+    case SPL_FIELD_TENSION: return "opts.tension";
+    case SPL_FIELD_CONTINUITY: return "opts.continuity";
+    case SPL_FIELD_BIAS: return "opts.bias";
+    default: *arg = who->points; return NULL;
+  }
 }
 
 
-static const char *end_label (spl_end_kind k) {
-  switch (k) {
-    case SPL_END_CLAMPED: return "tangent";
-    case SPL_END_SECOND: return "second";
-    case SPL_END_NOTAKNOT: return "notaknot";
-    case SPL_END_ROW: return "row";
-    case SPL_END_PERIODIC: return "periodic";
-    case SPL_END_ANTICYCLIC: return "anticyclic";
-    default: return "natural";
-  }
+/* The core's message with the Lua name of its input: in place of the
+** subject the core names ("first end" -> "opts.ends[1]"), or before the
+** message when it names none ("opts.knots: knots must be ..."). */
+const char *lspl_status_text (lua_State *L, const spl_status *st,
+                              const char *name) {
+  if (name == NULL) return lua_pushfstring(L, "%s", st->message);
+  if (st->subject > 0)
+    return lua_pushfstring(L, "%s%s", name, st->message + st->subject);
+  return lua_pushfstring(L, "%s: %s", name, st->message);
 }
 
 
@@ -333,15 +354,13 @@ void lspl_set_label (lua_State *L, int obj, const spl_fit_opts *fo) {
     }
   }
   if (names[0] == NULL) names[0] = param_label(L, fo);
-  if (names[1] == NULL) names[1] = end_label(fo->first.kind);
-  if (names[2] == NULL) names[2] = end_label(fo->last.kind);
-  if (names[3] == NULL)
-    names[3] = fo->rule == SPL_RULE_GIVEN ? "given" : rule_names[fo->rule];
+  if (names[1] == NULL) names[1] = spl_end_info_of(fo->first.kind)->name;
+  if (names[2] == NULL) names[2] = spl_end_info_of(fo->last.kind)->name;
+  if (names[3] == NULL) names[3] = spl_rule_info_of(fo->rule)->name;
   luaL_buffinit(L, &b);
   lua_pushfstring(L, "param=%s, ends=%s", names[0], names[1]);
   luaL_addvalue(&b);
-  if (fo->first.kind != SPL_END_PERIODIC
-      && fo->first.kind != SPL_END_ANTICYCLIC) {
+  if (!spl_end_info_of(fo->first.kind)->both) {
     lua_pushfstring(L, "/%s", names[2]);
     luaL_addvalue(&b);
   }
@@ -350,19 +369,20 @@ void lspl_set_label (lua_State *L, int obj, const spl_fit_opts *fo) {
     luaL_addvalue(&b);
   }
   if (fo->extrapolate != SPL_EXTRAP_CUBIC) {
-    lua_pushfstring(L, ", extrapolate=%s", extrap_names[fo->extrapolate]);
+    lua_pushfstring(L, ", extrapolate=%s", spl_extrap_name(fo->extrapolate));
     luaL_addvalue(&b);
   }
   luaL_pushresult(&b);
-  lua_setiuservalue(L, obj, 1);
+  lua_setiuservalue(L, obj, LSPL_UV_LABEL);
 }
 
 
 
 
-int lspl_fit_error (lua_State *L, const spl_status *st,
-                    const spl_fit_opts *fo) {
-  const char *prefix, *msg;
-  const int arg = blame(st, fo, &prefix, &msg);
-  return lspl_argfail(L, arg, "fit", "%s%s", prefix, msg);
+int lspl_fit_error (lua_State *L, const lspl_who *who,
+                    const spl_status *st) {
+  int arg;
+  const char *name = input_name(L, who, st, &arg);
+  return lspl_argfail(L, arg, who->fname, "%s",
+                      lspl_status_text(L, st, name));
 }

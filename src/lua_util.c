@@ -7,7 +7,7 @@
 #include <stdarg.h>
 #include <string.h>
 
-#include "lua_spline_int.h"
+#include "lua_binding.h"
 
 
 /*
@@ -87,20 +87,22 @@ void lspl_read_point (lua_State *L, int v, size_t d, double *out, int arg,
 
 
 /* The dimension of the points in the table at index 1: 1 for numbers. */
-size_t lspl_points_dim (lua_State *L, size_t *n) {
+size_t lspl_points_dim (lua_State *L, const lspl_who *who, size_t *n) {
   size_t d;
   luaL_checktype(L, 1, LUA_TTABLE);
   *n = lua_rawlen(L, 1);
   if (*n < 2)
-    lspl_argfail(L, 1, "fit", "need at least 2 points, got %d", (int)*n);
+    lspl_argfail(L, who->points, who->fname, "need at least 2 points, got %d",
+                 (int)*n);
   lua_rawgeti(L, 1, 1);
   if (lua_type(L, -1) == LUA_TNUMBER) d = 1;
   else if (lua_istable(L, -1)) d = lua_rawlen(L, -1);
   else
-    return (size_t)lspl_argfail(L, 1, "fit", "point 1: number or table of "
-                           "numbers expected, got %s", luaL_typename(L, -1));
+    return (size_t)lspl_argfail(L, who->points, who->fname, "point 1: number "
+                                "or table of numbers expected, got %s",
+                                luaL_typename(L, -1));
   if (d < 1)
-    lspl_argfail(L, 1, "fit", "point 1 has no coordinates");
+    lspl_argfail(L, who->points, who->fname, "point 1 has no coordinates");
   lua_pop(L, 1);
   return d;
 }
@@ -128,11 +130,13 @@ void lspl_push_points (lua_State *L, const double *p, size_t m, size_t d) {
 }
 
 /* The n points of the table at index 1 into p[0..n*d-1]. */
-void lspl_read_points (lua_State *L, size_t n, size_t d, double *p) {
+void lspl_read_points (lua_State *L, const lspl_who *who, size_t n, size_t d,
+                       double *p) {
   size_t i;
   for (i = 0; i < n; i++) {
     lua_rawgeti(L, 1, (lua_Integer)i + 1);
-    lspl_read_point(L, -1, d, p + i * d, 1, "fit", "point %d", (int)i + 1);
+    lspl_read_point(L, -1, d, p + i * d, who->points, who->fname,
+                    "point %d", (int)i + 1);
     lua_pop(L, 1);
   }
 }
@@ -141,6 +145,7 @@ void lspl_read_points (lua_State *L, size_t n, size_t d, double *p) {
 
 
 
+/* The index of name in a NULL-terminated list, or -1. */
 int lspl_find_name (const char *name, const char *const list[]) {
   int i;
   for (i = 0; list[i]; i++)

@@ -4,7 +4,7 @@
 */
 #include <math.h>
 
-#include "spl_internal.h"
+#include "spline.h"
 
 
 spl_code spl_blend (double u, double h, int order, double F[4]) {

@@ -2,7 +2,7 @@
 ** spl_bounds.c -- exact bounds, the nearest point, curvature.
 **
 ** Each works per segment in the normalised parameter u in [0, 1]
-** (spl__ucoeffs): a coordinate's extremes are at the ends or where its
+** (spl_segment.h): a coordinate's extremes are at the ends or where its
 ** derivative (a quadratic) vanishes; the nearest point to q is at an end
 ** or at a root of the quintic (P(u) - q) . dP/du. Roots come from
 ** spl__poly_roots, so none is missed.
@@ -10,34 +10,21 @@
 #include <math.h>
 #include <string.h>
 
-#include "spl_internal.h"
+#include "spl_geometry.h"
+#include "spl_knots.h"
+#include "spl_poly.h"
+#include "spl_segment.h"
 
 #define GROUP 32  /* segments per group box, for pruning nearest points */
-
-
-spl_code spl__check_geometry (const spl_spline *s, spl_status *st) {
-  if (s == NULL) return spl__fail(st, SPL_EARG, 0, "spline is NULL");
-  if (!s->solved)
-    return spl__fail(st, SPL_ESTATE, 0, "the spline has not been solved");
-  if (s->d > 64)
-    return spl__fail(st, SPL_EARG, 0, "geometry takes d <= 64 (got %zu)",
-                     s->d);
-  return SPL_OK;
-}
-
-
-static double cubic_u (const double *C, size_t d, size_t j, double u) {
-  return C[j] + u * (C[d + j] + u * (C[2 * d + j] + u * C[3 * d + j]));
-}
 
 
 /* Segment k's box, merged into lo/hi (which the caller initialised). */
 static void segment_box (const spl_spline *s, size_t k, double *lo,
                          double *hi) {
   const size_t d = s->d;
-  double C[4 * 64];
+  double C[4 * SPL__GEOM_MAX_D];
   size_t j;
-  spl__ucoeffs(s, k, C);
+  spl__ucoeffs(s, k, C, NULL);
   for (j = 0; j < d; j++) {
     const double dq[3] = {C[d + j], 2.0 * C[2 * d + j], 3.0 * C[3 * d + j]};
     double u[4], v;
@@ -46,7 +33,7 @@ static void segment_box (const spl_spline *s, size_t k, double *lo,
     u[1] = 1.0;
     nr = spl__poly_roots(dq, 2, 0.0, 1.0, u + 2);
     for (r = 0; r < 2 + nr; r++) {
-      v = r == 1 ? SPL__POINTS(s)[(k + 1) * d + j] : cubic_u(C, d, j, u[r]);
+      v = r == 1 ? SPL__POINTS(s)[(k + 1) * d + j] : spl__ucubic(C + j, d, 0, u[r]);
       if (v < lo[j]) lo[j] = v;
       if (v > hi[j]) hi[j] = v;
     }
@@ -60,8 +47,9 @@ spl_code spl_bounds (const spl_spline *s, size_t k, double *lo, double *hi,
   spl_code rc;
   if ((rc = spl__check_geometry(s, st)) != SPL_OK) return rc;
   if (k != (size_t)-1 && k + 1 >= s->n)
-    return spl__fail(st, SPL_EARG, k, "segment %zu is out of range 1..%zu",
-                     k + 1, s->n - 1);
+    return spl__fail(st, SPL_EARG,
+                     spl__at(SPL_FIELD_SEGMENT, SPL_ITEM_SEGMENT, k), NULL,
+                     "segment %zu is out of range 1..%zu", k + 1, s->n - 1);
   a = k == (size_t)-1 ? 0 : k;
   b = k == (size_t)-1 ? s->n - 2 : k;
   for (j = 0; j < s->d; j++) lo[j] = INFINITY, hi[j] = -INFINITY;
@@ -102,7 +90,7 @@ spl_code spl_boxes (const spl_spline *s, double *boxes, spl_status *st) {
 /* The distance from q to a box (0 inside), scaled by 1/sc to stay finite. */
 static double box_distance (const double *lo, const double *hi,
                             const double *q, size_t d) {
-  double v[64], z[64];
+  double v[SPL__GEOM_MAX_D], z[SPL__GEOM_MAX_D];
   size_t j;
   for (j = 0; j < d; j++) {
     v[j] = q[j] < lo[j] ? lo[j] - q[j] : q[j] > hi[j] ? q[j] - hi[j] : 0.0;
@@ -116,11 +104,12 @@ static double box_distance (const double *lo, const double *hi,
 static double segment_closest (const spl_spline *s, size_t k,
                                const double *q, double *u_best) {
   const size_t d = s->d;
-  double C[4 * 64], a[4 * 64], c[6] = {0, 0, 0, 0, 0, 0}, u[7], p[64];
+  double C[4 * SPL__GEOM_MAX_D], a[4 * SPL__GEOM_MAX_D], p[SPL__GEOM_MAX_D];
+  double c[6] = {0, 0, 0, 0, 0, 0}, u[7];
   double scale = 0.0, best = INFINITY;
   size_t j;
   int r, nr;
-  spl__ucoeffs(s, k, C);
+  spl__ucoeffs(s, k, C, NULL);
   for (j = 0; j < d; j++) {  /* P(u) - q = a0 + a1 u + a2 u^2 + a3 u^3 */
     a[j] = C[j] - q[j];
     a[d + j] = C[d + j];
@@ -144,7 +133,7 @@ static double segment_closest (const spl_spline *s, size_t k,
   nr = spl__poly_roots(c, 5, 0.0, 1.0, u + 2);
   for (r = 0; r < 2 + nr; r++) {
     double dist;
-    for (j = 0; j < d; j++) p[j] = cubic_u(C, d, j, u[r]);
+    for (j = 0; j < d; j++) p[j] = spl__ucubic(C + j, d, 0, u[r]);
     dist = spl__norm(p, q, d);
     if (dist < best) { best = dist; *u_best = u[r]; }
   }
@@ -163,8 +152,11 @@ spl_code spl_closest (const spl_spline *s, const double *q,
   if ((rc = spl__check_geometry(s, st)) != SPL_OK) return rc;
   for (j = 0; j < d; j++)
     if (!isfinite(q[j]))
-      return spl__fail(st, SPL_ENONFINITE, j, "coordinate %zu of the query "
-                       "point is not finite (%g)", j + 1, q[j]);
+      return spl__fail(st, SPL_ENONFINITE,
+                       spl__at_value(SPL_FIELD_QUERY, SPL_ITEM_NONE, 0, j,
+                                     q[j]), NULL,
+                       "coordinate %zu of the query point is not finite (%g)",
+                       j + 1, q[j]);
   if (boxes == NULL) {  /* every segment */
     for (k = 0; k < m; k++) {
       double u;
@@ -203,14 +195,15 @@ spl_code spl_closest (const spl_spline *s, const double *q,
 
 spl_code spl_curvature (const spl_spline *s, double t, double *k,
                         double *signed_k, spl_status *st) {
-  double D[3 * 64], sp, vv = 0.0, aa = 0.0, va = 0.0, cross;
+  double D[3 * SPL__GEOM_MAX_D], sp, vv = 0.0, aa = 0.0, va = 0.0, cross;
   const double *v = D + (s ? s->d : 0), *a = v + (s ? s->d : 0);
   size_t j, d;
   spl_code rc;
   if ((rc = spl__check_geometry(s, st)) != SPL_OK) return rc;
   d = s->d;
   if (d < 2)
-    return spl__fail(st, SPL_EARG, 0, "curvature needs d >= 2 (got 1)");
+    return spl__fail(st, SPL_EARG, spl__at(SPL_FIELD_SHAPE, SPL_ITEM_NONE, 0),
+                     NULL, "curvature needs d >= 2 (got 1)");
   if ((rc = spl_eval_upto(s, t, 2, D, NULL, st)) != SPL_OK) return rc;
   for (j = 0; j < d; j++) {
     vv += v[j] * v[j];
@@ -219,8 +212,10 @@ spl_code spl_curvature (const spl_spline *s, double t, double *k,
   }
   sp = sqrt(vv);
   if (!(sp > 0.0))
-    return spl__fail(st, SPL_EDOMAIN, 0, "the tangent vanishes at t = %g: "
-                     "no curvature there", t);
+    return spl__fail(st, SPL_EDOMAIN,
+                     spl__at_value(SPL_FIELD_T, SPL_ITEM_NONE, 0,
+                                   SPL_NO_COORD, t), NULL,
+                     "the tangent vanishes at t = %g: no curvature there", t);
   if (d == 2) cross = v[0] * a[1] - v[1] * a[0];
   else if (d == 3) {
     const double c0 = v[1] * a[2] - v[2] * a[1], c1 = v[2] * a[0] - v[0] * a[2];

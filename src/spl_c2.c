@@ -1,19 +1,20 @@
 /*
-** spl_c2.c -- the tangents of the global C2 spline (MATH.md, "Interior
-** equations" and "End conditions").
+** spl_c2.c -- the tangents of the global C2 spline (docs/math.md,
+** "Interior equations" and "End conditions").
 **
 ** Unknowns P'_1..P'_n (one column per coordinate). Interior row at the
 ** joint P_{k+1} between a left segment of length a and a right one of
 ** length b:
 **     b P'_k + 2(a+b) P'_{k+1} + a P'_{k+2} = 3 (a D_right + b D_left),
-** the MATH.md row with 3/(ab) (a^2 dP_right + b^2 dP_left) written through
+** the docs/math.md row with 3/(ab) (a^2 dP_right + b^2 dP_left) written through
 ** the divided differences D = dP / h, so no term can overflow. Every row is
 ** divided by its largest coefficient; pivots are then compared with one
 ** relative tolerance.
 */
 #include <math.h>
 
-#include "spl_internal.h"
+#include "spl_c2.h"
+#include "spl_status.h"
 #include "spl_tridiag.h"
 
 
@@ -21,11 +22,8 @@
 #define DD(T, P, d, i, j) \
   (((P)[((i) + 1) * (d) + (j)] - (P)[(i) * (d) + (j)]) / ((T)[(i) + 1] - (T)[i]))
 
-static const char *const end_name[2] = {"first", "last"};
-
-
 /*
-** An end condition as the row  a P'_end + b P'_nb = r  (MATH.md table).
+** An end condition as the row  a P'_end + b P'_nb = r  (docs/math.md).
 ** For the last end the table is the first end's mirror image: hA, DA are
 ** the end segment's length and divided difference, hB, DB the neighbour's.
 */
@@ -102,7 +100,8 @@ static void interior_row (const double *T, const double *P, size_t d,
 
 
 static spl_code singular (spl_status *st, size_t row) {
-  return spl__fail(st, SPL_ESINGULAR, row,
+  return spl__fail(st, SPL_ESINGULAR,
+                   spl__at(SPL_FIELD_ENDS, SPL_ITEM_POINT, row), NULL,
                    "the end conditions make the tangent system singular "
                    "(no unique tangent at point %zu)", row + 1);
 }
@@ -131,9 +130,10 @@ static spl_code open_tangents (const double *T, const double *P, size_t n,
     if (!parabola) spl__end_row(&ends[e], e, T, P, n, d, &a, &b, tan + row * d);
     s = fabs(a) > fabs(b) ? fabs(a) : fabs(b);
     if (!(s > 0.0) || !isfinite(s))
-      return spl__fail(st, SPL_ESINGULAR, row,
-                       "%s end: the row a P'_end + b P'_neighbour = r has "
-                       "a = %g, b = %g", end_name[e], a, b);
+      return spl__fail(st, SPL_ESINGULAR,
+                       spl__at(SPL_FIELD_ENDS, SPL_ITEM_END, (size_t)e),
+                       spl__end_subject(e), ": the row a P'_end + b "
+                       "P'_neighbour = r has a = %g, b = %g", a, b);
     dg[row] = a / s;
     if (e == 0) du[0] = b / s; else dl[n - 2] = b / s;
     for (j = 0; j < d; j++) tan[row * d + j] /= s;

@@ -8,45 +8,86 @@
 #include <math.h>
 #include <string.h>
 
-#include "spl_internal.h"
-
-
-static spl_code check_solved (const spl_spline *s, spl_status *st) {
-  if (s == NULL) return spl__fail(st, SPL_EARG, 0, "spline is NULL");
-  if (!s->solved)
-    return spl__fail(st, SPL_ESTATE, 0, "the spline has not been solved");
-  return SPL_OK;
-}
+#include "spl_rules.h"
+#include "spl_solve.h"
 
 
 static spl_code check_point (const double *p, size_t d, size_t k,
                              spl_status *st) {
   size_t j;
-  if (p == NULL) return spl__fail(st, SPL_EARG, k, "the point is NULL");
+  if (p == NULL)
+    return spl__fail(st, SPL_EARG, spl__at(SPL_FIELD_POINT, SPL_ITEM_POINT, k),
+                     NULL, "the point is NULL");
   for (j = 0; j < d; j++)
     if (!isfinite(p[j]))
-      return spl__fail(st, SPL_ENONFINITE, k,
+      return spl__fail(st, SPL_ENONFINITE,
+                       spl__at_value(SPL_FIELD_POINT, SPL_ITEM_POINT, k, j,
+                                     p[j]), NULL,
                        "point %zu, coordinate %zu is not finite (%g)", k + 1,
                        j + 1, p[j]);
   return SPL_OK;
 }
 
 
-static spl_code out_of_range (spl_status *st, const char *what, size_t k,
-                              size_t lo, size_t hi) {
-  return spl__fail(st, SPL_EARG, k, "%s %zu is out of range %zu..%zu", what,
-                   k + 1, lo + 1, hi + 1);
+spl_code spl_edit_range (const spl_spline *s, spl_edit_op op, size_t *lo,
+                         size_t *hi, spl_status *st) {
+  const spl__where at = spl__at(SPL_FIELD_POSITION, SPL_ITEM_NONE, 0);
+  size_t n, need;
+  int closed;
+  spl_code rc;
+  if ((rc = spl__check_solved(s, st)) != SPL_OK) return rc;
+  if (lo == NULL || hi == NULL)
+    return spl__fail(st, SPL_EARG, spl__at(SPL_FIELD_OUTPUT, SPL_ITEM_NONE, 0),
+                     NULL, "lo and hi must not be NULL");
+  n = s->n;
+  closed = s->wrap > 0;  /* a closed curve keeps its closing point */
+  switch (op) {
+    case SPL_EDIT_SET: *lo = 0; *hi = n - 1; return SPL_OK;
+    case SPL_EDIT_INSERT: *lo = closed; *hi = closed ? n - 1 : n;
+                          return SPL_OK;
+    case SPL_EDIT_REMOVE:
+      if (spl_rule_info_of(s->rule) == NULL)  /* an attached block's */
+        return spl__fail(st, SPL_EARG,
+                         spl__at(SPL_FIELD_RULE, SPL_ITEM_NONE, 0), NULL,
+                         "unknown tangent rule %d", (int)s->rule);
+      need = spl_rule_info_of(s->rule)->min_points;
+      if (closed && need < 3) need = 3;
+      if (n <= need)
+        return spl__fail(st, SPL_EARG, at, NULL, "cannot remove a point: %zu "
+                         "points left, and this spline needs at least %zu",
+                         n, need);
+      *lo = closed;
+      *hi = closed ? n - 2 : n - 1;
+      return SPL_OK;
+  }
+  return spl__fail(st, SPL_EARG, at, NULL, "unknown edit %d", (int)op);
+}
+
+
+/* k within the range of op, or a failure naming both. */
+static spl_code check_position (const spl_spline *s, spl_edit_op op,
+                                size_t k, spl_status *st) {
+  static const char *const what[] = {"point", "insert position", "point"};
+  size_t lo, hi;
+  const spl_code rc = spl_edit_range(s, op, &lo, &hi, st);
+  if (rc != SPL_OK) return rc;
+  if (k < lo || k > hi)
+    return spl__fail(st, SPL_EARG,
+                     spl__at_value(SPL_FIELD_POSITION, SPL_ITEM_POINT, k,
+                                   SPL_NO_COORD, (double)k), NULL,
+                     "%s %zu is out of range %zu..%zu", what[op], k + 1,
+                     lo + 1, hi + 1);
+  return SPL_OK;
 }
 
 
 spl_code spl_set_point (spl_spline *s, size_t k, const double *p,
                         spl_status *st) {
-  const size_t d = s ? s->d : 0;
   double *P;
-  size_t twin;
+  size_t d, twin;
   spl_code rc;
-  if ((rc = check_solved(s, st)) != SPL_OK) return rc;
-  if (k >= s->n) return out_of_range(st, "point", k, 0, s->n - 1);
+  if ((rc = check_position(s, SPL_EDIT_SET, k, st)) != SPL_OK) return rc;
+  d = s->d;
   if ((rc = check_point(p, d, k, st)) != SPL_OK) return rc;
   P = SPL__POINTS(s);
   /* on a periodic curve the first and the last point are one point */
@@ -54,11 +95,11 @@ spl_code spl_set_point (spl_spline *s, size_t k, const double *p,
   memcpy(SPL__UNDO(s), P + k * d, d * sizeof(double));
   memcpy(P + k * d, p, d * sizeof(double));
   memcpy(P + twin * d, p, d * sizeof(double));
-  rc = spl__refresh(s, k, k, 0, st);
+  rc = spl__refresh(s, k, k, SPL__MOVED, st);
   if (rc != SPL_OK) {  /* put the old point back: that fit succeeded */
     memcpy(P + k * d, SPL__UNDO(s), d * sizeof(double));
     memcpy(P + twin * d, SPL__UNDO(s), d * sizeof(double));
-    spl__refresh(s, k, k, 0, NULL);
+    spl__refresh(s, k, k, SPL__MOVED, NULL);
   }
   memset(SPL__UNDO(s), 0, d * sizeof(double));
   return rc;
@@ -80,73 +121,52 @@ static void splice (double *dst, const double *src, size_t n_src, size_t w,
 }
 
 
-/* A new unsolved block in mem with src's recipe and n points. */
-static spl_code clone_header (const spl_spline *src, size_t n, void *mem,
-                              size_t memsize, spl_spline **out,
-                              spl_status *st) {
-  spl_spline *s;
-  spl_code rc;
-  if ((rc = spl_place(mem, memsize, n, src->d, &s, st)) != SPL_OK) return rc;
-  memcpy(s, src, SPL__HEADER);
-  s->n = n;
-  s->bytes = spl_size(n, src->d);
-  s->alloc = NULL;
-  s->ud = NULL;
-  s->solved = 0;
-  memcpy(SPL__ENDVAL(s), SPL__ENDVAL(src), 3 * src->d * sizeof(double));
-  *out = s;
-  return SPL_OK;
+/* The knots, points and both tangents of src into s, with a hole at
+** `hole` or without item `skip`. */
+static void splice_arrays (spl_spline *s, const spl_spline *src, size_t hole,
+                           size_t skip) {
+  const size_t n = src->n, d = src->d;
+  splice(SPL__KNOTS(s), SPL__KNOTS(src), n, 1, hole, skip);
+  splice(SPL__POINTS(s), SPL__POINTS(src), n, d, hole, skip);
+  splice(SPL__TOUT(s), SPL__TOUT(src), n, d, hole, skip);
+  splice(SPL__TIN(s), SPL__TIN(src), n, d, hole, skip);
 }
 
 
 static spl_code check_insert (const spl_spline *src, size_t k,
                               const double *p, double knot,
                               const double *tangent, spl_status *st) {
-  size_t n, d, lo, hi, j;
+  size_t n, d, j;
   spl_code rc;
-  if ((rc = check_solved(src, st)) != SPL_OK) return rc;
+  if ((rc = check_position(src, SPL_EDIT_INSERT, k, st)) != SPL_OK)
+    return rc;
   n = src->n;
   d = src->d;
-  lo = src->wrap > 0 ? 1 : 0;  /* a closed curve keeps its closing point */
-  hi = src->wrap > 0 ? n - 1 : n;
-  if (k < lo || k > hi)
-    return spl__fail(st, SPL_EARG, k, "insert position %zu is out of range "
-                     "%zu..%zu", k + 1, lo + 1, hi + 1);
   if ((rc = check_point(p, d, k, st)) != SPL_OK) return rc;
   if (src->rule == SPL_RULE_GIVEN) {
     if (tangent == NULL)
-      return spl__fail(st, SPL_EARG, k, "the given tangent rule needs a "
-                       "tangent for the inserted point");
+      return spl__fail(st, SPL_EARG,
+                       spl__at(SPL_FIELD_TANGENT, SPL_ITEM_POINT, k), NULL,
+                       "the given tangent rule needs a tangent for the "
+                       "inserted point");
     for (j = 0; j < d; j++)
       if (!isfinite(tangent[j]))
-        return spl__fail(st, SPL_ENONFINITE, k, "coordinate %zu of the "
-                         "tangent is not finite (%g)", j + 1, tangent[j]);
+        return spl__fail(st, SPL_ENONFINITE,
+                         spl__at_value(SPL_FIELD_TANGENT, SPL_ITEM_POINT, k,
+                                       j, tangent[j]), NULL,
+                         "coordinate %zu of the tangent is not finite (%g)",
+                         j + 1, tangent[j]);
   }
   if (SPL__FIXED_KNOTS(src)) {
     const double *T = SPL__KNOTS(src);
     if (!isfinite(knot) || (k > 0 && !(knot > T[k - 1]))
         || (k < n && !(knot < T[k])))
-      return spl__fail(st, SPL_EKNOTS, k, "the inserted knot (%g) must lie "
-                       "strictly between its neighbours' knots", knot);
+      return spl__fail(st, SPL_EKNOTS,
+                       spl__at_value(SPL_FIELD_KNOT, SPL_ITEM_KNOT, k,
+                                     SPL_NO_COORD, knot), NULL,
+                       "the inserted knot (%g) must lie strictly between its "
+                       "neighbours' knots", knot);
   }
-  return SPL_OK;
-}
-
-
-static spl_code check_remove (const spl_spline *src, size_t k,
-                              spl_status *st) {
-  size_t need, lo, hi;
-  spl_code rc;
-  if ((rc = check_solved(src, st)) != SPL_OK) return rc;
-  need = (src->rule == SPL_RULE_AKIMA || src->rule == SPL_RULE_MAKIMA
-          || src->wrap > 0) ? 3 : 2;
-  if (src->n <= need)
-    return spl__fail(st, SPL_EARG, k, "cannot remove a point: %zu points "
-                     "left, and this spline needs at least %zu", src->n,
-                     need);
-  lo = src->wrap > 0 ? 1 : 0;  /* never the closing point */
-  hi = src->wrap > 0 ? src->n - 2 : src->n - 1;
-  if (k < lo || k > hi) return out_of_range(st, "point", k, lo, hi);
   return SPL_OK;
 }
 
@@ -154,27 +174,25 @@ static spl_code check_remove (const spl_spline *src, size_t k,
 spl_code spl_insert_into (const spl_spline *src, size_t k, const double *p,
                           double knot, const double *tangent, void *mem,
                           size_t memsize, spl_spline **out, spl_status *st) {
-  size_t n, d, j;
+  size_t d, j;
   spl_spline *s;
   spl_code rc;
   if (out != NULL) *out = NULL;
   if ((rc = check_insert(src, k, p, knot, tangent, st)) != SPL_OK) return rc;
-  n = src->n;
   d = src->d;
-  if (out == NULL) return spl__fail(st, SPL_EARG, 0, "out is NULL");
-  if ((rc = clone_header(src, n + 1, mem, memsize, &s, st)) != SPL_OK)
+  if (out == NULL)
+    return spl__fail(st, SPL_EARG, spl__at(SPL_FIELD_OUTPUT, SPL_ITEM_NONE, 0),
+                     NULL, "out is NULL");
+  if ((rc = spl__clone_header(src, src->n + 1, mem, memsize, &s, st))
+      != SPL_OK)
     return rc;
-  splice(SPL__KNOTS(s), SPL__KNOTS(src), n, 1, k, (size_t)-1);
-  splice(SPL__POINTS(s), SPL__POINTS(src), n, d, k, (size_t)-1);
-  splice(SPL__TOUT(s), SPL__TOUT(src), n, d, k, (size_t)-1);
-  splice(SPL__TIN(s), SPL__TIN(src), n, d, k, (size_t)-1);
+  splice_arrays(s, src, k, (size_t)-1);
   SPL__KNOTS(s)[k] = knot;
   memcpy(SPL__POINTS(s) + k * d, p, d * sizeof(double));
   for (j = 0; j < d; j++)
     SPL__TOUT(s)[k * d + j] = SPL__TIN(s)[k * d + j] =
       tangent != NULL ? tangent[j] : 0.0;
-  if ((rc = spl__refresh(s, k, k, 0, st)) != SPL_OK) return rc;
-  if (SPL__FIXED_KNOTS(s)) spl__build_index(s);  /* else refresh rebuilt it */
+  if ((rc = spl__refresh(s, k, k, SPL__RESIZED, st)) != SPL_OK) return rc;
   s->solved = 1;
   *out = s;
   return SPL_OK;
@@ -183,23 +201,21 @@ spl_code spl_insert_into (const spl_spline *src, size_t k, const double *p,
 
 spl_code spl_remove_into (const spl_spline *src, size_t k, void *mem,
                           size_t memsize, spl_spline **out, spl_status *st) {
-  size_t n, d;
+  size_t n;
   spl_spline *s;
   spl_code rc;
   if (out != NULL) *out = NULL;
-  if ((rc = check_remove(src, k, st)) != SPL_OK) return rc;
+  if ((rc = check_position(src, SPL_EDIT_REMOVE, k, st)) != SPL_OK) return rc;
   n = src->n;
-  d = src->d;
-  if (out == NULL) return spl__fail(st, SPL_EARG, 0, "out is NULL");
-  if ((rc = clone_header(src, n - 1, mem, memsize, &s, st)) != SPL_OK)
+  if (out == NULL)
+    return spl__fail(st, SPL_EARG, spl__at(SPL_FIELD_OUTPUT, SPL_ITEM_NONE, 0),
+                     NULL, "out is NULL");
+  if ((rc = spl__clone_header(src, n - 1, mem, memsize, &s, st)) != SPL_OK)
     return rc;
-  splice(SPL__KNOTS(s), SPL__KNOTS(src), n, 1, (size_t)-1, k);
-  splice(SPL__POINTS(s), SPL__POINTS(src), n, d, (size_t)-1, k);
-  splice(SPL__TOUT(s), SPL__TOUT(src), n, d, (size_t)-1, k);
-  splice(SPL__TIN(s), SPL__TIN(src), n, d, (size_t)-1, k);
-  rc = spl__refresh(s, k > 0 ? k - 1 : 0, k < n - 1 ? k : n - 2, 0, st);
+  splice_arrays(s, src, (size_t)-1, k);
+  rc = spl__refresh(s, k > 0 ? k - 1 : 0, k < n - 1 ? k : n - 2, SPL__RESIZED,
+                    st);
   if (rc != SPL_OK) return rc;
-  if (SPL__FIXED_KNOTS(s)) spl__build_index(s);  /* else refresh rebuilt it */
   s->solved = 1;
   *out = s;
   return SPL_OK;
@@ -207,26 +223,31 @@ spl_code spl_remove_into (const spl_spline *src, size_t k, void *mem,
 
 
 /* Run an _into edit in a new block from the spline's own allocator. */
-static spl_code regrow (spl_spline **sp, size_t n_new, int insert, size_t k,
+static spl_code regrow (spl_spline **sp, int insert, size_t k,
                         const double *p, double knot, const double *tangent,
                         spl_status *st) {
   spl_spline *old, *s;
-  size_t bytes;
+  size_t n_new, bytes;
   void *mem;
   spl_code rc;
   if (sp == NULL || *sp == NULL)
-    return spl__fail(st, SPL_EARG, 0, "spline is NULL");
+    return spl__fail(st, SPL_EARG, spl__at(SPL_FIELD_SPLINE, SPL_ITEM_NONE, 0),
+                     NULL, "spline is NULL");
   old = *sp;
   rc = insert ? check_insert(old, k, p, knot, tangent, st)
-              : check_remove(old, k, st);
+              : check_position(old, SPL_EDIT_REMOVE, k, st);
   if (rc != SPL_OK) return rc;  /* bad input allocates nothing */
   if (old->alloc == NULL)
-    return spl__fail(st, SPL_ESIZE, 0, "a placed spline cannot be resized: "
-                     "use spl_insert_into or spl_remove_into");
+    return spl__fail(st, SPL_ESIZE, spl__at(SPL_FIELD_SPLINE, SPL_ITEM_NONE, 0),
+                     NULL, "a placed spline cannot be resized: use "
+                     "spl_insert_into or spl_remove_into");
+  n_new = insert ? old->n + 1 : old->n - 1;
   if ((bytes = spl_size(n_new, old->d)) == 0)
-    return spl__fail(st, SPL_ESIZE, 0, "%zu points overflow size_t", n_new);
+    return spl__fail(st, SPL_ESIZE, spl__at(SPL_FIELD_SHAPE, SPL_ITEM_NONE, 0),
+                     NULL, "%zu points overflow size_t", n_new);
   if ((mem = old->alloc(old->ud, NULL, 0, bytes)) == NULL)
-    return spl__fail(st, SPL_ENOMEM, 0, "out of memory: %zu bytes", bytes);
+    return spl__fail(st, SPL_ENOMEM, spl__at(SPL_FIELD_NONE, SPL_ITEM_NONE, 0),
+                     NULL, "out of memory: %zu bytes", bytes);
   rc = insert ? spl_insert_into(old, k, p, knot, tangent, mem, bytes, &s, st)
               : spl_remove_into(old, k, mem, bytes, &s, st);
   if (rc != SPL_OK) {
@@ -243,11 +264,10 @@ static spl_code regrow (spl_spline **sp, size_t n_new, int insert, size_t k,
 
 spl_code spl_insert (spl_spline **sp, size_t k, const double *p, double knot,
                      const double *tangent, spl_status *st) {
-  return regrow(sp, sp && *sp ? (*sp)->n + 1 : 0, 1, k, p, knot, tangent,
-                st);
+  return regrow(sp, 1, k, p, knot, tangent, st);
 }
 
 
 spl_code spl_remove (spl_spline **sp, size_t k, spl_status *st) {
-  return regrow(sp, sp && *sp ? (*sp)->n - 1 : 0, 0, k, NULL, 0.0, NULL, st);
+  return regrow(sp, 0, k, NULL, 0.0, NULL, st);
 }

@@ -1,12 +1,14 @@
 /*
 ** spl_knots.c -- parameterisations: the knots T_1 < ... < T_n.
-** MATH.md, "Parameterisations (segment lengths t_{k+1})". The segment
+** docs/math.md, "Parameterisations". The segment
 ** lengths used everywhere else are the differences of the stored knots, so
 ** evaluation and the solve see exactly the same h.
 */
+#include <float.h>
 #include <math.h>
+#include <string.h>
 
-#include "spl_internal.h"
+#include "spl_knots.h"
 
 
 double spl__norm (const double *v, const double *w, size_t d) {
@@ -38,12 +40,14 @@ static spl_code check_points (const double *p, size_t n, size_t d,
   for (i = 0; i < n; i++)
     for (j = 0; j < d; j++) {
       const double x = p[i * d + j];
+      const spl__where at = spl__at_value(SPL_FIELD_POINTS, SPL_ITEM_POINT,
+                                          i, j, x);
       if (!isfinite(x))
-        return spl__fail(st, SPL_ENONFINITE, i,
+        return spl__fail(st, SPL_ENONFINITE, at, NULL,
                          "point %zu, coordinate %zu is not finite (%g)",
                          i + 1, j + 1, x);
       if (fabs(x) > SPL__MAX_COORD)
-        return spl__fail(st, SPL_ENONFINITE, i,
+        return spl__fail(st, SPL_ENONFINITE, at, NULL,
                          "point %zu, coordinate %zu (%g) is too large: "
                          "coordinates must lie within +-%g", i + 1, j + 1,
                          x, SPL__MAX_COORD);
@@ -56,17 +60,21 @@ static spl_code given_knots (const double *k, size_t n, double *knots,
                              spl_status *st) {
   size_t i;
   if (k == NULL)
-    return spl__fail(st, SPL_EARG, 0, "knots expected (opts.knots is NULL)");
+    return spl__fail(st, SPL_EARG, spl__at(SPL_FIELD_KNOTS, SPL_ITEM_NONE, 0),
+                     NULL, "knots expected (opts.knots is NULL)");
   for (i = 0; i < n; i++) {
+    const spl__where at = spl__at_value(SPL_FIELD_KNOTS, SPL_ITEM_KNOT, i,
+                                        SPL_NO_COORD, k[i]);
     if (!isfinite(k[i]))
-      return spl__fail(st, SPL_ENONFINITE, i, "knot %zu is not finite (%g)",
-                       i + 1, k[i]);
+      return spl__fail(st, SPL_ENONFINITE, at, NULL,
+                       "knot %zu is not finite (%g)", i + 1, k[i]);
     if (i > 0 && !(k[i] > k[i - 1]))
-      return spl__fail(st, SPL_EKNOTS, i,
+      return spl__fail(st, SPL_EKNOTS, at, NULL,
                        "knots must be strictly increasing: knot %zu (%g) "
                        "<= knot %zu (%g)", i + 1, k[i], i, k[i - 1]);
     if (i > 0 && !isfinite(k[i] - k[i - 1]))
-      return spl__fail(st, SPL_ENONFINITE, i - 1,
+      return spl__fail(st, SPL_ENONFINITE,
+                       spl__at(SPL_FIELD_KNOTS, SPL_ITEM_SEGMENT, i - 1), NULL,
                        "segment %zu has an infinite length (knots %g to %g)",
                        i, k[i - 1], k[i]);
     knots[i] = k[i];
@@ -88,7 +96,7 @@ static int near_duplicate (const double *p, size_t k, size_t d) {
   for (j = 0; j < d; j++) {
     const double a = p[k * d + j], b = p[(k + 1) * d + j];
     const double m = fabs(a) > fabs(b) ? fabs(a) : fabs(b);
-    if (!(fabs(b - a) <= SPL__DUP_ULPS * 2.220446049250313e-16 * m))
+    if (!(fabs(b - a) <= SPL__DUP_ULPS * DBL_EPSILON * m))
       return 0;
   }
   return 1;
@@ -104,7 +112,9 @@ static spl_code segment_length (const spl_fit_opts *o, const double *p,
   if (o->param == SPL_PARAM_LENGTHS) {
     t = o->lengths[k];
     if (!(t > 0.0) || !isfinite(t))
-      return spl__fail(st, SPL_EZEROLEN, k,
+      return spl__fail(st, SPL_EZEROLEN,
+                       spl__at_value(SPL_FIELD_LENGTHS, SPL_ITEM_SEGMENT, k,
+                                     SPL_NO_COORD, t), NULL,
                        "segment %zu has length %g: lengths must be positive "
                        "and finite", k + 1, t);
     *h = t;
@@ -112,11 +122,13 @@ static spl_code segment_length (const spl_fit_opts *o, const double *p,
   }
   len = spl__norm(p + (k + 1) * d, p + k * d, d);
   if (len == 0.0 || near_duplicate(p, k, d))
-    return spl__fail(st, SPL_EZEROLEN, k,
+    return spl__fail(st, SPL_EZEROLEN,
+                     spl__at(SPL_FIELD_POINTS, SPL_ITEM_SEGMENT, k), NULL,
                      "segment %zu has zero length: points %zu and %zu "
                      "coincide", k + 1, k + 1, k + 2);
   if (!isfinite(len))
-    return spl__fail(st, SPL_ENONFINITE, k,
+    return spl__fail(st, SPL_ENONFINITE,
+                     spl__at(SPL_FIELD_POINTS, SPL_ITEM_SEGMENT, k), NULL,
                      "segment %zu has a chord too long to represent "
                      "(points %zu and %zu)", k + 1, k + 1, k + 2);
   switch (o->param) {
@@ -126,7 +138,9 @@ static spl_code segment_length (const spl_fit_opts *o, const double *p,
     default: t = len; break;
   }
   if (!(t > 0.0) || !isfinite(t))
-    return spl__fail(st, SPL_EZEROLEN, k,
+    return spl__fail(st, SPL_EZEROLEN,
+                     spl__at_value(SPL_FIELD_PARAM, SPL_ITEM_SEGMENT, k,
+                                   SPL_NO_COORD, t), NULL,
                      "segment %zu has length %g: |P_%zu - P_%zu|^%g is not "
                      "a positive finite number", k + 1, t, k + 2, k + 1,
                      o->param == SPL_PARAM_POWER ? o->alpha : 1.0);
@@ -138,6 +152,9 @@ static spl_code segment_length (const spl_fit_opts *o, const double *p,
 spl_code spl__make_knots (const double *points, size_t n, size_t d,
                           const spl_fit_opts *o, double *knots,
                           spl_status *st) {
+  /* whose fault a length is: the user's lengths, or the points */
+  const spl_field from = o->param == SPL_PARAM_LENGTHS ? SPL_FIELD_LENGTHS
+                                                       : SPL_FIELD_POINTS;
   spl_code rc;
   size_t k;
   if ((rc = check_points(points, n, d, st)) != SPL_OK) return rc;
@@ -146,49 +163,75 @@ spl_code spl__make_knots (const double *points, size_t n, size_t d,
       return given_knots(o->knots, n, knots, st);
     case SPL_PARAM_LENGTHS:
       if (o->lengths == NULL)
-        return spl__fail(st, SPL_EARG, 0,
+        return spl__fail(st, SPL_EARG,
+                         spl__at(SPL_FIELD_LENGTHS, SPL_ITEM_NONE, 0), NULL,
                          "lengths expected (opts.lengths is NULL)");
       break;
     case SPL_PARAM_POWER:
       if (!isfinite(o->alpha) || o->alpha < 0.0)
-        return spl__fail(st, SPL_EARG, 0,
+        return spl__fail(st, SPL_EARG,
+                         spl__at_value(SPL_FIELD_PARAM, SPL_ITEM_NONE, 0,
+                                       SPL_NO_COORD, o->alpha), NULL,
                          "alpha must be a finite number >= 0 (got %g)",
                          o->alpha);
       break;
     case SPL_PARAM_CHORD: case SPL_PARAM_UNIFORM: case SPL_PARAM_CENTRIPETAL:
       break;
     default:
-      return spl__fail(st, SPL_EARG, 0, "unknown parameterisation %d",
-                       (int)o->param);
+      return spl__fail(st, SPL_EARG,
+                       spl__at(SPL_FIELD_PARAM, SPL_ITEM_NONE, 0), NULL,
+                       "unknown parameterisation %d", (int)o->param);
   }
   if (!isfinite(o->t0))
-    return spl__fail(st, SPL_ENONFINITE, 0, "t0 is not finite (%g)", o->t0);
+    return spl__fail(st, SPL_ENONFINITE,
+                     spl__at_value(SPL_FIELD_T0, SPL_ITEM_NONE, 0,
+                                   SPL_NO_COORD, o->t0), NULL,
+                     "t0 is not finite (%g)", o->t0);
   knots[0] = o->t0;
   for (k = 0; k + 1 < n; k++) {
     double h = 0.0;
     if ((rc = segment_length(o, points, d, k, &h, st)) != SPL_OK) return rc;
     knots[k + 1] = knots[k] + h;
     if (!isfinite(knots[k + 1]))
-      return spl__fail(st, SPL_ENONFINITE, k, "the knots overflow at "
-                       "segment %zu (%g + %g)", k + 1, knots[k], h);
+      return spl__fail(st, SPL_ENONFINITE, spl__at(from, SPL_ITEM_SEGMENT, k),
+                       NULL, "the knots overflow at segment %zu (%g + %g)",
+                       k + 1, knots[k], h);
     /* a length lost in rounding against a large knot leaves no segment */
     if (!(knots[k + 1] > knots[k]))
-      return spl__fail(st, SPL_EZEROLEN, k,
-                       "segment %zu (length %g) vanishes against knot %g",
-                       k + 1, h, knots[k]);
+      return spl__fail(st, SPL_EZEROLEN, spl__at(from, SPL_ITEM_SEGMENT, k),
+                       NULL, "segment %zu (length %g) vanishes against knot "
+                       "%g", k + 1, h, knots[k]);
   }
   return SPL_OK;
 }
 
 
-spl_code spl_knots_for (const double *points, size_t n, size_t d,
-                        const spl_fit_opts *opts, double *knots,
-                        spl_status *st) {
-  spl_fit_opts def;
-  spl_code rc;
-  if (points == NULL || knots == NULL)
-    return spl__fail(st, SPL_EARG, 0, "points and knots must not be NULL");
-  if ((rc = spl__check_shape(n, d, st)) != SPL_OK) return rc;
-  if (opts == NULL) { def = spl_fit_opts_default(); opts = &def; }
-  return spl__make_knots(points, n, d, opts, knots, st);
+int spl__knots_agree (const spl_spline *s) {
+  const double *T = SPL__KNOTS(s);
+  spl_fit_opts o;
+  double t;
+  size_t k;
+  if (SPL__FIXED_KNOTS(s)) return 1;
+  memset(&o, 0, sizeof o);
+  o.param = s->param;
+  o.alpha = s->alpha;
+  if (T[0] != s->t0) return 0;
+  for (k = 0, t = s->t0; k + 1 < s->n; k++) {
+    double h;
+    if (segment_length(&o, SPL__POINTS(s), s->d, k, &h, NULL) != SPL_OK)
+      return 0;
+    t += h;
+    if (T[k + 1] != t) return 0;
+  }
+  return 1;
+}
+
+
+spl_code spl__knots_again (spl_spline *s, spl_status *st) {
+  spl_fit_opts o;
+  memset(&o, 0, sizeof o);
+  o.param = s->param;
+  o.alpha = s->alpha;
+  o.t0 = s->t0;
+  return spl__make_knots(SPL__POINTS(s), s->n, s->d, &o, SPL__KNOTS(s), st);
 }

@@ -1,7 +1,7 @@
 /*
 ** spl_length.c -- arc length and its inverse.
 **
-** In a segment's normalised parameter u (spl_eval.c), |P'(t)| dt =
+** In a segment's normalised parameter u (spl_segment.h), |P'(t)| dt =
 ** |dP/du| du, so a segment's length is the integral of |Q(u)| over u,
 ** Q(u) = C_2 + 2 C_3 u + 3 C_4 u^2: free of the segment's scale. It is
 ** integrated by adaptive 8-point Gauss-Legendre: exact for a polynomial of
@@ -13,7 +13,8 @@
 #include <math.h>
 #include <string.h>
 
-#include "spl_internal.h"
+#include "spl_geometry.h"
+#include "spl_segment.h"
 
 #define SPL__LEN_TOL 1e-13   /* relative, per segment */
 #define SPL__LEN_DEPTH 30
@@ -36,16 +37,14 @@ static double speed_at (const speed *v, double u) {
   double ss = 0.0, m = 0.0, r = 0.0;
   size_t j;
   for (j = 0; j < d; j++) {
-    const double q = v->C[d + j] + u * (2.0 * v->C[2 * d + j]
-                                        + u * 3.0 * v->C[3 * d + j]);
+    const double q = spl__ucubic(v->C + j, d, 1, u);
     ss += q * q;
     if (fabs(q) > m) m = fabs(q);
   }
   if (ss > 1e-280 && ss < 1e280) return sqrt(ss);
   if (m == 0.0) return 0.0;
   for (j = 0; j < d; j++) {  /* scaled, as spl__norm */
-    const double q = (v->C[d + j] + u * (2.0 * v->C[2 * d + j]
-                                         + u * 3.0 * v->C[3 * d + j])) / m;
+    const double q = spl__ucubic(v->C + j, d, 1, u) / m;
     r += q * q;
   }
   return m * sqrt(r);
@@ -85,7 +84,7 @@ static double integrate (const speed *v, double a, double b) {
 static double piece (const spl_spline *s, size_t k, double a, double b,
                      double *C) {
   speed v;
-  spl__ucoeffs(s, k, C);
+  spl__ucoeffs(s, k, C, NULL);
   v.C = C;
   v.d = s->d;
   if (b <= a) return 0.0;
@@ -105,14 +104,12 @@ static void where (const spl_spline *s, double t, size_t *k, double *u) {
 
 spl_code spl_length (const spl_spline *s, double t0, double t1, double *len,
                      spl_status *st) {
-  double C[4 * 64], lo, hi, total = 0.0, ua, ub;
+  double C[4 * SPL__GEOM_MAX_D], lo, hi, total = 0.0, ua, ub;
   size_t ka, kb, k;
   spl_code rc;
   if ((rc = spl__check_geometry(s, st)) != SPL_OK) return rc;
+  if ((rc = spl__check_range(s, t0, t1, st)) != SPL_OK) return rc;
   spl_domain(s, &lo, &hi);
-  if (!(t0 >= lo && t0 <= hi) || !(t1 >= lo && t1 <= hi))
-    return spl__fail(st, SPL_EDOMAIN, 0, "the range [%g, %g] is not inside "
-                     "the domain [%g, %g]", t0, t1, lo, hi);
   if (t1 < t0) { const double x = t0; t0 = t1; t1 = x; }
   where(s, t0, &ka, &ua);
   where(s, t1, &kb, &ub);
@@ -127,7 +124,7 @@ spl_code spl_length (const spl_spline *s, double t0, double t1, double *len,
 
 
 spl_code spl_length_table (const spl_spline *s, double *cum, spl_status *st) {
-  double C[4 * 64];
+  double C[4 * SPL__GEOM_MAX_D];
   size_t k;
   spl_code rc;
   if ((rc = spl__check_geometry(s, st)) != SPL_OK) return rc;
@@ -140,15 +137,18 @@ spl_code spl_length_table (const spl_spline *s, double *cum, spl_status *st) {
 spl_code spl_at_length (const spl_spline *s, const double *cum, double L,
                         double *t, spl_status *st) {
   const size_t n = s ? s->n : 0;
-  double C[4 * 64], a = 0.0, b = 1.0, u, target, seg;
+  double C[4 * SPL__GEOM_MAX_D], a = 0.0, b = 1.0, u, target, seg;
   size_t lo, hi, k;
   speed v;
   int it;
   spl_code rc;
   if ((rc = spl__check_geometry(s, st)) != SPL_OK) return rc;
   if (!(L >= 0.0 && L <= cum[n - 1]))
-    return spl__fail(st, SPL_EDOMAIN, 0, "the distance %g is outside [0, "
-                     "%g], the curve's length", L, cum[n - 1]);
+    return spl__fail(st, SPL_EDOMAIN,
+                     spl__at_value(SPL_FIELD_DISTANCE, SPL_ITEM_NONE, 0,
+                                   SPL_NO_COORD, L), NULL,
+                     "the distance %g is outside [0, %g], the curve's length",
+                     L, cum[n - 1]);
   lo = 0;
   hi = n - 1;  /* cum[lo] <= L <= cum[hi] */
   while (hi - lo > 1) {
@@ -160,7 +160,7 @@ spl_code spl_at_length (const spl_spline *s, const double *cum, double L,
   target = L - cum[k];
   if (seg <= 0.0 || target <= 0.0) { *t = SPL__KNOTS(s)[k]; return SPL_OK; }
   if (target >= seg) { *t = SPL__KNOTS(s)[k + 1]; return SPL_OK; }
-  spl__ucoeffs(s, k, C);
+  spl__ucoeffs(s, k, C, NULL);
   v.C = C;
   v.d = s->d;
   u = target / seg;  /* the chord guess */

@@ -6,12 +6,13 @@
 ** ends at degree 1. Used for nearest points (a quintic), bounds (a
 ** quadratic) and y(x) inversion (a cubic).
 */
+#include <float.h>
 #include <math.h>
 
-#include "spl_internal.h"
+#include "spl_poly.h"
 
 
-static double horner (const double *c, int deg, double x) {
+double spl__poly_at (const double *c, int deg, double x) {
   double v = c[deg];
   int i;
   for (i = deg - 1; i >= 0; i--) v = v * x + c[i];
@@ -22,16 +23,17 @@ static double horner (const double *c, int deg, double x) {
 /* The root of monotone p in [a, b], where p(a) and p(b) differ in sign. */
 static double monotone_root (const double *c, const double *dc, int deg,
                              double a, double b) {
-  double fa = horner(c, deg, a), x = 0.5 * (a + b);
+  double fa = spl__poly_at(c, deg, a), x = 0.5 * (a + b);
   int it;
   for (it = 0; it < 200; it++) {
-    const double fx = horner(c, deg, x), dfx = horner(dc, deg - 1, x);
+    const double fx = spl__poly_at(c, deg, x);
+    const double dfx = spl__poly_at(dc, deg - 1, x);
     double nx;
     if (fx == 0.0) return x;
     if ((fx < 0.0) == (fa < 0.0)) { a = x; fa = fx; } else b = x;
     nx = dfx != 0.0 ? x - fx / dfx : 0.5 * (a + b);
     if (!(nx > a && nx < b)) nx = 0.5 * (a + b);  /* Newton left the bracket */
-    if (fabs(nx - x) <= 4.0 * 2.220446049250313e-16 * fabs(x) || b - a <= 0.0)
+    if (fabs(nx - x) <= 4.0 * DBL_EPSILON * fabs(x) || b - a <= 0.0)
       return nx;
     x = nx;
   }
@@ -57,7 +59,7 @@ int spl__poly_roots (const double *c, int deg, double lo, double hi,
   ends[m++] = hi;
   for (i = 0; i + 1 < m; i++) {
     const double a = ends[i], b = ends[i + 1];
-    const double fa = horner(c, deg, a), fb = horner(c, deg, b);
+    const double fa = spl__poly_at(c, deg, a), fb = spl__poly_at(c, deg, b);
     if (fa == 0.0) {
       if (nr == 0 || roots[nr - 1] != a) roots[nr++] = a;
     }

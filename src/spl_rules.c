@@ -1,14 +1,15 @@
 /*
-** spl_rules.c -- the tangent rules, and the one path every fit and edit
-** takes: knots, then tangents by the rule (the evaluator derives each
-** segment's coefficients from them).
+** spl_rules.c -- the tangent rules: one function per rule (two where the
+** ends need their own formula) and one row per rule in the table at the
+** end, which is all the core knows of a rule.
 **
-** MATH.md, "Formulas for the local rules". A local rule's tangent at a point
+** docs/math.md, "Local rules". A local rule's tangent at a point
 ** depends only on its neighbours (two on each side for Akima), so an edit
 ** recomputes a window of tangents; the C2
 ** rule solves the whole system (spl_c2.c). Writing D_k = (P_{k+1} - P_k) /
 ** h_k for segment k:
 **   Catmull-Rom   P'_k = (h_k D_{k-1} + h_{k-1} D_k) / (h_{k-1} + h_k)
+**   finite diff.  P'_k = (D_{k-1} + D_k) / 2
 **   cardinal      (1 - tension) times that
 **   KB            leaving  (1-T)((1+B)(1+C) w_L D_{k-1} + (1-B)(1-C) w_R D_k)
 **                 arriving (1-T)((1+B)(1-C) w_L D_{k-1} + (1-B)(1+C) w_R D_k)
@@ -18,7 +19,8 @@
 #include <math.h>
 #include <string.h>
 
-#include "spl_internal.h"
+#include "spl_c2.h"
+#include "spl_rules.h"
 
 
 /* Segment k's length and its divided difference in coordinate j. */
@@ -44,7 +46,7 @@ static size_t seg_after (const spl_spline *s, size_t i) {
 
 /*
 ** {======================================================
-** Catmull-Rom, cardinal, Kochanek-Bartels
+** Catmull-Rom, cardinal, Kochanek-Bartels, finite differences
 ** =======================================================
 */
 
@@ -67,9 +69,9 @@ static void kb_at (spl_spline *s, size_t i) {
 }
 
 
-/* An open end of a Catmull-Rom-like curve: the end row a P'_end + b
-** P'_nb = r with the neighbour's tangent (the one on the end segment)
-** already known gives P'_end = (r - b P'_nb) / a. */
+/* An open end under a rule whose ends come from the end conditions: the
+** end row a P'_end + b P'_nb = r with the neighbour's tangent (the one on
+** the end segment) already known gives P'_end = (r - b P'_nb) / a. */
 static spl_code kb_end (spl_spline *s, int last, spl_status *st) {
   const size_t n = s->n, d = s->d, i = last ? n - 1 : 0;
   const double *nb = last ? SPL__TOUT(s) + (n - 2) * d : SPL__TIN(s) + d;
@@ -81,12 +83,24 @@ static spl_code kb_end (spl_spline *s, int last, spl_status *st) {
   spl__end_row(&ends[last], last, SPL__KNOTS(s), SPL__POINTS(s), n, d, &a,
                &b, out);
   if (!(fabs(a) > 0.0))
-    return spl__fail(st, SPL_ESINGULAR, i,
-                     "%s end: a = 0 leaves P'_%zu undetermined under a "
-                     "local tangent rule", last ? "last" : "first", i + 1);
+    return spl__fail(st, SPL_ESINGULAR,
+                     spl__at(SPL_FIELD_ENDS, SPL_ITEM_END, (size_t)last),
+                     spl__end_subject(last), ": a = 0 leaves P'_%zu "
+                     "undetermined under a local tangent rule", i + 1);
   for (j = 0; j < d; j++) out[j] = (out[j] - b * nb[j]) / a;
   memcpy(SPL__TIN(s) + i * d, out, d * sizeof(double));
   return SPL_OK;
+}
+
+
+/* Interior (or wrapped) point i: the mean of the two slopes, whatever the
+** lengths (so uneven lengths do not weight it, unlike Catmull-Rom). */
+static void finitediff_at (spl_spline *s, size_t i) {
+  const size_t d = s->d, a = seg_before(s, i), b = seg_after(s, i);
+  double *out = SPL__TOUT(s) + i * d;
+  size_t j;
+  for (j = 0; j < d; j++) out[j] = 0.5 * (seg_D(s, a, j) + seg_D(s, b, j));
+  memcpy(SPL__TIN(s) + i * d, out, d * sizeof(double));
 }
 
 /* }====================================================== */
@@ -120,7 +134,7 @@ static void pchip_at (spl_spline *s, size_t i) {
 
 /* An open end: the one-sided three-point estimate, kept shape-preserving
 ** (Moler, Numerical Computing with MATLAB, 3.6; SciPy's _edge_case). */
-static void pchip_end (spl_spline *s, int last) {
+static spl_code pchip_end (spl_spline *s, int last, spl_status *st) {
   const size_t n = s->n, d = s->d, i = last ? n - 1 : 0;
   const size_t s0 = last ? n - 2 : 0, s1 = last ? n - 3 : 1;
   double *out = SPL__TOUT(s) + i * d;
@@ -137,6 +151,8 @@ static void pchip_end (spl_spline *s, int last) {
     }
   }
   memcpy(SPL__TIN(s) + i * d, out, d * sizeof(double));
+  (void)st;
+  return SPL_OK;
 }
 
 /* }====================================================== */
@@ -187,118 +203,109 @@ static void akima_at (spl_spline *s, size_t i) {
 /* }====================================================== */
 
 
+/*
+** {======================================================
+** The table: one row per rule, in the order of spl_rule
+** =======================================================
+*/
+
+static const spl__rule rule_table[] = {
+  /* name, local, reach, min_points, own_ends, anticyclic, split */
+  {{"c2", 0, 0, 2, 0, 1, 0}, NULL, NULL},
+  {{"catmullrom", 1, 1, 2, 0, 0, 0}, kb_at, kb_end},
+  {{"cardinal", 1, 1, 2, 0, 0, 0}, kb_at, kb_end},
+  {{"kb", 1, 1, 2, 0, 0, 1}, kb_at, kb_end},
+  {{"akima", 1, 2, 3, 1, 0, 0}, akima_at, NULL},
+  {{"makima", 1, 2, 3, 1, 0, 0}, akima_at, NULL},
+  {{"pchip", 1, 1, 2, 1, 0, 0}, pchip_at, pchip_end},
+  {{"given", 1, 0, 2, 1, 0, 1}, NULL, NULL},
+  {{"finitediff", 1, 1, 2, 0, 0, 0}, finitediff_at, kb_end}
+};
+
+
+const spl__rule *spl__rule_of (spl_rule r) {
+  return (unsigned)r < sizeof rule_table / sizeof rule_table[0]
+         ? &rule_table[r] : NULL;
+}
+
+
+const spl_rule_info *spl_rule_info_of (spl_rule rule) {
+  const spl__rule *r = spl__rule_of(rule);
+  return r ? &r->info : NULL;
+}
+
+/* }====================================================== */
+
+
 /* The local rule's tangent at point i (0-based), interior or end. */
-static spl_code local_tangent (spl_spline *s, size_t i, spl_status *st) {
+static spl_code local_tangent (spl_spline *s, const spl__rule *r, size_t i,
+                               spl_status *st) {
   const int end = s->wrap == 0 && (i == 0 || i == s->n - 1);
-  switch (s->rule) {
-    case SPL_RULE_PCHIP:
-      if (end) pchip_end(s, i != 0); else pchip_at(s, i);
-      return SPL_OK;
-    case SPL_RULE_AKIMA: case SPL_RULE_MAKIMA:
-      akima_at(s, i);
-      return SPL_OK;
-    default:
-      if (end) return kb_end(s, i != 0, st);
-      kb_at(s, i);
-      return SPL_OK;
-  }
+  if (end && r->end != NULL) return r->end(s, i != 0, st);
+  r->at(s, i);
+  return SPL_OK;
 }
 
 
 /* Tangents at points lo..hi by a local rule: interior ones first, because a
 ** Catmull-Rom end uses its neighbour's tangent. */
-static spl_code local_tangents (spl_spline *s, size_t lo, size_t hi,
-                                spl_status *st) {
+static spl_code local_tangents (spl_spline *s, const spl__rule *r, size_t lo,
+                                size_t hi, spl_status *st) {
   const size_t n = s->n;
   spl_code rc;
   size_t i;
   for (i = lo; i <= hi; i++)
     if ((s->wrap || (i > 0 && i < n - 1))
-        && (rc = local_tangent(s, i, st)) != SPL_OK)
+        && (rc = local_tangent(s, r, i, st)) != SPL_OK)
       return rc;
   if (!s->wrap) {
-    if (lo == 0 && (rc = local_tangent(s, 0, st)) != SPL_OK) return rc;
-    if (hi == n - 1 && (rc = local_tangent(s, n - 1, st)) != SPL_OK)
+    if (lo == 0 && (rc = local_tangent(s, r, 0, st)) != SPL_OK) return rc;
+    if (hi == n - 1 && (rc = local_tangent(s, r, n - 1, st)) != SPL_OK)
       return rc;
   }
   return SPL_OK;
 }
 
 
-/* Periodic, local rule: tangents at points lo-r..hi+r (mod n-1); P_n
-** shares P_1's tangent. */
-static spl_code wrapped_window (spl_spline *s, size_t lo, size_t hi,
-                                size_t r, spl_status *st) {
-  const size_t m = s->n - 1, d = s->d;
-  const size_t width = hi - lo + 2 * r + 2;
+/* Periodic, local rule: tangents at points lo-reach..hi+reach (mod n-1);
+** P_n shares P_1's tangent. */
+static spl_code wrapped_window (spl_spline *s, const spl__rule *r, size_t lo,
+                                size_t hi, size_t *wlo, size_t *whi,
+                                spl_status *st) {
+  const size_t m = s->n - 1, d = s->d, reach = r->info.reach;
+  const size_t width = hi - lo + 2 * reach + 2;
   size_t j;
   spl_code rc;
+  *wlo = 0;
+  *whi = m;
   if (width >= m) {  /* the window covers the loop */
-    if ((rc = local_tangents(s, 0, m - 1, st)) != SPL_OK) return rc;
+    if ((rc = local_tangents(s, r, 0, m - 1, st)) != SPL_OK) return rc;
   }
   else
-    for (j = lo + m - r; j <= hi + m + r; j++)
-      if ((rc = local_tangent(s, j % m, st)) != SPL_OK) return rc;
+    for (j = lo + m - reach; j <= hi + m + reach; j++)
+      if ((rc = local_tangent(s, r, j % m, st)) != SPL_OK) return rc;
   memcpy(SPL__TOUT(s) + m * d, SPL__TOUT(s), d * sizeof(double));
   memcpy(SPL__TIN(s) + m * d, SPL__TIN(s), d * sizeof(double));
   return SPL_OK;
 }
 
 
-/* Finite data can still give tangents that overflow (coordinates near
-** DBL_MAX under uniform lengths, say): that is an error, never a curve of
-** infinities. */
-static spl_code check_tangents (const spl_spline *s, size_t lo, size_t hi,
-                                spl_status *st) {
-  const double *to = SPL__TOUT(s), *ti = SPL__TIN(s);
-  size_t i;
-  /* a local edit changed tangents near lo..hi only (the reach of the rules
-  ** plus the ends' formulas): checking there keeps the edit O(1) */
-  if (s->rule == SPL_RULE_C2 || s->wrap || lo < 4 || hi + 5 > s->n)
-    lo = 0, hi = s->n - 1;
-  else
-    lo -= 3, hi += 3;
-  for (i = lo * s->d; i < (hi + 1) * s->d; i++)
-    if (!isfinite(to[i]) || !isfinite(ti[i]))
-      return spl__fail(st, SPL_ENONFINITE, i / s->d,
-                       "the tangent at point %zu overflows (%g): the "
-                       "coordinates are too large for these segment lengths",
-                       i / s->d + 1, isfinite(to[i]) ? ti[i] : to[i]);
-  for (i = lo > 0 ? lo - 1 : 0; i <= hi && i + 1 < s->n; i++)
-    if (!spl__segment_bounded(s, i))
-      return spl__fail(st, SPL_ENONFINITE, i,
-                       "segment %zu overflows: its tangents times its length "
-                       "(%g) exceed %g", i + 1,
-                       SPL__KNOTS(s)[i + 1] - SPL__KNOTS(s)[i],
-                       SPL__MAX_COORD);
-  return SPL_OK;
-}
-
-
-static spl_code refresh (spl_spline *s, size_t lo, size_t hi,
-                         int knots_ready, spl_status *st);
-
-
-spl_code spl__refresh (spl_spline *s, size_t lo, size_t hi, int knots_ready,
-                       spl_status *st) {
-  const spl_code rc = refresh(s, lo, hi, knots_ready, st);
-  return rc != SPL_OK ? rc : check_tangents(s, lo, hi, st);
-}
-
-
-static spl_code refresh (spl_spline *s, size_t lo, size_t hi,
-                         int knots_ready, spl_status *st) {
+spl_code spl__rule_tangents (spl_spline *s, size_t lo, size_t hi,
+                             size_t *wlo, size_t *whi, spl_status *st) {
+  const spl__rule *r = spl__rule_of(s->rule);
   const size_t n = s->n;
-  const size_t r = (s->rule == SPL_RULE_AKIMA || s->rule == SPL_RULE_MAKIMA)
-                   ? 2 : 1;  /* how far a point's influence reaches */
-  size_t wlo, whi;
-  spl_code rc;
-  if (!knots_ready && !SPL__FIXED_KNOTS(s)
-      && (rc = spl__knots_again(s, st)) != SPL_OK)
-    return rc;
-  if (s->rule == SPL_RULE_C2
-      || (n == 2 && s->rule != SPL_RULE_PCHIP && s->rule != SPL_RULE_GIVEN)) {
-    spl_end ends[2];  /* two points: only the end rows remain, as for C2 */
+  size_t reach;
+  *wlo = 0;
+  *whi = n - 1;
+  if (r == NULL)  /* an attached block's (spl_attach does not check it) */
+    return spl__fail(st, SPL_EARG, spl__at(SPL_FIELD_RULE, SPL_ITEM_NONE, 0),
+                     NULL, "unknown tangent rule %d", (int)s->rule);
+  reach = r->info.reach;
+  /* the C2 solve; and with two points, a rule whose ends come from the end
+  ** rows has only those rows left, which couple the two tangents as C2 */
+  if (!r->info.local || (n == 2 && !r->info.own_ends)) {
+    spl_end ends[2];
+    spl_code rc;
     spl__ends_of(s, ends);
     rc = spl__c2_tangents(SPL__KNOTS(s), SPL__POINTS(s), n, s->d, ends,
                           SPL__TOUT(s), SPL__SCRATCH(s), st);
@@ -307,18 +314,18 @@ static spl_code refresh (spl_spline *s, size_t lo, size_t hi,
     memset(SPL__TIN(s) + n * s->d, 0, spl__slack(n, s->d) * sizeof(double));
     return SPL_OK;
   }
-  if (s->rule == SPL_RULE_GIVEN) return SPL_OK;  /* tangents as given */
+  if (r->at == NULL) return SPL_OK;  /* tangents as given */
   if (s->wrap) {
     if (lo == n - 1) lo = 0;  /* P_n is P_1 */
     if (hi == n - 1) hi = n - 2;
     if (lo > hi) lo = 0;
-    return wrapped_window(s, lo, hi, r, st);
+    return wrapped_window(s, r, lo, hi, wlo, whi, st);
   }
   /* points whose tangent may change; near an end, the end too (its
-  ** formula reaches two segments in) */
-  wlo = lo > r ? lo - r : 0;
-  whi = hi + r < n - 1 ? hi + r : n - 1;
-  if (wlo <= 2) wlo = 0;
-  if (whi + 3 >= n) whi = n - 1;
-  return local_tangents(s, wlo, whi, st);
+  ** formula reaches further in: two segments, or the neighbour's tangent) */
+  *wlo = lo > reach ? lo - reach : 0;
+  *whi = hi + reach < n - 1 ? hi + reach : n - 1;
+  if (*wlo <= reach + 2) *wlo = 0;
+  if (*whi + reach + 2 >= n - 1) *whi = n - 1;
+  return local_tangents(s, r, *wlo, *whi, st);
 }

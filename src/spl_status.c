@@ -5,8 +5,9 @@
 */
 #include <stdarg.h>
 #include <stdio.h>
+#include <string.h>
 
-#include "spl_internal.h"
+#include "spl_status.h"
 
 
 const char *spl_strerror (spl_code code) {
@@ -27,14 +28,44 @@ const char *spl_strerror (spl_code code) {
 }
 
 
-spl_code spl__fail (spl_status *st, spl_code code, size_t index,
-                    const char *fmt, ...) {
+spl__where spl__at (spl_field field, spl_item item, size_t index) {
+  return spl__at_value(field, item, index, SPL_NO_COORD, 0.0);
+}
+
+
+spl__where spl__at_value (spl_field field, spl_item item, size_t index,
+                          size_t coord, double value) {
+  spl__where w;
+  w.field = field;
+  w.item = item;
+  w.index = index;
+  w.coord = coord;
+  w.value = value;
+  return w;
+}
+
+
+const char *spl__end_subject (int e) {
+  return e ? "last end" : "first end";
+}
+
+
+spl_code spl__fail (spl_status *st, spl_code code, spl__where at,
+                    const char *subject, const char *fmt, ...) {
   if (st != NULL) {
+    const size_t len = subject ? strlen(subject) : 0;
     va_list ap;
     st->code = code;
-    st->index = index;
+    st->field = at.field;
+    st->item = at.item;
+    st->index = at.index;
+    st->coord = at.coord;
+    st->value = at.value;
+    st->subject = len < sizeof st->message ? len : 0;
+    memcpy(st->message, subject ? subject : "", st->subject);
     va_start(ap, fmt);
-    vsnprintf(st->message, sizeof st->message, fmt, ap);
+    vsnprintf(st->message + st->subject, sizeof st->message - st->subject,
+              fmt, ap);
     va_end(ap);
   }
   return code;

@@ -1,5 +1,5 @@
 /*
-** spl_tridiag.h -- O(m) banded solvers for the tangent systems. Each
+** spl_tridiag.h -- layer 1: O(m) banded solvers for the tangent systems. Each
 ** factorisation is done once and then applied to all d coordinate columns
 ** of a row-major right-hand side b[m*d].
 */

@@ -1,23 +1,23 @@
 /*
 ** spl_yx.c -- for 1-D splines y(x): every x where y(x) = y, and the
 ** integral over a range. Both work per segment in the normalised parameter
-** (spl_eval.c): P(u) - y is a cubic whose roots in [0, 1] spl__poly_roots
+** (spl_segment.h): P(u) - y is a cubic whose roots in [0, 1] spl__poly_roots
 ** finds, and the integral of P over the segment is h times that of the
 ** cubic in u.
 */
 #include <math.h>
 
-#include "spl_internal.h"
+#include "spl_poly.h"
+#include "spl_segment.h"
 
 
 static spl_code check_1d (const spl_spline *s, const char *what,
                           spl_status *st) {
-  if (s == NULL) return spl__fail(st, SPL_EARG, 0, "spline is NULL");
-  if (!s->solved)
-    return spl__fail(st, SPL_ESTATE, 0, "the spline has not been solved");
+  const spl_code rc = spl__check_solved(s, st);
+  if (rc != SPL_OK) return rc;
   if (s->d != 1)
-    return spl__fail(st, SPL_EARG, 0, "%s needs a 1-D spline (got d = %zu)",
-                     what, s->d);
+    return spl__fail(st, SPL_EARG, spl__at(SPL_FIELD_SHAPE, SPL_ITEM_NONE, 0),
+                     NULL, "%s needs a 1-D spline (got d = %zu)", what, s->d);
   return SPL_OK;
 }
 
@@ -27,13 +27,16 @@ spl_code spl_roots (const spl_spline *s, double y, double *ts, size_t cap,
   size_t k, m = 0;
   spl_code rc;
   if ((rc = check_1d(s, "roots", st)) != SPL_OK) return rc;
-  if (!isfinite(y)) return spl__fail(st, SPL_ENONFINITE, 0, "y is not "
-                                     "finite (%g)", y);
+  if (!isfinite(y))
+    return spl__fail(st, SPL_ENONFINITE,
+                     spl__at_value(SPL_FIELD_QUERY, SPL_ITEM_NONE, 0,
+                                   SPL_NO_COORD, y), NULL,
+                     "y is not finite (%g)", y);
   for (k = 0; k + 1 < s->n; k++) {
     const double *T = SPL__KNOTS(s), h = T[k + 1] - T[k];
     double C[4], u[5];
     int r, nr;
-    spl__ucoeffs(s, k, C);
+    spl__ucoeffs(s, k, C, NULL);
     C[0] -= y;
     if (C[0] == 0.0 && C[1] == 0.0 && C[2] == 0.0 && C[3] == 0.0) {
       u[0] = 0.0;  /* y on the whole segment: its start stands for it */
@@ -56,7 +59,7 @@ spl_code spl_roots (const spl_spline *s, double y, double *ts, size_t cap,
 static double piece (const spl_spline *s, size_t k, double a, double b) {
   const double h = SPL__KNOTS(s)[k + 1] - SPL__KNOTS(s)[k];
   double C[4];
-  spl__ucoeffs(s, k, C);
+  spl__ucoeffs(s, k, C, NULL);
 #define F(u) ((u) * (C[0] + (u) * (C[1] / 2 + (u) * (C[2] / 3 + (u) * C[3] / 4))))
   return h * (F(b) - F(a));
 #undef F
@@ -69,10 +72,8 @@ spl_code spl_integral (const spl_spline *s, double t0, double t1, double *I,
   size_t ka, kb, k;
   spl_code rc;
   if ((rc = check_1d(s, "the integral", st)) != SPL_OK) return rc;
+  if ((rc = spl__check_range(s, t0, t1, st)) != SPL_OK) return rc;
   spl_domain(s, &lo, &hi);
-  if (!(t0 >= lo && t0 <= hi) || !(t1 >= lo && t1 <= hi))
-    return spl__fail(st, SPL_EDOMAIN, 0, "the range [%g, %g] is not inside "
-                     "the domain [%g, %g]", t0, t1, lo, hi);
   if (t1 < t0) { const double x = t0; t0 = t1; t1 = x; sign = -1.0; }
   spl_locate(s, t0, &ka, &ua, NULL, NULL);
   spl_locate(s, t1, &kb, &ub, NULL, NULL);

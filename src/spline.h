@@ -62,13 +62,66 @@ typedef enum spl_code {
   SPL_ESTATE       /* a placed spline that was never solved */
 } spl_code;
 
+/* Which input of a call a status is about. */
+typedef enum spl_field {
+  SPL_FIELD_NONE = 0,     /* the call as a whole (memory, state)             */
+  SPL_FIELD_SPLINE,       /* the spline argument: NULL or not solved          */
+  SPL_FIELD_SHAPE,        /* n or d                                           */
+  SPL_FIELD_POINTS,       /* the points (item: a point, or a segment whose
+                             two points coincide)                             */
+  SPL_FIELD_PARAM,        /* opts.param, opts.alpha                           */
+  SPL_FIELD_LENGTHS,      /* opts.lengths (item: a segment)                   */
+  SPL_FIELD_KNOTS,        /* opts.knots (item: a knot, or a segment)          */
+  SPL_FIELD_T0,           /* opts.t0                                          */
+  SPL_FIELD_ENDS,         /* opts.first / opts.last (item: the end), or both  */
+  SPL_FIELD_EXTRAPOLATE,  /* opts.extrapolate                                 */
+  SPL_FIELD_RULE,         /* opts.rule                                        */
+  SPL_FIELD_TENSION,      /* opts.tension                                     */
+  SPL_FIELD_CONTINUITY,   /* opts.continuity                                  */
+  SPL_FIELD_BIAS,         /* opts.bias                                        */
+  SPL_FIELD_TANGENTS,     /* opts.tangents, or tangents the rule made         */
+  SPL_FIELD_TANGENTS_IN,  /* opts.tangents_in                                 */
+  SPL_FIELD_T,            /* a parameter value (item: the t of a batch)       */
+  SPL_FIELD_ORDER,        /* a derivative order                               */
+  SPL_FIELD_POSITION,     /* an edit's point index k                          */
+  SPL_FIELD_POINT,        /* an edit's point p                                */
+  SPL_FIELD_KNOT,         /* an inserted point's knot                         */
+  SPL_FIELD_TANGENT,      /* an inserted point's tangent                      */
+  SPL_FIELD_SEGMENT,      /* a segment number asked for (bounds)              */
+  SPL_FIELD_DISTANCE,     /* an arc length asked for                          */
+  SPL_FIELD_QUERY,        /* a query point or value (closest, roots)          */
+  SPL_FIELD_OUTPUT,       /* an output pointer                                */
+  SPL_FIELD_MEMORY        /* a caller's block: NULL, too small, misaligned,
+                             or not a spline                                  */
+} spl_field;
+
+/* What spl_status.index counts. */
+typedef enum spl_item {
+  SPL_ITEM_NONE = 0,
+  SPL_ITEM_POINT,         /* a point (0-based)                                */
+  SPL_ITEM_SEGMENT,       /* a segment: from point index to point index + 1   */
+  SPL_ITEM_KNOT,          /* a knot                                           */
+  SPL_ITEM_END,           /* an end: 0 the first, 1 the last                  */
+  SPL_ITEM_ELEMENT        /* an element of an input array (a batch's t)       */
+} spl_item;
+
+#define SPL_NO_COORD ((size_t)-1)
 #define SPL_MSG_SIZE 160
 
+/* A failure as data: the fields say what is wrong and where, so that a
+** caller (the Lua binding, a host's editor) builds its own words from them;
+** message says it in English for C callers. */
 typedef struct spl_status {
   spl_code code;
-  size_t index;              /* 0-based index of the offending item, or 0 */
+  spl_field field;           /* which input is wrong                        */
+  spl_item item;             /* what index counts                           */
+  size_t index;              /* 0-based point, segment, knot, end, element  */
+  size_t coord;              /* 0-based coordinate, or SPL_NO_COORD         */
+  double value;              /* the offending number, when there is one     */
+  size_t subject;            /* message[0 .. subject-1] is the input's name
+                                ("first end", "tension"); 0: none           */
   char message[SPL_MSG_SIZE];/* e.g. "segment 4 has zero length: points 4
-                                and 5 coincide" */
+                                and 5 coincide"                             */
 } spl_status;
 
 /* A static string naming the code ("zero-length segment"). Never NULL. */
@@ -135,7 +188,10 @@ typedef enum spl_extrap {
 **   PCHIP       monotone Fritsch-Butland, per coordinate, as SciPy's
 **               PchipInterpolator (its own one-sided end formula)
 **   GIVEN       the tangents in opts.tangents (plain Hermite interpolation)
-** AKIMA, MAKIMA and PCHIP use their own end formulas: of the end conditions
+**   FINITEDIFF  the mean of the two neighbouring slopes, (D_{k-1} + D_k) / 2
+**               (the "finite difference" tangent); ends from the end rows
+** spl_rule_info_of describes each. AKIMA, MAKIMA and PCHIP use their own
+** end formulas: of the end conditions
 ** only SPL_END_PERIODIC applies to them. Every rule but C2 rejects
 ** SPL_END_ANTICYCLIC. */
 typedef enum spl_rule {
@@ -146,7 +202,8 @@ typedef enum spl_rule {
   SPL_RULE_AKIMA,
   SPL_RULE_MAKIMA,
   SPL_RULE_PCHIP,
-  SPL_RULE_GIVEN
+  SPL_RULE_GIVEN,
+  SPL_RULE_FINITEDIFF
 } spl_rule;
 
 typedef struct spl_fit_opts {
@@ -165,6 +222,43 @@ typedef struct spl_fit_opts {
 
 /* Chord lengths, natural ends, cubic extrapolation, t0 = 0, the C2 rule. */
 SPL_API spl_fit_opts spl_fit_opts_default (void);
+
+/* ------------------------------------------------------------------------
+** What each option value is: one descriptor per tangent rule and per end
+** kind, read by the core, the Lua binding and the Lua layer alike (so a
+** new rule is one rule function and one row of the core's table). Each
+** call returns NULL for a value outside its enum, so a caller can list
+** them all by counting up from 0.
+** ---------------------------------------------------------------------- */
+
+typedef struct spl_rule_info {
+  const char *name;     /* "c2", "catmullrom", ... as the Lua module spells it */
+  int local;            /* 1: a tangent reads only nearby points; 0: the C2
+                           solve couples them all */
+  size_t reach;         /* local rules: how many segments on each side of a
+                           point its tangent reads */
+  size_t min_points;    /* the fewest points it fits */
+  int own_ends;         /* makes its own end tangents: of the end conditions
+                           only SPL_END_PERIODIC applies */
+  int anticyclic;       /* accepts SPL_END_ANTICYCLIC */
+  int split;            /* a point's arriving and leaving tangents may differ */
+} spl_rule_info;
+
+typedef struct spl_end_info {
+  const char *name;     /* "natural", "tangent" (clamped), "second",
+                           "notaknot", "row", "periodic", "anticyclic" */
+  const char *key;      /* the name of its value ("tangent", "second", "r"),
+                           NULL when it carries none */
+  int both;             /* closes the curve: must be given at both ends */
+} spl_end_info;
+
+SPL_API const spl_rule_info *spl_rule_info_of (spl_rule rule);
+SPL_API const spl_end_info *spl_end_info_of (spl_end_kind kind);
+/* "chord", "uniform", "centripetal", "alpha", "lengths", "knots"; NULL
+** for an unknown value. */
+SPL_API const char *spl_param_name (spl_param param);
+/* "cubic", "linear", "clamp", "nan", "error"; NULL for an unknown value. */
+SPL_API const char *spl_extrap_name (spl_extrap extrap);
 
 /* ------------------------------------------------------------------------
 ** Building
@@ -216,6 +310,26 @@ SPL_API double *spl_points_buffer (spl_spline *s);
 SPL_API spl_code spl_solve (spl_spline *s, const spl_fit_opts *opts,
                             spl_status *st);
 
+/* Copy the solved spline s into mem (spl_size(n, d) bytes, aligned for
+** double) as a placed spline that owns nothing: the way to move a spline
+** into memory of your own (a plain memcpy would also copy the allocator
+** of a spline made by spl_fit), or to bake it into an asset that
+** spl_attach reads back. @return SPL_OK, SPL_EARG, SPL_ESTATE, SPL_ESIZE */
+SPL_API spl_code spl_copy (const spl_spline *s, void *mem, size_t memsize,
+                           spl_spline **out, spl_status *st);
+
+/* The spline that spl_copy wrote into mem (memsize bytes, aligned for
+** double), in this process or in another one running the same build of the
+** library (a block records its version and layout, not a portable format):
+** for engines that bake splines offline and only evaluate at run time.
+** Every field is checked (shape, size, option values, finite and strictly
+** increasing knots, finite points and tangents, bounded segments) and the
+** segment index is rebuilt in place, so bytes that are not such a spline
+** give SPL_EARG or SPL_ESIZE, never a crash. The spline owns nothing.
+** @return SPL_OK, SPL_EARG, SPL_ESIZE */
+SPL_API spl_code spl_attach (void *mem, size_t memsize, spl_spline **out,
+                             spl_status *st);
+
 /* The n knots a fit with these options would use, without fitting: the
 ** segment lengths are then knots[k+1] - knots[k]. Useful to script end
 ** conditions that depend on the lengths. */
@@ -240,6 +354,19 @@ SPL_API spl_code spl_knots_for (const double *points, size_t n, size_t d,
 ** periodic spline points 0 and n-1 are one point: setting either moves
 ** both, points are inserted at 1..n-1 and removed at 1..n-2.
 ** ---------------------------------------------------------------------- */
+
+typedef enum spl_edit_op {
+  SPL_EDIT_SET = 0,
+  SPL_EDIT_INSERT,
+  SPL_EDIT_REMOVE
+} spl_edit_op;
+
+/* The 0-based positions k that an edit of s takes, *lo..*hi: set 0..n-1;
+** insert 0..n (1..n-1 periodic); remove 0..n-1 (1..n-2 periodic).
+** @return SPL_OK, SPL_EARG (s NULL, op unknown, or a remove that would
+**         leave fewer points than the rule needs), SPL_ESTATE */
+SPL_API spl_code spl_edit_range (const spl_spline *s, spl_edit_op op,
+                                 size_t *lo, size_t *hi, spl_status *st);
 
 /* Move point k to p (d doubles). */
 SPL_API spl_code spl_set_point (spl_spline *s, size_t k, const double *p,

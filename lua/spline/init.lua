@@ -2,13 +2,17 @@
 -- The C core (`spline.core`) fits and evaluates; this file turns the
 -- scripted parts of the options -- parameterisation functions, end
 -- condition functions, preset names -- into plain data before the core is
--- called, so user code never runs inside a C call. See docs/lua.md.
+-- called, so user code never runs inside a C call. It also owns the method
+-- table every spline uses: the C methods plus the ones written in Lua.
+-- See docs/lua.md.
 
 local core = require "spline.core"
 local presets = require "spline.presets"
 local frames = require "spline.frames"
 local cut = require "spline.cut"
 local recipe = require "spline.recipe"
+local edit = require "spline.edit"
+local blame = require "spline.blame"
 
 local spline = {
   _VERSION = core._VERSION,
@@ -17,32 +21,19 @@ local spline = {
   linspace = core.linspace,
   ends = presets.ends,       -- scripted end conditions, by name
   params = presets.params,   -- scripted parameterisations, by name
-  methods = core.methods,    -- every spline's methods: add your own here
 }
 
-local BUILTIN_PARAM = { chord = true, uniform = true, centripetal = true }
-local BUILTIN_END = { natural = true, notaknot = true }
-local CLOSING_END = { periodic = true, anticyclic = true }
-
-local fit  -- forward: fail() blames fit's caller
-
--- Raise msg at the line that called spline.fit, however deep inside this
--- file the problem was found.
-local function raise(msg)
-  local level = 2
-  while true do
-    local info = debug.getinfo(level, "f")
-    if not info then level = 1 break end
-    if info.func == fit then level = level + 1 break end
-    level = level + 1
+-- The names the core gives whole: parameterisations that need no data,
+-- end kinds without a value, and those that close the curve.
+local BUILTIN_PARAM, BUILTIN_END, CLOSING_END = {}, {}, {}
+for _, name in ipairs(core.params) do
+  if name ~= "alpha" and name ~= "lengths" and name ~= "knots" then
+    BUILTIN_PARAM[name] = true
   end
-  error(msg, level)
 end
-
--- Raise "bad argument #n to 'fit' (msg)". (Not named arg: Lua 5.1 gives a
--- vararg function an implicit local of that name.)
-local function fail(n, msg, ...)
-  raise(("bad argument #%d to 'fit' (%s)"):format(n, msg:format(...)))
+for name, e in pairs(core.ends) do
+  if e.both then CLOSING_END[name] = true
+  elseif not e.key then BUILTIN_END[name] = true end
 end
 
 local function names_of(t)
@@ -52,27 +43,38 @@ local function names_of(t)
   return table.concat(list, ", ")
 end
 
+local function copy(t)
+  local c = {}
+  for k, v in pairs(t) do c[k] = v end
+  return c
+end
+
+--- How a fit's errors read: spline.fit's own arguments, or (for the fresh
+-- fit of a scripted edit) every error as that edit's argument.
+local FIT = { name = "fit", points = 1, opts = 2 }
+
 -- A param given by name: a built-in goes to the core, a preset is a
 -- function.
-local function resolve_param(param)
+local function resolve_param(param, who)
   if type(param) ~= "string" or BUILTIN_PARAM[param] then return param end
   local f = spline.params[param]
   if type(f) ~= "function" then
-    fail(2, "opts.param: unknown parameterisation '%s' (chord, uniform, "
-         .. "centripetal, a number, an array, a function, or one of "
-         .. "spline.params: %s)", param, names_of(spline.params))
+    blame.fail(who, "opts", "opts.param: unknown parameterisation '%s' "
+               .. "(chord, uniform, centripetal, a number, an array, a "
+               .. "function, or one of spline.params: %s)", param,
+               names_of(spline.params))
   end
   return f, param
 end
 
 -- The segment lengths from a user's function f(p, q, k).
-local function scripted_lengths(points, f)
+local function scripted_lengths(points, f, who)
   local lengths = {}
   for k = 1, #points - 1 do
     local h = f(points[k], points[k + 1], k)
     if type(h) ~= "number" or not (h > 0) or h == math.huge then
-      fail(2, "opts.param function returned %s for segment %d, expected a "
-           .. "positive finite number", tostring(h), k)
+      blame.fail(who, "opts", "opts.param function returned %s for segment "
+                 .. "%d, expected a positive finite number", tostring(h), k)
     end
     lengths[k] = h
   end
@@ -81,14 +83,15 @@ end
 
 -- One end given by name or function, as the core's data: a name, a
 -- {tangent/second = v} table, or the row {a = , b = , r = }.
-local function resolve_end(e, i, side, points, lengths_of)
+local function resolve_end(e, i, side, points, lengths_of, who)
   local name
   if type(e) == "string" and not BUILTIN_END[e] and not CLOSING_END[e] then
     local f = spline.ends[e]
     if type(f) ~= "function" then
-      fail(2, "opts.ends[%d]: unknown end condition '%s' (natural, "
-           .. "notaknot, {tangent = v}, {second = v}, a function, or one of "
-           .. "spline.ends: %s)", i, e, names_of(spline.ends))
+      blame.fail(who, "opts", "opts.ends[%d]: unknown end condition '%s' "
+                 .. "(natural, notaknot, {tangent = v}, {second = v}, a "
+                 .. "function, or one of spline.ends: %s)", i, e,
+                 names_of(spline.ends))
     end
     e, name = f, e
   end
@@ -96,112 +99,73 @@ local function resolve_end(e, i, side, points, lengths_of)
   local a, b, r = e(side, points, lengths_of())
   if type(a) ~= "number" or type(b) ~= "number"
       or (type(r) ~= "number" and type(r) ~= "table") then
-    fail(2, "opts.ends[%d] function returned %s, %s, %s; expected numbers a, "
-         .. "b and a point r", i, tostring(a), tostring(b), tostring(r))
+    blame.fail(who, "opts", "opts.ends[%d] function returned %s, %s, %s; "
+               .. "expected numbers a, b and a point r", i, tostring(a),
+               tostring(b), tostring(r))
   end
   return { a = a, b = b, r = r }, name or "function"
 end
 
-local OWN_ENDS = { akima = true, makima = true, pchip = true }
-
-local function copy(t)
-  local c = {}
-  for k, v in pairs(t) do c[k] = v end
-  return c
-end
-
 -- The tangents of a scripted rule f(points, knots): n tangents, and
 -- optionally n arriving ones.
-local function scripted_tangents(f, points, knots_of)
+local function scripted_tangents(f, points, knots_of, who)
   local out, arriving = f(points, knots_of())
   for i = 1, 2 do
     local t = i == 1 and out or arriving
     if i == 1 or t ~= nil then
       if type(t) ~= "table" then
-        fail(2, "opts.tangents function returned %s, expected an array of "
-             .. "%d tangents", tostring(t), #points)
+        blame.fail(who, "opts", "opts.tangents function returned %s, "
+                   .. "expected an array of %d tangents", tostring(t),
+                   #points)
       end
       if #t ~= #points then
-        fail(2, "opts.tangents function returned %d tangents, expected %d",
-             #t, #points)
+        blame.fail(who, "opts", "opts.tangents function returned %d "
+                   .. "tangents, expected %d", #t, #points)
       end
     end
   end
   return out, arriving
 end
 
--- Redo an edit of a scripted fit as a fresh fit of the edited points with
--- the same options (the scripted pieces run again). Called by the C edit
--- methods, which have checked the position already.
-local ARGS = { set = 2, insert = 2, append = 2, remove = 1 }
-local function reedit_for(points, opts)
-  local rec = { points = copy(points), opts = opts }
-  return function(s, op, k, p, extra)
-    local pts, o = copy(rec.points), copy(rec.opts)
-    extra = extra or {}
-    if type(o.param) == "table" then  -- lengths: keep them as knots
-      local knots = { 0 }
-      for i, h in ipairs(o.param) do knots[i + 1] = knots[i] + h end
-      o.param, o.knots = nil, o.knots or knots
-    end
-    local function splice(list, v)
-      if type(list) ~= "table" then return list end
-      list = copy(list)
-      if op == "insert" then table.insert(list, k, v) else table.remove(list, k) end
-      return list
-    end
-    if op == "set" then
-      if o.ends == "periodic" and (k == 1 or k == #pts) then
-        pts[1], pts[#pts] = p, p
-      else
-        pts[k] = p
-      end
-    else
-      if op == "insert" then table.insert(pts, k, p) else table.remove(pts, k) end
-      o.knots = splice(o.knots, extra.knot)
-      o.tangents = splice(o.tangents, extra.tangent)
-    end
-    local ok, fresh = pcall(fit, pts, o)
-    if not ok then
-      local inner = type(fresh) == "string"
-                    and fresh:match("bad argument #%d+ to 'fit' %((.*)%)$")
-      if inner then
-        error(("bad argument #%d to '%s' (%s)"):format(ARGS[op], op, inner), 3)
-      end
-      error(fresh, 0)  -- a user function's own error, unchanged
-    end
-    core.adopt(s, fresh)
-    rec.points, rec.opts = pts, o
-  end
+-- A protected call of a core function whose errors already read as they
+-- should: raised again at the caller of the entry point.
+local function call_core(f, ...)
+  local ok, v = pcall(f, ...)
+  if not ok then blame.raise(v) end
+  return v
 end
 
---- Fit a spline through `points`; see docs/lua.md for every option.
-function fit(points, opts)
+-- The fit behind spline.fit and behind every scripted edit: the scripted
+-- pieces run, then the core fits plain data. Returns the spline and
+-- whether anything was scripted.
+local function build(points, opts, who)
   if type(points) ~= "table" then
-    fail(1, "table of points expected, got %s", type(points))
+    blame.fail(who, "points", "table of points expected, got %s",
+               type(points))
   end
   if opts == nil then opts = {} end
   if type(opts) ~= "table" then
-    fail(2, "table of options expected, got %s", type(opts))
+    blame.fail(who, "opts", "table of options expected, got %s", type(opts))
   end
   local spec = copy(opts)
   local names = {}
   local scripted = false
-  local param, pname = resolve_param(opts.param)
+  local param, pname = resolve_param(opts.param, who)
   if opts.knots == nil and type(param) == "function" then
-    spec.param, names[1] = scripted_lengths(points, param), pname or "function"
+    spec.param, names[1] = scripted_lengths(points, param, who),
+                           pname or "function"
     scripted = true
   else
     spec.param, names[1] = param, pname
   end
+  local as = who ~= FIT and who.name or nil  -- core errors as the edit's
 
   local knots  -- computed once, only if a scripted piece asks
   local function knots_of()
     if not knots then
-      local ok, k = pcall(core.knots, points,
-                          { param = spec.param, knots = spec.knots })
-      if not ok then raise(k) end
-      knots = k
+      knots = call_core(core.knots, points,
+                        { param = spec.param, knots = spec.knots }, as,
+                        as and who.opts)
     end
     return knots
   end
@@ -212,13 +176,15 @@ function fit(points, opts)
   end
 
   local rule = opts.tangents
-  if (OWN_ENDS[rule] or type(rule) == "table" or type(rule) == "function")
-      and opts.ends ~= nil and opts.ends ~= "periodic" then
-    fail(2, "opts.ends: the %s rule makes its own end tangents; only ends "
-         .. "= 'periodic' applies", type(rule) == "string" and rule or "given")
+  local own = type(rule) ~= "string" or (core.rules[rule] or {}).own_ends
+  if rule ~= nil and own and opts.ends ~= nil and opts.ends ~= "periodic" then
+    blame.fail(who, "opts", "opts.ends: the %s rule makes its own end "
+               .. "tangents; only ends = 'periodic' applies",
+               type(rule) == "string" and rule or "given")
   end
   if type(rule) == "function" then
-    spec.tangents, spec.tangents_in = scripted_tangents(rule, points, knots_of)
+    spec.tangents, spec.tangents_in = scripted_tangents(rule, points,
+                                                        knots_of, who)
     names[4], scripted = "function", true
   end
 
@@ -229,33 +195,42 @@ function fit(points, opts)
   end
   if type(ends) == "table" then
     if #ends ~= 2 then
-      fail(2, "opts.ends has %d elements, expected 2 (first, last)", #ends)
+      blame.fail(who, "opts", "opts.ends has %d elements, expected 2 "
+                 .. "(first, last)", #ends)
     end
     spec.ends = {}
     spec.ends[1], names[2] = resolve_end(ends[1], 1, "first", points,
-                                         lengths_of)
+                                         lengths_of, who)
     spec.ends[2], names[3] = resolve_end(ends[2], 2, "last", points,
-                                         lengths_of)
+                                         lengths_of, who)
     scripted = scripted or names[2] ~= nil or names[3] ~= nil
   end
   spec._names = names
 
-  local ok, s = pcall(core.fit, points, spec)
-  if not ok then raise(s) end
-  if scripted then core.set_reedit(s, reedit_for(points, opts)) end
-  return s
+  return call_core(core.fit, points, spec, as, as and who.opts), scripted
 end
 
+--- Fit a spline through `points`; see docs/lua.md for every option.
+local function fit(points, opts)
+  local s, scripted = build(points, opts, FIT)
+  if scripted then edit.remember(s, opts) end
+  return s
+end
+blame.entry(fit)
+
 spline.fit = fit
+edit.build = build
 
 --- The text of a spline's recipe (versioned; docs/lua.md).
 spline.dump = recipe.dump
 
 --- The spline a recipe's text describes. Never runs code from the text.
-function spline.load(text)
+local function load(text)
   local r = recipe.parse(text)
   return fit(r.points, r)
 end
+blame.entry(load)
+spline.load = load
 
 --- A view of s by arc length: view:eval(distance) is the point that far
 -- along the curve from its start, for moving at constant speed (a camera,
@@ -264,22 +239,13 @@ end
 local View = {}
 View.__index = View
 
-function spline.methods.by_length(s)
-  return setmetatable({ s = s, total = s:length(), closed = s:closed() }, View)
-end
-
-function View:length() return self.total end
-
-spline.methods.frenet = frames.frenet
-spline.methods.frames = frames.frames
-spline.methods.flatten = cut.flatten
-function spline.methods.split(s, t) return cut.split(s, t, fit) end
-
 --- The parameter t at distance d.
 function View:t(d)
   if self.closed then d = d % self.total end
   return self.s:at_length(d)
 end
+
+function View:length() return self.total end
 
 function View:eval(d) return self.s:eval(self:t(d)) end
 
@@ -292,5 +258,23 @@ function View:direction(d)
   for i = 1, #v do v[i] = v[i] / len end
   return table.unpack(v)
 end
+
+--- Every spline's methods: the C ones, the Lua ones below, and the edits
+-- that know scripted fits. Add a function here to give all splines a new
+-- method.
+local methods = copy(core.methods)
+methods.by_length = function(s)
+  return setmetatable({ s = s, total = s:length(), closed = s:closed() },
+                      View)
+end
+methods.frenet = frames.frenet
+methods.frames = frames.frames
+methods.flatten = cut.flatten
+methods.split = function(s, t) return cut.split(s, t, fit) end
+for _, name in ipairs { "set", "insert", "remove", "append" } do
+  methods[name] = edit.method(name, core.methods[name])
+end
+spline.methods = methods
+core.set_methods(methods)
 
 return spline

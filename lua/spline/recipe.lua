@@ -16,17 +16,22 @@
 --
 -- Reading never runs code: lines are split into words and numbers go
 -- through tonumber only; anything unexpected is an error naming the line.
+local core = require "spline.core"
+
 local recipe = {}
 
 local VERSION = 1
-local NAMES = { tangents = { c2 = 1, catmullrom = 1, cardinal = 1, kb = 1,
-                             akima = 1, makima = 1, pchip = 1, given = 1 },
-                param = { chord = 1, uniform = 1, centripetal = 1, alpha = 1,
-                          knots = 1 },
-                extrapolate = { cubic = 1, linear = 1, clamp = 1, nan = 1,
-                                error = 1 },
-                ends = { natural = 1, notaknot = 1, periodic = 1,
-                         anticyclic = 1, tangent = 1, second = 1, row = 1 } }
+
+-- The words of each keyword, from the core's descriptors: every rule, end
+-- kind and extrapolation by its name; the parameterisations but lengths
+-- (a recipe writes them as knots).
+local NAMES = { tangents = {}, param = {}, extrapolate = {}, ends = {} }
+for name in pairs(core.rules) do NAMES.tangents[name] = true end
+for name in pairs(core.ends) do NAMES.ends[name] = true end
+for _, name in ipairs(core.extrapolations) do NAMES.extrapolate[name] = true end
+for _, name in ipairs(core.params) do
+  if name ~= "lengths" then NAMES.param[name] = true end
+end
 
 local function num(x) return ("%.17g"):format(x) end
 
@@ -49,20 +54,21 @@ function recipe.dump(s)
   elseif type(r.ends) == "string" then put("ends " .. r.ends)
   else
     local kinds = {}
-    for i, e in ipairs(r.ends) do
-      if type(e) == "string" then kinds[i] = e
-      elseif e.tangent then kinds[i] = "tangent"
-      elseif e.second then kinds[i] = "second"
-      else kinds[i] = "row" end
+    for i, e in ipairs(r.ends) do  -- a name, or the kind whose key e has
+      kinds[i] = type(e) == "string" and e
+      for name, info in pairs(core.ends) do
+        if info.key and type(e) == "table" and e[info.key] ~= nil then
+          kinds[i] = name
+        end
+      end
     end
     put("ends " .. kinds[1] .. " " .. kinds[2])
     for i, side in ipairs { "first", "last" } do
       local e = r.ends[i]
-      if type(e) == "table" then
-        if e.tangent then put("end " .. side .. " tangent " .. coords(e.tangent))
-        elseif e.second then put("end " .. side .. " second " .. coords(e.second))
-        else put(("end %s row %s %s %s"):format(side, num(e.a), num(e.b),
-                                                 coords(e.r))) end
+      if type(e) == "table" then  -- its value; a row's a and b first
+        local row = e.a ~= nil and (num(e.a) .. " " .. num(e.b) .. " ") or ""
+        put(("end %s %s %s%s"):format(side, kinds[i], row,
+                                      coords(e[core.ends[kinds[i]].key])))
       end
     end
   end
@@ -142,12 +148,16 @@ function recipe.parse(text)
       if not d then fail("dim must come first") end
       local i = w[2] == "first" and 1 or w[2] == "last" and 2
       if not i then fail("end first or end last expected") end
-      if w[3] == "row" then
+      local kind = core.ends[w[3] or ""]
+      if not kind or not kind.key then
+        fail("unknown end kind '%s'", tostring(w[3]))
+      end
+      if w[3] == "row" then  -- a b, then the value
         local v = numbers(w, 4, 2 + d)
-        ends[i] = { a = v[1], b = v[2], r = point({ table.unpack(v, 3) }) }
-      elseif w[3] == "tangent" or w[3] == "second" then
-        ends[i] = { [w[3]] = point(numbers(w, 4, d)) }
-      else fail("unknown end kind '%s'", tostring(w[3])) end
+        ends[i] = { a = v[1], b = v[2], [kind.key] = point({ table.unpack(v, 3) }) }
+      else
+        ends[i] = { [kind.key] = point(numbers(w, 4, d)) }
+      end
     elseif key == "tangents" then
       if not NAMES.tangents[w[2] or ""] then fail("unknown rule '%s'", tostring(w[2])) end
       if w[2] ~= "given" then r.tangents = w[2] end

@@ -167,18 +167,16 @@ static void ends_apply_to_local_rules (void **state) {
 
 static void every_rule_closes_a_loop (void **state) {
   static const double loop[] = {0, 0, 2, -1, 4, 0, 5, 2, 3, 4, 0, 3, 0, 0};
-  static const spl_rule rules[] = {SPL_RULE_CATMULLROM, SPL_RULE_CARDINAL,
-                                   SPL_RULE_KB, SPL_RULE_AKIMA,
-                                   SPL_RULE_MAKIMA, SPL_RULE_PCHIP};
   size_t r, j;
   (void)state;
-  for (r = 0; r < 6; r++) {
-    spl_fit_opts o = rule_opts(rules[r]);
+  for (r = 0; spl_rule_info_of((spl_rule)r) != NULL; r++) {  /* every rule */
+    spl_fit_opts o = rule_opts((spl_rule)r);
     spl_spline *s;
     double t0, t1, a[2], b[2];
     o.first.kind = o.last.kind = SPL_END_PERIODIC;
     o.tension = 0.2;
     o.bias = 0.1;
+    if (r == SPL_RULE_GIVEN) continue;  /* its tangents are the caller's */
     s = fit_ok(loop, 7, 2, &o);
     spl_domain(s, &t0, &t1);
     for (j = 0; j < 2; j++)
@@ -194,6 +192,76 @@ static void every_rule_closes_a_loop (void **state) {
     assert_near(a[0], b[0], 1e-12);
     spl_free(s);
   }
+}
+
+
+/* (D_{k-1} + D_k) / 2 at every interior point, whatever the lengths; the
+** ends from the end rows, natural by default. */
+static void finite_differences (void **state) {
+  static const double lengths[] = {1, 3, 1, 2, 0.5, 1};
+  spl_fit_opts o = rule_opts(SPL_RULE_FINITEDIFF);
+  spl_spline *s, *cr;
+  double T1, out[2];
+  size_t k, j;
+  (void)state;
+  o.param = SPL_PARAM_LENGTHS;
+  o.lengths = lengths;
+  s = fit_ok(path, PATH_N, 2, &o);
+  o.rule = SPL_RULE_CATMULLROM;
+  cr = fit_ok(path, PATH_N, 2, &o);
+  for (k = 1; k + 1 < PATH_N; k++) {
+    const double *T = spl_knots(s);
+    for (j = 0; j < 2; j++) {
+      const double Da = (path[k * 2 + j] - path[(k - 1) * 2 + j])
+                        / (T[k] - T[k - 1]);
+      const double Db = (path[(k + 1) * 2 + j] - path[k * 2 + j])
+                        / (T[k + 1] - T[k]);
+      assert_near(spl_tangents_out(s)[k * 2 + j], 0.5 * (Da + Db), 1e-15);
+      assert_near(spl_tangents_in(s)[k * 2 + j], 0.5 * (Da + Db), 0.0);
+    }
+  }
+  /* where neighbouring lengths differ, not the Catmull-Rom tangent */
+  for (k = 2 * 1, T1 = 0.0; k < 2 * (PATH_N - 1); k++)
+    T1 = fmax(T1, fabs(spl_tangents_out(s)[k] - spl_tangents_out(cr)[k]));
+  assert_true(T1 > 1e-2);
+  spl_domain(s, NULL, &T1);
+  assert_near(eval_ok(s, 0.0, 2, out)[0], 0.0, 1e-13);
+  assert_near(eval_ok(s, T1, 2, out)[1], 0.0, 1e-12);
+  assert_string_equal(spl_rule_info_of(SPL_RULE_FINITEDIFF)->name,
+                      "finitediff");
+  spl_free(s);
+  spl_free(cr);
+}
+
+
+/* The descriptors: a name for each rule, unique; what they say holds. */
+static void every_rule_is_described (void **state) {
+  const spl_rule_info *a, *b;
+  size_t r, q, count = 0;
+  (void)state;
+  for (r = 0; (a = spl_rule_info_of((spl_rule)r)) != NULL; r++, count++) {
+    assert_true(a->name != NULL && a->name[0] != '\0');
+    assert_true(a->min_points >= 2);
+    assert_true(a->local || a->reach == 0);
+    for (q = 0; q < r; q++)
+      if ((b = spl_rule_info_of((spl_rule)q)) != NULL)
+        assert_true(strcmp(a->name, b->name) != 0);
+  }
+  assert_int_equal(count, SPL_RULE_FINITEDIFF + 1);
+  assert_null(spl_rule_info_of((spl_rule)count));
+  assert_null(spl_rule_info_of((spl_rule)-1));
+  assert_false(spl_rule_info_of(SPL_RULE_C2)->local);
+  assert_true(spl_rule_info_of(SPL_RULE_KB)->split);
+  assert_true(spl_rule_info_of(SPL_RULE_PCHIP)->own_ends);
+  assert_int_equal(spl_rule_info_of(SPL_RULE_AKIMA)->reach, 2);
+  assert_string_equal(spl_end_info_of(SPL_END_CLAMPED)->key, "tangent");
+  assert_null(spl_end_info_of(SPL_END_NOTAKNOT)->key);
+  assert_true(spl_end_info_of(SPL_END_ANTICYCLIC)->both);
+  assert_null(spl_end_info_of((spl_end_kind)7));
+  assert_string_equal(spl_param_name(SPL_PARAM_CENTRIPETAL), "centripetal");
+  assert_null(spl_param_name((spl_param)6));
+  assert_string_equal(spl_extrap_name(SPL_EXTRAP_CLAMP), "clamp");
+  assert_null(spl_extrap_name((spl_extrap)5));
 }
 
 
@@ -266,6 +334,8 @@ int main (void) {
     cmocka_unit_test(catmullrom_family),
     cmocka_unit_test(ends_apply_to_local_rules),
     cmocka_unit_test(every_rule_closes_a_loop),
+    cmocka_unit_test(finite_differences),
+    cmocka_unit_test(every_rule_is_described),
     cmocka_unit_test(given_tangents),
     cmocka_unit_test(bad_rule_options),
   };

@@ -15,6 +15,42 @@ local AKIMA = { 0.75, 0.0, 0.0, 0.0, 0.8888888888888892, -0.29473684210526296,
 local PATH = { { 0, 0 }, { 1, 2 }, { 3, 3 }, { 4, 1 }, { 6, 0 }, { 7, 2 } }
 
 describe("opts.tangents", function()
+  it("takes every rule the core describes, by its name, whole", function()
+    local core = require "spline.core"
+    local count = 0
+    for name, info in pairs(core.rules) do
+      if name ~= "given" then  -- given tangents are an array, not a name
+        count = count + 1
+        local o = { tangents = name, tension = 0.2 }
+        local s = spline.fit(PATH, o)
+        if name == "c2" then assert.is_nil(tostring(s):find("tangents="))
+        else assert.matches("tangents=" .. name, tostring(s)) end
+        assert.are.equal(info.own_ends, s:recipe().ends == nil)
+        local back = spline.load(spline.dump(s))  -- the recipe knows it
+        near({ back:eval(2.5) }, { s:eval(2.5) }, 0)
+        s:set(3, { 3, 4 })                        -- an edit is a fresh fit
+        local pts = s:points()
+        near({ s:eval(2.5) }, { spline.fit(pts, o):eval(2.5) }, 0)
+        assert.is_true(#PATH >= info.min_points)
+      end
+    end
+    assert.are.equal(8, count)  -- c2, seven local rules
+  end)
+
+  it("finitediff: the mean of the two slopes at interior points", function()
+    local lengths = { 1, 3, 1, 2, 0.5 }
+    local s = spline.fit(PATH, { tangents = "finitediff", param = lengths })
+    local t = s:tangents()
+    for k = 2, #PATH - 1 do
+      for j = 1, 2 do
+        local a = (PATH[k][j] - PATH[k - 1][j]) / lengths[k - 1]
+        local b = (PATH[k + 1][j] - PATH[k][j]) / lengths[k]
+        near(t[k][j], 0.5 * (a + b), 1e-15)
+      end
+    end
+    near({ s:deriv(0, 2) }, { 0, 0 }, 1e-13)  -- natural ends by default
+  end)
+
   it("pchip and akima give SciPy's tangents for y(x)", function()
     local p = spline.fit(Y, { knots = X, tangents = "pchip" })
     local a = spline.fit(Y, { knots = X, tangents = "akima" })

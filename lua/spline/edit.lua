@@ -1,0 +1,83 @@
+--- Edits of scripted fits. A spline fitted with a parameterisation, end
+-- condition or tangent rule written in Lua cannot be edited by the core
+-- alone: its scripted pieces must run again. Its edits check their
+-- arguments with the core's own checks (core.check_edit: the same
+-- positions, the same errors), then make a fresh fit of the edited points
+-- with the same options here, and give the spline the fresh fit's block
+-- (core.adopt), so it keeps its identity. Edits of other splines are the
+-- C methods, unchanged.
+local core = require "spline.core"
+local blame = require "spline.blame"
+
+local edit = {}
+
+-- The options of each scripted spline, by spline (weak: they go with it).
+local scripted = setmetatable({}, { __mode = "k" })
+
+-- The argument a failed fresh fit blames, per edit.
+local ARG = { set = 2, insert = 2, append = 2, remove = 1 }
+
+local function copy(t)
+  local c = {}
+  for k, v in pairs(t) do c[k] = v end
+  return c
+end
+
+--- Note that s was fitted with scripted pieces in opts.
+function edit.remember(s, opts)
+  local o = copy(opts)
+  if type(o.param) == "table" then  -- lengths: keep them as knots
+    local knots = { 0 }
+    for i, h in ipairs(o.param) do knots[i + 1] = knots[i] + h end
+    o.param, o.knots = nil, o.knots or knots
+  end
+  scripted[s] = o
+end
+
+-- list with v inserted at k, or with k removed (a copy); nil stays nil.
+local function splice(list, op, k, v)
+  if type(list) ~= "table" then return list end
+  list = copy(list)
+  if op == "remove" then table.remove(list, k) else table.insert(list, k, v) end
+  return list
+end
+
+-- The scripted edit `name` of s with the edit's arguments.
+local function refit(s, name, ...)
+  local ok, k = pcall(core.check_edit, name, s, ...)
+  if not ok then blame.raise(k, 1) end
+  local args = { ... }
+  local p, extra = args[2], args[3]
+  if name == "append" then p, extra = args[1], args[2] end
+  extra = extra or {}
+  local o, pts = copy(scripted[s]), s:points()
+  local op = name == "append" and "insert" or name
+  if op == "set" then
+    if o.ends == "periodic" and (k == 1 or k == #pts) then
+      pts[1], pts[#pts] = p, p
+    else
+      pts[k] = p
+    end
+  else
+    pts = splice(pts, op, k, p)
+    o.knots = splice(o.knots, op, k, extra.knot)
+    o.tangents = splice(o.tangents, op, k, extra.tangent)
+  end
+  local fresh = edit.build(pts, o, { name = name, points = ARG[name],
+                                     opts = ARG[name] })
+  core.adopt(s, fresh)
+  scripted[s] = o
+  return s
+end
+
+--- The method `name` of every spline: the C edit c, or for a scripted fit
+-- the fresh fit above.
+function edit.method(name, c)
+  return blame.entry(function(s, ...)
+    if scripted[s] == nil then return c(s, ...) end
+    local r = refit(s, name, ...)  -- not a tail call: blame finds this frame
+    return r
+  end)
+end
+
+return edit

@@ -1,0 +1,128 @@
+/*
+** lua_module.c -- luaopen_spline_core: the module table, the spline
+** metatable and its C methods, and the core's descriptors for the Lua
+** layer (core.rules, core.ends, core.params, core.extrapolations), so that
+** Lua reads the names and properties of every option from the core.
+*/
+#include "lua_binding.h"
+
+
+static void set_bool (lua_State *L, const char *k, int v) {
+  lua_pushboolean(L, v);
+  lua_setfield(L, -2, k);
+}
+
+
+static void set_int (lua_State *L, const char *k, lua_Integer v) {
+  lua_pushinteger(L, v);
+  lua_setfield(L, -2, k);
+}
+
+
+/* core.rules[name] = { index, local, reach, min_points, own_ends,
+** anticyclic, split }, from spl_rule_info_of. */
+static void push_rules (lua_State *L) {
+  const spl_rule_info *r;
+  int i;
+  lua_newtable(L);
+  for (i = 0; (r = spl_rule_info_of((spl_rule)i)) != NULL; i++) {
+    lua_createtable(L, 0, 8);
+    lua_pushstring(L, r->name);
+    lua_setfield(L, -2, "name");
+    set_int(L, "index", i);
+    set_bool(L, "local", r->local);
+    set_int(L, "reach", (lua_Integer)r->reach);
+    set_int(L, "min_points", (lua_Integer)r->min_points);
+    set_bool(L, "own_ends", r->own_ends);
+    set_bool(L, "anticyclic", r->anticyclic);
+    set_bool(L, "split", r->split);
+    lua_setfield(L, -2, r->name);
+  }
+}
+
+
+/* core.ends[name] = { index, key, both }, from spl_end_info_of. */
+static void push_ends (lua_State *L) {
+  const spl_end_info *e;
+  int i;
+  lua_newtable(L);
+  for (i = 0; (e = spl_end_info_of((spl_end_kind)i)) != NULL; i++) {
+    lua_createtable(L, 0, 4);
+    lua_pushstring(L, e->name);
+    lua_setfield(L, -2, "name");
+    set_int(L, "index", i);
+    if (e->key) {
+      lua_pushstring(L, e->key);
+      lua_setfield(L, -2, "key");
+    }
+    set_bool(L, "both", e->both);
+    lua_setfield(L, -2, e->name);
+  }
+}
+
+
+/* An array of the names named(0), named(1), ... up to the first NULL. */
+static void push_names (lua_State *L, const char *(*named) (int)) {
+  const char *v;
+  int i;
+  lua_newtable(L);
+  for (i = 0; (v = named(i)) != NULL; i++) {
+    lua_pushstring(L, v);
+    lua_rawseti(L, -2, i + 1);
+  }
+}
+
+static const char *param_named (int i) {
+  return spl_param_name((spl_param)i);
+}
+
+static const char *extrap_named (int i) {
+  return spl_extrap_name((spl_extrap)i);
+}
+
+
+/* core.set_methods(t): t is the table every spline's methods come from
+** (the Lua layer's, with the C methods of core.methods and its own). */
+static int l_set_methods (lua_State *L) {
+  luaL_checktype(L, 1, LUA_TTABLE);
+  luaL_getmetatable(L, SPLINE_T);
+  lua_pushvalue(L, 1);
+  lua_setfield(L, -2, "__index");
+  return 0;
+}
+
+
+LUAMOD_API int luaopen_spline_core (lua_State *L);
+
+LUAMOD_API int luaopen_spline_core (lua_State *L) {
+  lua_newtable(L);
+  luaL_setfuncs(L, lspl_object_functions, 0);
+  luaL_setfuncs(L, lspl_edit_functions, 0);
+  lua_pushcfunction(L, l_set_methods);
+  lua_setfield(L, -2, "set_methods");
+  /* the metatable, whose __index is the C methods until the Lua layer
+  ** installs its own table */
+  luaL_newmetatable(L, SPLINE_T);
+  luaL_setfuncs(L, lspl_object_meta, 0);
+  lua_newtable(L);
+  luaL_setfuncs(L, lspl_object_methods, 0);
+  luaL_setfuncs(L, lspl_edit_methods, 0);
+  luaL_setfuncs(L, lspl_geometry_methods, 0);
+  luaL_setfuncs(L, lspl_recipe_methods, 0);
+  lua_pushvalue(L, -1);
+  lua_setfield(L, -3, "__index");
+  lua_setfield(L, -3, "methods");  /* core.methods: the C methods */
+  lua_pop(L, 1);
+  push_rules(L);
+  lua_setfield(L, -2, "rules");
+  push_ends(L);
+  lua_setfield(L, -2, "ends");
+  push_names(L, param_named);
+  lua_setfield(L, -2, "params");
+  push_names(L, extrap_named);
+  lua_setfield(L, -2, "extrapolations");
+  lua_pushliteral(L, "spline " SPL_VERSION);
+  lua_setfield(L, -2, "_VERSION");
+  lspl_open_array(L);
+  return 1;
+}

@@ -1,0 +1,356 @@
+/*
+** lua_object.c -- the spline object: fitting one (core.fit, core.knots),
+** evaluating it, reading it, and spline.blend.
+**
+** Thin by design: it turns Lua tables into arrays, calls the core, and
+** turns results back into numbers and tables. Scripted parameterisations
+** and end conditions are resolved into plain data by lua/spline/init.lua
+** before they get here, so no user code ever runs inside a core call.
+**
+** Memory: a spline object is a small userdata (lspline) whose user value is
+** the spline block itself, another userdata of spl_size bytes placed with
+** spl_place. Both are created before any fallible step and points are
+** read straight into the block; every temporary is a userdata too. There
+** is no malloc in the binding, so an error raised anywhere leaks nothing,
+** and there is no __gc.
+*/
+#include <math.h>
+#include <string.h>
+
+#include "lua_binding.h"
+
+
+/* A new spline object with an empty block for n points of dimension d,
+** left on the stack; returns the block's spline. */
+static spl_spline *new_spline (lua_State *L, const lspl_who *who, size_t n,
+                               size_t d) {
+  const size_t bytes = spl_size(n, d);
+  lspline *ls;
+  spl_spline *s;
+  void *mem;
+  if (bytes == 0) lspl_argfail(L, who->points, who->fname, "too many points");
+  ls = (lspline *)lua_newuserdatauv(L, sizeof *ls, LSPL_NUV);  /* object first */
+  ls->s = NULL;
+  mem = lua_newuserdatauv(L, bytes, 0);
+  spl_place(mem, bytes, n, d, &s, NULL);  /* cannot fail: size and alignment */
+  lua_setiuservalue(L, -2, LSPL_UV_BLOCK);
+  ls->s = s;
+  return s;
+}
+
+
+/* Whom the errors of core.fit(points, opts [, fname, arg]) blame: 'fit'
+** and its arguments, or every error as argument arg of fname (the Lua
+** layer's scripted edits). Leaves the stack at 4 values. */
+static lspl_who who_of (lua_State *L) {
+  lspl_who w;
+  lua_settop(L, 4);
+  w.fname = "fit";
+  w.points = 1;
+  w.opts = 2;
+  if (lua_type(L, 3) == LUA_TSTRING) {  /* kept alive at index 3 */
+    w.fname = lua_tostring(L, 3);
+    w.points = w.opts = (int)luaL_checkinteger(L, 4);
+  }
+  return w;
+}
+
+
+/* core.fit(points [, opts [, fname, arg]]) -> spline */
+static int l_fit (lua_State *L) {
+  const lspl_who who = who_of(L);
+  spl_fit_opts fo;
+  spl_status st;
+  spl_spline *s;
+  size_t n, d;
+  int obj;
+  d = lspl_points_dim(L, &who, &n);
+  s = new_spline(L, &who, n, d);
+  obj = lua_gettop(L);
+  lspl_read_points(L, &who, n, d, spl_points_buffer(s));
+  lspl_read_opts(L, &who, n, d, &fo);  /* its temporaries stay on the stack */
+  if (spl_solve(s, &fo, &st) != SPL_OK) return lspl_fit_error(L, &who, &st);
+  lspl_set_label(L, obj, &fo);
+  lua_settop(L, obj);
+  luaL_setmetatable(L, SPLINE_T);
+  return 1;
+}
+
+
+/* core.knots(points [, opts [, fname, arg]]) -> the knots a fit would
+** use. For scripted end conditions, which are given the segment lengths. */
+static int l_knots_for (lua_State *L) {
+  const lspl_who who = who_of(L);
+  spl_fit_opts fo;
+  spl_status st;
+  size_t n, d;
+  double *p, *k;
+  d = lspl_points_dim(L, &who, &n);
+  p = lspl_scratch(L, n * d);
+  k = lspl_scratch(L, n);
+  lspl_read_points(L, &who, n, d, p);
+  lspl_read_opts(L, &who, n, d, &fo);
+  if (spl_knots_for(p, n, d, &fo, k, &st) != SPL_OK)
+    return lspl_fit_error(L, &who, &st);
+  lspl_push_points(L, k, n, 1);
+  return 1;
+}
+
+
+/* spline.blend(u [, h [, order]]) -> F1, F2, F3, F4 */
+static int l_blend (lua_State *L) {
+  const double u = (double)luaL_checknumber(L, 1);
+  const double h = (double)luaL_optnumber(L, 2, 1.0);
+  const lua_Integer order = luaL_optinteger(L, 3, 0);
+  double F[4];
+  int i;
+  luaL_argcheck(L, isfinite(u), 1, "u is not finite");
+  if (!(h > 0.0) || !isfinite(h))
+    return lspl_argfail(L, 2, "blend", "h must be a positive finite number, got "
+                   "%f", h);
+  if (order < 0 || order > 3)
+    return lspl_argfail(L, 3, "blend", "order must be 0..3, got %d", (int)order);
+  spl_blend(u, h, (int)order, F);
+  for (i = 0; i < 4; i++) lua_pushnumber(L, F[i]);
+  return 4;
+}
+
+/* The values of s at t (number) or at every t of an array, for order 0..3.
+** Shared by eval (order 0) and deriv. */
+static int eval_at (lua_State *L, const spl_spline *s, int order,
+                    const char *fname, int oarg) {
+  const size_t d = spl_dim(s);
+  const lspl_array *ta = lspl_test_array(L, 2);
+  spl_status st;
+  lua_settop(L, oarg);  /* temporaries go above the arguments */
+  if (ta != NULL) {  /* arrays in and out: one C call, no Lua value per t */
+    lspl_array *out = lspl_test_array(L, oarg);
+    if (ta->d != 1)
+      return lspl_argfail(L, 1, fname, "ts: an array of dimension 1 "
+                          "expected, got dimension %d", (int)ta->d);
+    if (out == NULL) {
+      if (!lua_isnoneornil(L, oarg))
+        return lspl_argfail(L, oarg - 1, fname, "out: spline.array expected, got "
+                            "%s", luaL_typename(L, oarg));
+      out = lspl_new_array(L, ta->m, d, fname);
+    }
+    else if (out->m != ta->m || out->d != d)
+      return lspl_argfail(L, oarg - 1, fname, "out is %d by %d, expected %d by %d",
+                          (int)out->m, (int)out->d, (int)ta->m, (int)d);
+    else
+      lua_pushvalue(L, oarg);
+    if (spl_eval_many(s, ta->v, ta->m, order, out->v, &st) != SPL_OK)
+      return lspl_argfail(L, 1, fname, "ts[%d]: %s", (int)st.index + 1,
+                          st.message);
+    return 1;
+  }
+  if (lua_type(L, 2) == LUA_TTABLE) {  /* into out, or a new table */
+    enum { CHUNK = 256 };  /* t values read, evaluated by the batch kernel */
+    const size_t m = lua_rawlen(L, 2);
+    double *tb = lspl_scratch(L, CHUNK), *vb = lspl_scratch(L, CHUNK * d);
+    size_t i0, i, j;
+    if (lua_istable(L, oarg)) lua_pushvalue(L, oarg);
+    else if (!lua_isnoneornil(L, oarg))
+      return lspl_argfail(L, oarg - 1, fname, "out: table expected, got %s",
+                          luaL_typename(L, oarg));
+    else lua_createtable(L, (int)m, 0);
+    for (i0 = 0; i0 < m; i0 += CHUNK) {
+      const size_t c = m - i0 < CHUNK ? m - i0 : CHUNK;
+      for (i = 0; i < c; i++)
+        tb[i] = lspl_number_at(L, 2, (lua_Integer)(i0 + i) + 1, 1, fname, "ts");
+      if (spl_eval_many(s, tb, c, order, vb, &st) != SPL_OK)
+        return lspl_argfail(L, 1, fname, "ts[%d]: %s",
+                            (int)(i0 + st.index) + 1, st.message);
+      for (i = 0; i < c; i++) {
+        const double *v = vb + i * d;
+        const lua_Integer at = (lua_Integer)(i0 + i) + 1;
+        if (d > 1 && lua_rawgeti(L, -1, at) == LUA_TTABLE
+            && lua_rawlen(L, -1) == d) {  /* the caller's point: reuse it */
+          for (j = 0; j < d; j++) {
+            lua_pushnumber(L, v[j]);
+            lua_rawseti(L, -2, (lua_Integer)j + 1);
+          }
+          lua_pop(L, 1);
+          continue;
+        }
+        if (d > 1) lua_pop(L, 1);
+        lspl_push_point(L, v, d);
+        lua_rawseti(L, -2, at);
+      }
+    }
+    return 1;
+  }
+  else {
+    /* checked here, not by luaL_checknumber: the same message whichever
+    ** Lua (LuaJIT does not see a method call in a closure) */
+    const double t = (double)lua_tonumber(L, 2);
+    size_t j;
+    if (lua_type(L, 2) != LUA_TNUMBER)
+      return lspl_argfail(L, 1, fname, "number expected, got %s",
+                          luaL_typename(L, 2));
+    luaL_checkstack(L, (int)d + 2, "too many coordinates");
+    if (d <= 16) {  /* the common case: no temporary at all */
+      double out[16];
+      if (spl_eval(s, t, order, out, NULL, &st) != SPL_OK)
+        return lspl_argfail(L, 1, fname, "%s", st.message);
+      for (j = 0; j < d; j++) lua_pushnumber(L, out[j]);
+    }
+    else {
+      double *out = lspl_scratch(L, d);
+      if (spl_eval(s, t, order, out, NULL, &st) != SPL_OK)
+        return lspl_argfail(L, 1, fname, "%s", st.message);
+      for (j = 0; j < d; j++) lua_pushnumber(L, out[j]);
+    }
+    return (int)d;
+  }
+}
+
+
+/* s:eval(t) -> d numbers; s:eval(ts) -> array of points */
+static int m_eval (lua_State *L) {
+  return eval_at(L, tospline(L, 1), 0, "eval", 3);
+}
+
+
+/* s:deriv(t [, order]) -> d numbers (order 1..3, default 1) */
+static int m_deriv (lua_State *L) {
+  const spl_spline *s = tospline(L, 1);
+  const lua_Integer order = luaL_optinteger(L, 3, 1);
+  if (order < 1 || order > 3)
+    return lspl_argfail(L, 2, "deriv", "order must be 1, 2 or 3, got %d",
+                   (int)order);
+  return eval_at(L, s, (int)order, "deriv", 4);  /* out after the order */
+}
+
+
+static int m_domain (lua_State *L) {
+  double t0, t1;
+  spl_domain(tospline(L, 1), &t0, &t1);
+  lua_pushnumber(L, t0);
+  lua_pushnumber(L, t1);
+  return 2;
+}
+
+
+static int m_knots (lua_State *L) {
+  const spl_spline *s = tospline(L, 1);
+  lspl_push_points(L, spl_knots(s), spl_count(s), 1);
+  return 1;
+}
+
+
+static int m_points (lua_State *L) {
+  const spl_spline *s = tospline(L, 1);
+  lspl_push_points(L, spl_points(s), spl_count(s), spl_dim(s));
+  return 1;
+}
+
+
+/* s:tangents() -> leaving tangents [, arriving ones where they differ] */
+static int m_tangents (lua_State *L) {
+  const spl_spline *s = tospline(L, 1);
+  const size_t n = spl_count(s), d = spl_dim(s);
+  lspl_push_points(L, spl_tangents_out(s), n, d);
+  if (memcmp(spl_tangents_out(s), spl_tangents_in(s),
+             n * d * sizeof(double)) == 0)
+    return 1;
+  lspl_push_points(L, spl_tangents_in(s), n, d);
+  return 2;
+}
+
+
+/* s:coefficients(k) -> B1, B2, B3, B4 of segment k, in tau = t - T_k */
+static int m_coefficients (lua_State *L) {
+  const spl_spline *s = tospline(L, 1);
+  const lua_Integer k = luaL_checkinteger(L, 2);
+  const size_t d = spl_dim(s);
+  double *B;
+  int i;
+  if (k < 1 || (size_t)k >= spl_count(s))
+    return lspl_argfail(L, 1, "coefficients", "segment %d out of range 1..%d",
+                   (int)k, (int)spl_count(s) - 1);
+  B = lspl_scratch(L, 4 * d);
+  spl_coeffs(s, (size_t)k - 1, B);
+  for (i = 0; i < 4; i++) lspl_push_point(L, B + (size_t)i * d, d);
+  return 4;
+}
+
+
+/* s:segment(t) -> k, tau: the segment evaluation at t uses (1-based). */
+static int m_segment (lua_State *L) {
+  const spl_spline *s = tospline(L, 1);
+  const double t = (double)luaL_checknumber(L, 2);
+  spl_status st;
+  size_t k;
+  double tau;
+  if (spl_locate(s, t, &k, &tau, NULL, &st) != SPL_OK)
+    return lspl_argfail(L, 1, "segment", "%s", st.message);
+  lua_pushinteger(L, (lua_Integer)k + 1);
+  lua_pushnumber(L, tau);
+  return 2;
+}
+
+
+static int m_dim (lua_State *L) {
+  lua_pushinteger(L, (lua_Integer)spl_dim(tospline(L, 1)));
+  return 1;
+}
+
+
+static int m_len (lua_State *L) {
+  lua_pushinteger(L, (lua_Integer)spl_count(tospline(L, 1)));
+  return 1;
+}
+
+
+static int m_tostring (lua_State *L) {
+  const spl_spline *s = tospline(L, 1);
+  lua_getiuservalue(L, 1, LSPL_UV_LABEL);
+  lua_pushfstring(L, "spline: n=%d, d=%d, %s", (int)spl_count(s),
+                  (int)spl_dim(s), lua_tostring(L, -1));
+  return 1;
+}
+
+
+/* s(t) is s:eval(t) */
+static int m_call (lua_State *L) {
+  return eval_at(L, tospline(L, 1), 0, "eval", 3);
+}
+
+/* }====================================================== */
+
+
+/* s:closed() -> true for a periodic spline */
+static int m_closed (lua_State *L) {
+  lua_pushboolean(L, spl_end_of(tospline(L, 1), 0) == SPL_END_PERIODIC);
+  return 1;
+}
+
+
+const luaL_Reg lspl_object_methods[] = {
+  {"eval", m_eval},
+  {"deriv", m_deriv},
+  {"domain", m_domain},
+  {"knots", m_knots},
+  {"points", m_points},
+  {"tangents", m_tangents},
+  {"coefficients", m_coefficients},
+  {"segment", m_segment},
+  {"dim", m_dim},
+  {"closed", m_closed},
+  {NULL, NULL}
+};
+
+const luaL_Reg lspl_object_meta[] = {
+  {"__len", m_len},
+  {"__tostring", m_tostring},
+  {"__call", m_call},
+  {NULL, NULL}
+};
+
+const luaL_Reg lspl_object_functions[] = {
+  {"fit", l_fit},
+  {"knots", l_knots_for},
+  {"blend", l_blend},
+  {NULL, NULL}
+};

@@ -1,0 +1,25 @@
+/*
+** spl_geometry.h -- layer 7: what the geometric queries (spl_length.c,
+** spl_bounds.c) share: their stack buffers hold 4 coefficients of up to
+** SPL__GEOM_MAX_D coordinates. Not installed.
+*/
+#ifndef SPL_GEOMETRY_H
+#define SPL_GEOMETRY_H
+
+#include "spl_block.h"
+
+#define SPL__GEOM_MAX_D 64
+
+/* SPL_OK if s can take a geometric query: solved, d <= SPL__GEOM_MAX_D. */
+static inline spl_code spl__check_geometry (const spl_spline *s,
+                                            spl_status *st) {
+  const spl_code rc = spl__check_solved(s, st);
+  if (rc != SPL_OK) return rc;
+  if (s->d > SPL__GEOM_MAX_D)
+    return spl__fail(st, SPL_EARG, spl__at(SPL_FIELD_SHAPE, SPL_ITEM_NONE, 0),
+                     NULL, "geometry takes d <= %d (got %zu)",
+                     SPL__GEOM_MAX_D, s->d);
+  return SPL_OK;
+}
+
+#endif

@@ -1,0 +1,28 @@
+/*
+** spl_knots.h -- layer 3: parameterisations, the knots T_1 < ... < T_n
+** (docs/math.md, "Parameterisations"). Not installed.
+*/
+#ifndef SPL_KNOTS_H
+#define SPL_KNOTS_H
+
+#include "spl_block.h"
+
+/* |v - w| for vectors of dimension d, without overflow or underflow in the
+** squares. */
+double spl__norm (const double *v, const double *w, size_t d);
+
+/* The points checked (finite, within SPL__MAX_COORD), then the knots that
+** o's parameterisation gives them, into knots[n]. */
+spl_code spl__make_knots (const double *points, size_t n, size_t d,
+                          const spl_fit_opts *o, double *knots,
+                          spl_status *st);
+
+/* The knots again from the block's own points under its stored
+** parameterisation (not for the user's knots or lengths, which stay). */
+spl_code spl__knots_again (spl_spline *s, spl_status *st);
+
+/* 1 if the block's knots are those its points and stored parameterisation
+** give (always, for the user's knots): what an edit's refit relies on. */
+int spl__knots_agree (const spl_spline *s);
+
+#endif

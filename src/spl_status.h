@@ -1,0 +1,41 @@
+/*
+** spl_status.h -- layer 0: failing with a status. Every other file of the
+** core is above this one. Not installed.
+*/
+#ifndef SPL_STATUS_H
+#define SPL_STATUS_H
+
+#include <float.h>
+#include <stddef.h>
+
+#include "spline.h"
+
+/* Where a failure is: the input, what its index counts, the index, the
+** coordinate and the offending value (spl_status's fields). */
+typedef struct spl__where {
+  spl_field field;
+  spl_item item;
+  size_t index;
+  size_t coord;
+  double value;
+} spl__where;
+
+spl__where spl__at (spl_field field, spl_item item, size_t index);
+spl__where spl__at_value (spl_field field, spl_item item, size_t index,
+                          size_t coord, double value);
+
+/* Write the failure into st (if not NULL) and return code. The message is
+** subject (a name for the input, such as "first end", or NULL) followed
+** by the printf-style rest; st->subject records the subject's length, so
+** that a binding can put its own name for the input in its place. */
+spl_code spl__fail (spl_status *st, spl_code code, spl__where at,
+                    const char *subject, const char *fmt, ...)
+#if defined(__GNUC__)
+  __attribute__((format(printf, 5, 6)))
+#endif
+  ;
+
+/* "first end" or "last end": the subject of a failure about end e. */
+const char *spl__end_subject (int e);
+
+#endif
