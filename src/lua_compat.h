@@ -1,6 +1,6 @@
 /*
 ** lua_compat.h -- what the binding needs of Lua 5.4 on Lua 5.3, 5.2, 5.1
-** and LuaJIT 2.1. Included by lua_spline_int.h only; nothing here changes
+** and LuaJIT 2.1. Included by lua_binding.h only; nothing here changes
 ** anything when built against 5.4.
 **
 ** - User values: 5.4 has several per userdata; below it one table (the
