@@ -61,6 +61,7 @@ build = {
     ["spline.frames"] = "lua/spline/frames.lua",
     ["spline.presets"] = "lua/spline/presets.lua",
     ["spline.recipe"] = "lua/spline/recipe.lua",
+    ["spline.view"] = "lua/spline/view.lua",
   },
 }
 test_dependencies = { "busted" }

@@ -58,10 +58,10 @@ static int l_array (lua_State *L) {
     return 1;
   }
   else {
-    const lua_Integer m = luaL_checkinteger(L, 1);
-    const lua_Integer d = luaL_optinteger(L, 2, 1);
-    luaL_argcheck(L, m >= 0, 1, "size must be >= 0");
-    luaL_argcheck(L, d >= 1, 2, "dimension must be >= 1");
+    const lua_Integer m = lspl_checkinteger(L, 1, "array");
+    const lua_Integer d = lspl_optinteger(L, 2, 1, "array");
+    if (m < 0) return lspl_argfail(L, 1, "array", "size must be >= 0");
+    if (d < 1) return lspl_argfail(L, 2, "array", "dimension must be >= 1");
     lspl_new_array(L, (size_t)m, (size_t)d, "array");
     return 1;
   }
@@ -71,13 +71,15 @@ static int l_array (lua_State *L) {
 /* spline.linspace(a, b, m): m numbers from a to b, evenly spaced (both
 ** ends exact). */
 static int l_linspace (lua_State *L) {
-  const double a = (double)luaL_checknumber(L, 1);
-  const double b = (double)luaL_checknumber(L, 2);
-  const lua_Integer m = luaL_checkinteger(L, 3);
+  const double a = lspl_checknumber(L, 1, "linspace");
+  const double b = lspl_checknumber(L, 2, "linspace");
+  const lua_Integer m = lspl_checkinteger(L, 3, "linspace");
   lspl_array *r;
   size_t i;
-  luaL_argcheck(L, m >= 2, 3, "need at least 2 points");
-  luaL_argcheck(L, isfinite(a) && isfinite(b), 1, "ends must be finite");
+  if (m < 2) return lspl_argfail(L, 3, "linspace", "need at least 2 points");
+  if (!isfinite(a) || !isfinite(b))
+    return lspl_argfail(L, isfinite(a) ? 2 : 1, "linspace",
+                        "ends must be finite");
   r = lspl_new_array(L, (size_t)m, 1, "linspace");
   for (i = 0; i < r->m; i++)
     r->v[i] = a + (b - a) * ((double)i / (double)(r->m - 1));
@@ -88,7 +90,7 @@ static int l_linspace (lua_State *L) {
 
 static size_t check_index (lua_State *L, const lspl_array *a, int arg,
                            const char *fname) {
-  const lua_Integer i = luaL_checkinteger(L, arg);
+  const lua_Integer i = lspl_checkinteger(L, arg, fname);
   if (i < 1 || (size_t)i > a->m)
     lspl_argfail(L, arg - 1, fname, "index %d out of range 1..%d", (int)i,
                  (int)a->m);
@@ -116,7 +118,7 @@ static int a_set (lua_State *L) {
     lspl_read_point(L, 3, a->d, a->v + i * a->d, 2, "set", "point", 0);
   else
     for (j = 0; j < a->d; j++)
-      a->v[i * a->d + j] = (double)luaL_checknumber(L, 3 + (int)j);
+      a->v[i * a->d + j] = lspl_checknumber(L, 3 + (int)j, "set");
   lua_settop(L, 1);
   return 1;
 }

@@ -23,17 +23,22 @@
 #include "spline.h"
 
 #define SPLINE_T "spline"  /* the metatable's name, seen in messages */
+/* The metatable of splines with scripted pieces: the same but for the
+** edits, which the Lua layer makes by refitting (lua/spline/edit.lua). */
+#define SPLINE_SCRIPTED_T "spline.scripted"
 
 /* A spline object: a small userdata whose user value 2 is the block, a
 ** userdata of spl_size bytes placed with spl_place. User values: 1 the
-** description __tostring shows, 2 the block, 3 the geometry cache. */
+** description __tostring shows, 2 the block. The block's own user values
+** are its geometry caches (lua_geom.c). */
 typedef struct lspline {
   spl_spline *s;
 } lspline;
 
-enum { LSPL_UV_LABEL = 1, LSPL_UV_BLOCK, LSPL_UV_CACHE, LSPL_NUV = 3 };
+enum { LSPL_UV_LABEL = 1, LSPL_UV_BLOCK, LSPL_NUV = 2 };
+#define LSPL_BLOCK_NUV 2
 
-#define tolspline(L, i) ((lspline *)luaL_checkudata(L, i, SPLINE_T))
+#define tolspline(L, i) lspl_checkspline(L, i)
 #define tospline(L, i) (tolspline(L, i)->s)
 
 #define SPLINE_ARRAY_T "spline.array"
@@ -52,8 +57,16 @@ typedef struct lspl_who {
 } lspl_who;
 
 /* lua_util.c */
+lspline *lspl_testspline (lua_State *L, int i);
+lspline *lspl_checkspline (lua_State *L, int i);
+const spl_spline *lspl_hold (lua_State *L);
 int lspl_argfail (lua_State *L, int arg, const char *fname, const char *fmt,
                   ...);
+double lspl_checknumber (lua_State *L, int idx, const char *fname);
+double lspl_optnumber (lua_State *L, int idx, double def, const char *fname);
+lua_Integer lspl_checkinteger (lua_State *L, int idx, const char *fname);
+lua_Integer lspl_optinteger (lua_State *L, int idx, lua_Integer def,
+                             const char *fname);
 double lspl_number_at (lua_State *L, int t, lua_Integer i, int arg,
                        const char *fname, const char *what);
 void lspl_read_point (lua_State *L, int v, size_t d, double *out, int arg,
@@ -65,8 +78,12 @@ void lspl_read_points (lua_State *L, const lspl_who *who, size_t n, size_t d,
                        double *p);
 double *lspl_scratch (lua_State *L, size_t count);
 int lspl_find_name (const char *name, const char *const list[]);
+int lspl_getfield (lua_State *L, int t, const char *k);
+void lspl_check_keys (lua_State *L, int t, const char *const known[],
+                      int arg, const char *fname, const char *what);
 
 /* lua_opts.c */
+extern const char *const *const lspl_fit_keys;  /* NULL-terminated */
 void lspl_read_opts (lua_State *L, const lspl_who *who, size_t n, size_t d,
                      spl_fit_opts *fo);
 void lspl_set_label (lua_State *L, int obj, const spl_fit_opts *fo);

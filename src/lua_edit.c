@@ -47,12 +47,8 @@ static void edit_range (lua_State *L, const spl_spline *s, spl_edit_op op,
 static lua_Integer check_position (lua_State *L, const spl_spline *s,
                                    const edit_args *a) {
   const int arg = a->karg;
-  lua_Integer k, lo, hi;
-  if (!lua_isinteger(L, arg))
-    lspl_argfail(L, arg - 1, a->fname, "integer expected, got %s",
-            lua_type(L, arg) == LUA_TNUMBER ? "non-integer number"
-                                            : luaL_typename(L, arg));
-  k = lua_tointeger(L, arg);
+  const lua_Integer k = lspl_checkinteger(L, arg, a->fname);
+  lua_Integer lo, hi;
   edit_range(L, s, a->op, arg - 1, a->fname, &lo, &hi);
   if (k < lo || k > hi)
     lspl_argfail(L, arg - 1, a->fname, "position %d out of range %d..%d",
@@ -67,17 +63,19 @@ static void read_extra (lua_State *L, int extra, const char *fname, size_t d,
   *knot = NAN;
   *tangent = NULL;
   if (lua_isnoneornil(L, extra)) return;
+  static const char *const keys[] = {"knot", "tangent", NULL};
   if (!lua_istable(L, extra))
     lspl_argfail(L, extra - 1, fname, "table {knot = t, tangent = v} "
                  "expected, got %s", luaL_typename(L, extra));
-  if (lua_getfield(L, extra, "knot") != LUA_TNIL) {
+  lspl_check_keys(L, extra, keys, extra - 1, fname, "unknown key");
+  if (lspl_getfield(L, extra, "knot") != LUA_TNIL) {
     if (lua_type(L, -1) != LUA_TNUMBER)
       lspl_argfail(L, extra - 1, fname, "knot: number expected, got %s",
               luaL_typename(L, -1));
     *knot = (double)lua_tonumber(L, -1);
   }
   lua_pop(L, 1);
-  if (lua_getfield(L, extra, "tangent") != LUA_TNIL) {
+  if (lspl_getfield(L, extra, "tangent") != LUA_TNIL) {
     double *v = lspl_scratch(L, d);
     lua_insert(L, -2);
     lspl_read_point(L, -1, d, v, extra - 1, fname, "tangent", 0);
@@ -137,34 +135,70 @@ static void adopt_block (lua_State *L, int blk, spl_spline *s) {
 }
 
 
-/* The edit, its arguments read: in place for set, into a new block for
-** insert and remove. */
+/* 1 when this runs inside a collection, a finalizer's code (the collector
+** stops itself while one runs; a host may also have stopped it): a set
+** then writes a new block, so that the call the collection interrupted,
+** which holds the old block, keeps reading it unchanged. */
+static int in_collection (lua_State *L) {
+#if LUA_VERSION_NUM >= 502
+  return !lua_gc(L, LUA_GCISRUNNING, 0);
+#else
+  (void)L;
+  return 0;
+#endif
+}
+
+
+/* A new block for the edit, pushed, and the spline it edits: the current
+** one after the allocation (a finalizer run by it may have edited the
+** spline; then the edit applies to that, and nothing is lost). */
+static void *new_block (lua_State *L, const edit_args *a, spl_spline **s,
+                        size_t *bytes) {
+  int tries;
+  for (tries = 0; tries < 8; tries++) {
+    const size_t n = spl_count(*s = tospline(L, 1)), d = spl_dim(*s);
+    void *mem;
+    *bytes = spl_size(a->op == SPL_EDIT_INSERT ? n + 1
+                      : a->op == SPL_EDIT_REMOVE ? n - 1 : n, d);
+    if (*bytes == 0)  /* (read_edit has refused a remove of 2 points) */
+      lspl_argfail(L, 1, a->fname, "too many points");
+    mem = lua_newuserdatauv(L, *bytes, LSPL_BLOCK_NUV);
+    if (tospline(L, 1) == *s) return mem;
+    lua_pop(L, 1);
+  }
+  lspl_argfail(L, 1, a->fname, "the spline keeps changing during this edit");
+  return NULL;
+}
+
+
+/* The edit, its arguments read: a set in place (no Lua code can run before
+** it is done), anything else into a new block swapped in on success. */
 static int apply_edit (lua_State *L, const edit_args *a) {
-  spl_spline *s = tospline(L, 1), *out;
-  const size_t n = spl_count(s), d = spl_dim(s);
   const size_t k = (size_t)a->k - 1;
+  spl_spline *s, *out;
   size_t bytes;
   spl_status st;
   spl_code rc;
   void *mem;
-  int blk;
-  lspl_forget_geometry(L, 1);  /* (a failed edit leaves s as it was) */
-  if (a->op == SPL_EDIT_SET) {
+  if (a->op == SPL_EDIT_SET && !in_collection(L)) {
+    s = tospline(L, 1);
+    lspl_forget_geometry(L, 1);  /* (a failed set leaves s as it was) */
     if (spl_set_point(s, k, a->p, &st) != SPL_OK) return edit_error(L, a, &st);
     lua_settop(L, 1);
     return 1;
   }
-  bytes = spl_size(a->op == SPL_EDIT_INSERT ? n + 1 : n - 1, d);
-  if (bytes == 0)  /* (read_edit has refused a remove of 2 points) */
-    return lspl_argfail(L, 1, a->fname, "too many points");
-  mem = lua_newuserdatauv(L, bytes, 0);
-  blk = lua_gettop(L);
-  rc = a->op == SPL_EDIT_INSERT
-       ? spl_insert_into(s, k, a->p, a->knot, a->tangent, mem, bytes, &out,
-                         &st)
-       : spl_remove_into(s, k, mem, bytes, &out, &st);
+  mem = new_block(L, a, &s, &bytes);
+  if (a->op == SPL_EDIT_SET) {  /* a copy, then the set */
+    rc = spl_copy(s, mem, bytes, &out, &st);
+    if (rc == SPL_OK) rc = spl_set_point(out, k, a->p, &st);
+  }
+  else if (a->op == SPL_EDIT_INSERT)
+    rc = spl_insert_into(s, k, a->p, a->knot, a->tangent, mem, bytes, &out,
+                         &st);
+  else
+    rc = spl_remove_into(s, k, mem, bytes, &out, &st);
   if (rc != SPL_OK) return edit_error(L, a, &st);
-  adopt_block(L, blk, out);
+  adopt_block(L, lua_gettop(L), out);
   lua_settop(L, 1);
   return 1;
 }

@@ -81,14 +81,39 @@ static const char *extrap_named (int i) {
 }
 
 
-/* core.set_methods(t): t is the table every spline's methods come from
-** (the Lua layer's, with the C methods of core.methods and its own). */
+/* core.set_methods(t, scripted): t is the table every spline's methods
+** come from (the Lua layer's: the C methods of core.methods and its own),
+** scripted the one of splines with scripted pieces. */
 static int l_set_methods (lua_State *L) {
   luaL_checktype(L, 1, LUA_TTABLE);
+  luaL_checktype(L, 2, LUA_TTABLE);
   luaL_getmetatable(L, SPLINE_T);
   lua_pushvalue(L, 1);
   lua_setfield(L, -2, "__index");
+  luaL_getmetatable(L, SPLINE_SCRIPTED_T);
+  lua_pushvalue(L, 2);
+  lua_setfield(L, -2, "__index");
   return 0;
+}
+
+
+/* core.set_scripted(s): s has scripted pieces; its edits are the Lua
+** layer's from now on. */
+static int l_set_scripted (lua_State *L) {
+  tolspline(L, 1);
+  lua_settop(L, 1);
+  luaL_setmetatable(L, SPLINE_SCRIPTED_T);
+  return 0;
+}
+
+
+/* A spline metatable named tname, indexing the table on top. */
+static void new_metatable (lua_State *L, const char *tname) {
+  luaL_newmetatable(L, tname);
+  luaL_setfuncs(L, lspl_object_meta, 0);
+  lua_pushvalue(L, -2);
+  lua_setfield(L, -2, "__index");
+  lua_pop(L, 1);
 }
 
 
@@ -100,19 +125,18 @@ LUAMOD_API int luaopen_spline_core (lua_State *L) {
   luaL_setfuncs(L, lspl_edit_functions, 0);
   lua_pushcfunction(L, l_set_methods);
   lua_setfield(L, -2, "set_methods");
-  /* the metatable, whose __index is the C methods until the Lua layer
-  ** installs its own table */
-  luaL_newmetatable(L, SPLINE_T);
-  luaL_setfuncs(L, lspl_object_meta, 0);
+  lua_pushcfunction(L, l_set_scripted);
+  lua_setfield(L, -2, "set_scripted");
+  /* the C methods, core.methods; both metatables index them until the Lua
+  ** layer installs its own tables */
   lua_newtable(L);
   luaL_setfuncs(L, lspl_object_methods, 0);
   luaL_setfuncs(L, lspl_edit_methods, 0);
   luaL_setfuncs(L, lspl_geometry_methods, 0);
   luaL_setfuncs(L, lspl_recipe_methods, 0);
-  lua_pushvalue(L, -1);
-  lua_setfield(L, -3, "__index");
-  lua_setfield(L, -3, "methods");  /* core.methods: the C methods */
-  lua_pop(L, 1);
+  new_metatable(L, SPLINE_T);
+  new_metatable(L, SPLINE_SCRIPTED_T);
+  lua_setfield(L, -2, "methods");
   push_rules(L);
   lua_setfield(L, -2, "rules");
   push_ends(L);

@@ -31,7 +31,7 @@ static spl_spline *new_spline (lua_State *L, const lspl_who *who, size_t n,
   if (bytes == 0) lspl_argfail(L, who->points, who->fname, "too many points");
   ls = (lspline *)lua_newuserdatauv(L, sizeof *ls, LSPL_NUV);  /* object first */
   ls->s = NULL;
-  mem = lua_newuserdatauv(L, bytes, 0);
+  mem = lua_newuserdatauv(L, bytes, LSPL_BLOCK_NUV);
   spl_place(mem, bytes, n, d, &s, NULL);  /* cannot fail: size and alignment */
   lua_setiuservalue(L, -2, LSPL_UV_BLOCK);
   ls->s = s;
@@ -97,14 +97,25 @@ static int l_knots_for (lua_State *L) {
 }
 
 
+/* core.check_options(opts, fname, arg): a user's fit options hold only
+** known keys, or an error against argument arg of fname. */
+static int l_check_options (lua_State *L) {
+  const char *fname = luaL_checkstring(L, 2);
+  const int arg = (int)luaL_checkinteger(L, 3);
+  if (lua_istable(L, 1))
+    lspl_check_keys(L, 1, lspl_fit_keys, arg, fname, "unknown option");
+  return 0;
+}
+
+
 /* spline.blend(u [, h [, order]]) -> F1, F2, F3, F4 */
 static int l_blend (lua_State *L) {
-  const double u = (double)luaL_checknumber(L, 1);
-  const double h = (double)luaL_optnumber(L, 2, 1.0);
-  const lua_Integer order = luaL_optinteger(L, 3, 0);
+  const double u = lspl_checknumber(L, 1, "blend");
+  const double h = lspl_optnumber(L, 2, 1.0, "blend");
+  const lua_Integer order = lspl_optinteger(L, 3, 0, "blend");
   double F[4];
   int i;
-  luaL_argcheck(L, isfinite(u), 1, "u is not finite");
+  if (!isfinite(u)) return lspl_argfail(L, 1, "blend", "u is not finite");
   if (!(h > 0.0) || !isfinite(h))
     return lspl_argfail(L, 2, "blend", "h must be a positive finite number, got "
                    "%f", h);
@@ -117,12 +128,14 @@ static int l_blend (lua_State *L) {
 
 /* The values of s at t (number) or at every t of an array, for order 0..3.
 ** Shared by eval (order 0) and deriv. */
-static int eval_at (lua_State *L, const spl_spline *s, int order,
-                    const char *fname, int oarg) {
+static int eval_at (lua_State *L, int order, const char *fname, int oarg) {
+  const spl_spline *s = tospline(L, 1);
   const size_t d = spl_dim(s);
   const lspl_array *ta = lspl_test_array(L, 2);
   spl_status st;
   lua_settop(L, oarg);  /* temporaries go above the arguments */
+  if (ta != NULL || lua_type(L, 2) == LUA_TTABLE)
+    s = lspl_hold(L);  /* batches allocate: the block stays */
   if (ta != NULL) {  /* arrays in and out: one C call, no Lua value per t */
     lspl_array *out = lspl_test_array(L, oarg);
     if (ta->d != 1)
@@ -181,13 +194,8 @@ static int eval_at (lua_State *L, const spl_spline *s, int order,
     return 1;
   }
   else {
-    /* checked here, not by luaL_checknumber: the same message whichever
-    ** Lua (LuaJIT does not see a method call in a closure) */
-    const double t = (double)lua_tonumber(L, 2);
+    const double t = lspl_checknumber(L, 2, fname);
     size_t j;
-    if (lua_type(L, 2) != LUA_TNUMBER)
-      return lspl_argfail(L, 1, fname, "number expected, got %s",
-                          luaL_typename(L, 2));
     luaL_checkstack(L, (int)d + 2, "too many coordinates");
     if (d <= 16) {  /* the common case: no temporary at all */
       double out[16];
@@ -208,18 +216,17 @@ static int eval_at (lua_State *L, const spl_spline *s, int order,
 
 /* s:eval(t) -> d numbers; s:eval(ts) -> array of points */
 static int m_eval (lua_State *L) {
-  return eval_at(L, tospline(L, 1), 0, "eval", 3);
+  return eval_at(L, 0, "eval", 3);
 }
 
 
 /* s:deriv(t [, order]) -> d numbers (order 1..3, default 1) */
 static int m_deriv (lua_State *L) {
-  const spl_spline *s = tospline(L, 1);
-  const lua_Integer order = luaL_optinteger(L, 3, 1);
+  const lua_Integer order = lspl_optinteger(L, 3, 1, "deriv");
   if (order < 1 || order > 3)
     return lspl_argfail(L, 2, "deriv", "order must be 1, 2 or 3, got %d",
                    (int)order);
-  return eval_at(L, s, (int)order, "deriv", 4);  /* out after the order */
+  return eval_at(L, (int)order, "deriv", 4);  /* out after the order */
 }
 
 
@@ -233,14 +240,14 @@ static int m_domain (lua_State *L) {
 
 
 static int m_knots (lua_State *L) {
-  const spl_spline *s = tospline(L, 1);
+  const spl_spline *s = lspl_hold(L);
   lspl_push_points(L, spl_knots(s), spl_count(s), 1);
   return 1;
 }
 
 
 static int m_points (lua_State *L) {
-  const spl_spline *s = tospline(L, 1);
+  const spl_spline *s = lspl_hold(L);
   lspl_push_points(L, spl_points(s), spl_count(s), spl_dim(s));
   return 1;
 }
@@ -248,7 +255,7 @@ static int m_points (lua_State *L) {
 
 /* s:tangents() -> leaving tangents [, arriving ones where they differ] */
 static int m_tangents (lua_State *L) {
-  const spl_spline *s = tospline(L, 1);
+  const spl_spline *s = lspl_hold(L);
   const size_t n = spl_count(s), d = spl_dim(s);
   lspl_push_points(L, spl_tangents_out(s), n, d);
   if (memcmp(spl_tangents_out(s), spl_tangents_in(s),
@@ -261,8 +268,8 @@ static int m_tangents (lua_State *L) {
 
 /* s:coefficients(k) -> B1, B2, B3, B4 of segment k, in tau = t - T_k */
 static int m_coefficients (lua_State *L) {
-  const spl_spline *s = tospline(L, 1);
-  const lua_Integer k = luaL_checkinteger(L, 2);
+  const lua_Integer k = lspl_checkinteger(L, 2, "coefficients");
+  const spl_spline *s = lspl_hold(L);
   const size_t d = spl_dim(s);
   double *B;
   int i;
@@ -279,7 +286,7 @@ static int m_coefficients (lua_State *L) {
 /* s:segment(t) -> k, tau: the segment evaluation at t uses (1-based). */
 static int m_segment (lua_State *L) {
   const spl_spline *s = tospline(L, 1);
-  const double t = (double)luaL_checknumber(L, 2);
+  const double t = lspl_checknumber(L, 2, "segment");
   spl_status st;
   size_t k;
   double tau;
@@ -314,7 +321,7 @@ static int m_tostring (lua_State *L) {
 
 /* s(t) is s:eval(t) */
 static int m_call (lua_State *L) {
-  return eval_at(L, tospline(L, 1), 0, "eval", 3);
+  return eval_at(L, 0, "eval", 3);
 }
 
 /* }====================================================== */
@@ -351,6 +358,7 @@ const luaL_Reg lspl_object_meta[] = {
 const luaL_Reg lspl_object_functions[] = {
   {"fit", l_fit},
   {"knots", l_knots_for},
+  {"check_options", l_check_options},
   {"blend", l_blend},
   {NULL, NULL}
 };

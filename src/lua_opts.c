@@ -64,7 +64,7 @@ static int end_by_name (const char *name) {
 /* opts.param: a name, an exponent alpha, or n-1 lengths. */
 static void read_param (lua_State *L, const lspl_who *who, int o, size_t n,
                         spl_fit_opts *fo) {
-  lua_getfield(L, o, "param");
+  lspl_getfield(L, o, "param");
   if (lua_isnil(L, -1)) fo->param = SPL_PARAM_CHORD;
   else if (lua_type(L, -1) == LUA_TSTRING) {
     /* the parameterisations a name gives whole: not alpha, lengths, knots */
@@ -105,7 +105,7 @@ static void read_knots (lua_State *L, const lspl_who *who, int o, size_t n,
                         spl_fit_opts *fo) {
   double *k;
   size_t i;
-  if (lua_getfield(L, o, "knots") == LUA_TNIL) { lua_pop(L, 1); return; }
+  if (lspl_getfield(L, o, "knots") == LUA_TNIL) { lua_pop(L, 1); return; }
   if (!lua_istable(L, -1))
     lspl_argfail(L, who->opts, who->fname, "opts.knots: array of numbers expected, got %s",
             luaL_typename(L, -1));
@@ -144,15 +144,23 @@ static void read_end (lua_State *L, const lspl_who *who, int e, size_t d,
             luaL_typename(L, e));
   for (i = 0; (info = spl_end_info_of((spl_end_kind)i)) != NULL; i++) {
     if (info->key == NULL) continue;  /* the kinds with a value, by its key */
-    if (lua_getfield(L, e, info->key) != LUA_TNIL) {
+    if (lspl_getfield(L, e, info->key) != LUA_TNIL) {
       const char *vname = lua_pushfstring(L, "%s.%s", what, info->key);
       lspl_read_point(L, -2, d, val, who->opts, who->fname, vname, 0);
       lua_pop(L, 2);
       end->kind = (spl_end_kind)i;
       end->value = val;
+      {  /* nothing else in the table: {tangent = v, second = w} is a typo */
+        const char *keys[4] = {NULL, NULL, NULL, NULL};
+        keys[0] = info->key;
+        if (end->kind == SPL_END_ROW) keys[1] = "a", keys[2] = "b";
+        lspl_check_keys(L, e, keys, who->opts, who->fname,
+                        lua_pushfstring(L, "%s: unknown key", what));
+        lua_pop(L, 1);
+      }
       if (end->kind == SPL_END_ROW) {
-        lua_getfield(L, e, "a");
-        lua_getfield(L, e, "b");
+        lspl_getfield(L, e, "a");
+        lspl_getfield(L, e, "b");
         end->a = (double)lua_tonumber(L, -2);
         end->b = (double)lua_tonumber(L, -1);
         if (lua_type(L, -2) != LUA_TNUMBER || lua_type(L, -1) != LUA_TNUMBER)
@@ -165,6 +173,12 @@ static void read_end (lua_State *L, const lspl_who *who, int e, size_t d,
     }
     lua_pop(L, 1);
   }
+  {  /* none of the keys: a misspelt one, or nothing at all */
+    static const char *const any[] = {"tangent", "second", "r", "a", "b",
+                                      NULL};
+    lspl_check_keys(L, e, any, who->opts, who->fname,
+                    lua_pushfstring(L, "%s: unknown key", what));
+  }
   lspl_argfail(L, who->opts, who->fname, "%s: expected a field tangent, second or r", what);
 }
 
@@ -173,7 +187,7 @@ static void read_end (lua_State *L, const lspl_who *who, int e, size_t d,
 static void read_ends (lua_State *L, const lspl_who *who, int o, size_t d,
                        spl_fit_opts *fo) {
   double *val;
-  int t = lua_getfield(L, o, "ends");
+  int t = lspl_getfield(L, o, "ends");
   if (t == LUA_TNIL) { lua_pop(L, 1); return; }
   if (t == LUA_TSTRING) {
     const int i = end_by_name(lua_tostring(L, -1));
@@ -236,7 +250,7 @@ static void read_rule (lua_State *L, const lspl_who *who, int o, size_t n,
   dst[1] = &fo->continuity;
   dst[2] = &fo->bias;
   for (i = 0; i < 3; i++) {
-    if (lua_getfield(L, o, tcb[i]) != LUA_TNIL) {
+    if (lspl_getfield(L, o, tcb[i]) != LUA_TNIL) {
       if (lua_type(L, -1) != LUA_TNUMBER)
         lspl_argfail(L, who->opts, who->fname, "opts.%s: number expected, got %s", tcb[i],
                 luaL_typename(L, -1));
@@ -244,7 +258,7 @@ static void read_rule (lua_State *L, const lspl_who *who, int o, size_t n,
     }
     lua_pop(L, 1);
   }
-  t = lua_getfield(L, o, "tangents");
+  t = lspl_getfield(L, o, "tangents");
   if (t == LUA_TSTRING) {
     const spl_rule r = lspl_rule_named(lua_tostring(L, -1));
     if (r == SPL_RULE_GIVEN)
@@ -256,7 +270,7 @@ static void read_rule (lua_State *L, const lspl_who *who, int o, size_t n,
     fo->rule = SPL_RULE_GIVEN;
     fo->tangents = read_tangents(L, who, -1, n, d, "opts.tangents[%d]");
     lua_pop(L, 1);
-    if (lua_getfield(L, o, "tangents_in") == LUA_TTABLE)
+    if (lspl_getfield(L, o, "tangents_in") == LUA_TTABLE)
       fo->tangents_in = read_tangents(L, who, -1, n, d, "opts.tangents_in[%d]");
     lua_pop(L, 1);
     return;
@@ -268,16 +282,28 @@ static void read_rule (lua_State *L, const lspl_who *who, int o, size_t n,
 }
 
 
+/* The keys core.fit reads: _names, the Lua layer's (lspl_set_label), then
+** a user's options, lspl_fit_keys. */
+static const char *const fit_keys[] = {"_names", "param", "knots", "ends",
+                                       "extrapolate", "tangents",
+                                       "tangents_in", "tension",
+                                       "continuity", "bias", NULL};
+const char *const *const lspl_fit_keys = fit_keys + 1;
+
+
 void lspl_read_opts (lua_State *L, const lspl_who *who, size_t n, size_t d,
                      spl_fit_opts *fo) {
   *fo = spl_fit_opts_default();
   if (lua_isnoneornil(L, 2)) return;
-  luaL_checktype(L, 2, LUA_TTABLE);
+  if (!lua_istable(L, 2))
+    lspl_argfail(L, who->opts, who->fname, "table of options expected, got "
+                 "%s", luaL_typename(L, 2));
+  lspl_check_keys(L, 2, fit_keys, who->opts, who->fname, "unknown option");
   read_param(L, who, 2, n, fo);
   read_knots(L, who, 2, n, fo);
   read_ends(L, who, 2, d, fo);
   read_rule(L, who, 2, n, d, fo);
-  lua_getfield(L, 2, "extrapolate");
+  lspl_getfield(L, 2, "extrapolate");
   if (!lua_isnil(L, -1)) {
     const char *name = lua_tostring(L, -1);
     const int i = name ? find_named(name, extrap_named) : -1;
@@ -347,7 +373,7 @@ void lspl_set_label (lua_State *L, int obj, const spl_fit_opts *fo) {
   const char *names[4] = {NULL, NULL, NULL, NULL};
   luaL_Buffer b;
   int i;
-  if (!lua_isnoneornil(L, 2) && lua_getfield(L, 2, "_names") == LUA_TTABLE) {
+  if (!lua_isnoneornil(L, 2) && lspl_getfield(L, 2, "_names") == LUA_TTABLE) {
     for (i = 0; i < 4; i++) {
       lua_rawgeti(L, -1 - i, i + 1);
       names[i] = lua_tostring(L, -1);
@@ -358,12 +384,15 @@ void lspl_set_label (lua_State *L, int obj, const spl_fit_opts *fo) {
   if (names[2] == NULL) names[2] = spl_end_info_of(fo->last.kind)->name;
   if (names[3] == NULL) names[3] = spl_rule_info_of(fo->rule)->name;
   luaL_buffinit(L, &b);
-  lua_pushfstring(L, "param=%s, ends=%s", names[0], names[1]);
+  lua_pushfstring(L, "param=%s", names[0]);
   luaL_addvalue(&b);
-  if (!spl_end_info_of(fo->first.kind)->both) {
-    lua_pushfstring(L, "/%s", names[2]);
-    luaL_addvalue(&b);
-  }
+  if (spl_end_info_of(fo->first.kind)->both)  /* one name for both ends */
+    lua_pushfstring(L, ", ends=%s", names[1]);
+  else if (!spl_rule_info_of(fo->rule)->own_ends)
+    lua_pushfstring(L, ", ends=%s/%s", names[1], names[2]);
+  else
+    lua_pushliteral(L, "");  /* the rule's own ends: nothing to show */
+  luaL_addvalue(&b);
   if (fo->rule != SPL_RULE_C2) {
     lua_pushfstring(L, ", tangents=%s", names[3]);
     luaL_addvalue(&b);

@@ -36,7 +36,7 @@ static void push_end (lua_State *L, const spl_end *e, size_t d) {
 ** points, param or knots, ends, tangents and their numbers, extrapolate.
 ** Scripted pieces appear as the data they made (knots, rows, tangents). */
 static int m_recipe (lua_State *L) {
-  const spl_spline *s = tospline(L, 1);
+  const spl_spline *s = lspl_hold(L);
   const size_t n = spl_count(s), d = spl_dim(s);
   spl_fit_opts o;
   spl_recipe(s, &o);

@@ -16,18 +16,116 @@
 ** =======================================================
 */
 
-/* "bad argument #arg to 'fname' (message)", with the same shape for every
-** table element and option, so that a message names argument and index. */
+/* The spline object at index i, or NULL: either metatable. */
+lspline *lspl_testspline (lua_State *L, int i) {
+  lspline *ls = (lspline *)luaL_testudata(L, i, SPLINE_T);
+  return ls ? ls : (lspline *)luaL_testudata(L, i, SPLINE_SCRIPTED_T);
+}
+
+
+/* The spline object at index i, or lauxlib's error for the wrong type. */
+lspline *lspl_checkspline (lua_State *L, int i) {
+  lspline *ls = lspl_testspline(L, i);
+  if (ls == NULL)
+    luaL_argerror(L, i, lua_pushfstring(L, "spline expected, got %s",
+                                        luaL_typename(L, i)));
+  return ls;
+}
+
+
+/* The spline of the object at index 1, its block pushed on the stack: so
+** anchored, the block outlives any edit that Lua code run during this call
+** makes (a finalizer in a collection an allocation starts, say), and the
+** call reads one consistent spline. */
+const spl_spline *lspl_hold (lua_State *L) {
+  const lspline *ls = tolspline(L, 1);
+  lua_getiuservalue(L, 1, LSPL_UV_BLOCK);
+  return ls->s;
+}
+
+
+/* 1 if the running function has a spline object or an array as its first
+** argument: a method, whose arguments lauxlib counts after self. */
+static int has_self (lua_State *L) {
+  return lspl_testspline(L, 1) != NULL
+         || luaL_testudata(L, 1, SPLINE_ARRAY_T) != NULL;
+}
+
+
+/* 1 if a method was called as a plain function, s.set(s, k, p): lauxlib
+** then counts self among the arguments. A call Lua cannot name (a tail
+** call under LuaJIT, a pcall) counts as s:set(k, p), the usual form. */
+static int plain_call (lua_State *L) {
+  lua_Debug ar;
+  if (!has_self(L) || !lua_getstack(L, 0, &ar) || !lua_getinfo(L, "n", &ar))
+    return 0;
+  return ar.namewhat != NULL && ar.namewhat[0] != '\0'
+         && strcmp(ar.namewhat, "method") != 0;
+}
+
+
+/* "file:line: bad argument #arg to 'fname' (message)", the shape of every
+** error the binding raises, so that a message names argument and index and
+** points at the caller's line, as luaL_argerror's do. arg counts as in
+** s:method(...): the first argument after self is #1 (one more when the
+** method was called as s.method(s, ...)). */
 int lspl_argfail (lua_State *L, int arg, const char *fname,
                     const char *fmt, ...) {
   va_list ap;
+  if (plain_call(L)) arg++;
+  luaL_where(L, 1);
   va_start(ap, fmt);
   lua_pushfstring(L, "bad argument #%d to '%s' (", arg, fname);
   lua_pushvfstring(L, fmt, ap);
   lua_pushliteral(L, ")");
-  lua_concat(L, 3);
+  lua_concat(L, 4);
   va_end(ap);
   return lua_error(L);
+}
+
+
+/* The argument at stack index idx as lspl_argfail counts it. */
+static int arg_at (lua_State *L, int idx) {
+  return has_self(L) ? idx - 1 : idx;
+}
+
+
+/* The number at idx, or what luaL_checknumber accepts (a numeric string),
+** or an error naming the argument. */
+double lspl_checknumber (lua_State *L, int idx, const char *fname) {
+  if (!lua_isnumber(L, idx))
+    lspl_argfail(L, arg_at(L, idx), fname, "number expected, got %s",
+                 luaL_typename(L, idx));
+  return (double)lua_tonumber(L, idx);
+}
+
+
+double lspl_optnumber (lua_State *L, int idx, double def, const char *fname) {
+  return lua_isnoneornil(L, idx) ? def : lspl_checknumber(L, idx, fname);
+}
+
+
+/* An integer argument, as luaL_checkinteger takes it: an integral float
+** (2.0) or numeric string counts. */
+lua_Integer lspl_checkinteger (lua_State *L, int idx, const char *fname) {
+  double v;
+  if (!lua_isnumber(L, idx))
+    lspl_argfail(L, arg_at(L, idx), fname, "integer expected, got %s",
+                 luaL_typename(L, idx));
+#if LUA_VERSION_NUM >= 503
+  if (lua_isinteger(L, idx)) return lua_tointeger(L, idx);
+#endif
+  v = (double)lua_tonumber(L, idx);
+  if (!(v == floor(v)) || !(fabs(v) < 9.2e18))
+    lspl_argfail(L, arg_at(L, idx), fname, "integer expected, got "
+                 "non-integer number");
+  return (lua_Integer)v;
+}
+
+
+lua_Integer lspl_optinteger (lua_State *L, int idx, lua_Integer def,
+                             const char *fname) {
+  return lua_isnoneornil(L, idx) ? def : lspl_checkinteger(L, idx, fname);
 }
 
 /* }====================================================== */
@@ -143,6 +241,82 @@ void lspl_read_points (lua_State *L, const lspl_who *who, size_t n, size_t d,
 
 /* }====================================================== */
 
+
+
+/* The edit distance of a and b (insertions, deletions, substitutions),
+** for names of up to 31 characters; 99 beyond. */
+static int distance (const char *a, const char *b) {
+  int row[32], i, j;
+  const int la = (int)strlen(a), lb = (int)strlen(b);
+  if (la > 31 || lb > 31) return 99;
+  for (j = 0; j <= lb; j++) row[j] = j;
+  for (i = 1; i <= la; i++) {
+    int diag = row[0];
+    row[0] = i;
+    for (j = 1; j <= lb; j++) {
+      const int up = row[j];
+      int best = diag + (a[i - 1] != b[j - 1]);
+      if (up + 1 < best) best = up + 1;
+      if (row[j - 1] + 1 < best) best = row[j - 1] + 1;
+      row[j] = best;
+      diag = up;
+    }
+  }
+  return row[lb];
+}
+
+
+/* The known name closest to key, if it is close enough to be a typo (or
+** key begins it), else NULL. */
+static const char *closest_name (const char *key, const char *const known[]) {
+  const char *best = NULL;
+  int i, bd = 3;
+  for (i = 0; known[i]; i++) {
+    const int dist = distance(key, known[i]);
+    if (dist < bd || (best == NULL && strlen(key) >= 3
+                      && strncmp(key, known[i], strlen(key)) == 0)) {
+      best = known[i];
+      if (dist < bd) bd = dist;
+    }
+  }
+  return best;
+}
+
+
+/* Every key of the table at index t (read raw) must be one of known: an
+** error names the first that is not, as "<what> 'key'" (with the closest
+** known name when one is near), against argument arg of fname. */
+void lspl_check_keys (lua_State *L, int t, const char *const known[],
+                      int arg, const char *fname, const char *what) {
+  t = lua_absindex(L, t);
+  lua_pushnil(L);
+  while (lua_next(L, t)) {
+    lua_pop(L, 1);  /* the value */
+    if (lua_type(L, -1) == LUA_TSTRING) {
+      const char *key = lua_tostring(L, -1), *near;
+      if (lspl_find_name(key, known) >= 0) continue;
+      near = closest_name(key, known);
+      if (near)
+        lspl_argfail(L, arg, fname, "%s '%s' (did you mean '%s'?)", what, key,
+                     near);
+      lspl_argfail(L, arg, fname, "%s '%s'", what, key);
+    }
+    lspl_argfail(L, arg, fname, "%s [%s] (keys are names: { %s = ... })",
+                 what, lua_type(L, -1) == LUA_TNUMBER
+                       ? (lua_pushvalue(L, -1), lua_tostring(L, -1))
+                       : luaL_typename(L, -1), known[0]);
+  }
+}
+
+
+/* t[k] pushed, read raw (user tables are data: no __index runs), and its
+** type. */
+int lspl_getfield (lua_State *L, int t, const char *k) {
+  t = lua_absindex(L, t);
+  lua_pushstring(L, k);
+  lua_rawget(L, t);
+  return lua_type(L, -1);
+}
 
 
 /* The index of name in a NULL-terminated list, or -1. */

@@ -8,7 +8,7 @@
 
 
 spl_code spl_blend (double u, double h, int order, double F[4]) {
-  if (order < 0 || order > 3)
+  if (F == NULL || order < 0 || order > 3)
     return SPL_EARG;
   if (!isfinite(u) || !isfinite(h))
     return SPL_ENONFINITE;

@@ -142,7 +142,9 @@ spl_code spl_copy (const spl_spline *s, void *mem, size_t memsize,
   spl_spline *c;
   spl_code rc;
   if (out != NULL) *out = NULL;
-  if ((rc = spl__check_solved(s, st)) != SPL_OK) return rc;
+  if ((rc = spl__check_solved(s, st)) != SPL_OK
+      || (rc = spl__check_mem(mem, out, st)) != SPL_OK)
+    return rc;
   if ((rc = spl_place(mem, memsize, s->n, s->d, &c, st)) != SPL_OK)
     return rc;
   memcpy(c->data, s->data, s->bytes - SPL__HEADER);
@@ -205,31 +207,49 @@ void spl__ends_of (const spl_spline *s, spl_end ends[2]) {
 ** =======================================================
 */
 
-size_t spl_count (const spl_spline *s) { return s->n; }
-size_t spl_dim (const spl_spline *s) { return s->d; }
-int spl_is_solved (const spl_spline *s) { return s->solved; }
-const double *spl_knots (const spl_spline *s) { return SPL__KNOTS(s); }
-const double *spl_points (const spl_spline *s) { return SPL__POINTS(s); }
-const double *spl_tangents_out (const spl_spline *s) { return SPL__TOUT(s); }
-const double *spl_tangents_in (const spl_spline *s) { return SPL__TIN(s); }
-spl_param spl_param_of (const spl_spline *s) { return s->param; }
-spl_rule spl_rule_of (const spl_spline *s) { return s->rule; }
-spl_extrap spl_extrap_of (const spl_spline *s) { return s->extrap; }
+/* NULL asks nothing: counts 0, arrays NULL, options their defaults. */
+size_t spl_count (const spl_spline *s) { return s ? s->n : 0; }
+size_t spl_dim (const spl_spline *s) { return s ? s->d : 0; }
+int spl_is_solved (const spl_spline *s) { return s ? s->solved : 0; }
+const double *spl_knots (const spl_spline *s) {
+  return s ? SPL__KNOTS(s) : NULL;
+}
+const double *spl_points (const spl_spline *s) {
+  return s ? SPL__POINTS(s) : NULL;
+}
+const double *spl_tangents_out (const spl_spline *s) {
+  return s ? SPL__TOUT(s) : NULL;
+}
+const double *spl_tangents_in (const spl_spline *s) {
+  return s ? SPL__TIN(s) : NULL;
+}
+spl_param spl_param_of (const spl_spline *s) {
+  return s ? s->param : SPL_PARAM_CHORD;
+}
+spl_rule spl_rule_of (const spl_spline *s) { return s ? s->rule : SPL_RULE_C2; }
+spl_extrap spl_extrap_of (const spl_spline *s) {
+  return s ? s->extrap : SPL_EXTRAP_CUBIC;
+}
 
 spl_end_kind spl_end_of (const spl_spline *s, int last) {
-  return s->end_kind[last ? 1 : 0];
+  return s ? s->end_kind[last ? 1 : 0] : SPL_END_NATURAL;
 }
 
 
 void spl_domain (const spl_spline *s, double *t_first, double *t_last) {
-  if (t_first) *t_first = SPL__KNOTS(s)[0];
-  if (t_last) *t_last = SPL__KNOTS(s)[s->n - 1];
+  if (t_first) *t_first = s ? SPL__KNOTS(s)[0] : 0.0;
+  if (t_last) *t_last = s ? SPL__KNOTS(s)[s->n - 1] : 0.0;
 }
 
 
 void spl_recipe (const spl_spline *s, spl_fit_opts *o) {
   spl_end ends[2];
+  if (o == NULL) return;
   memset(o, 0, sizeof *o);
+  if (s == NULL) {  /* the defaults, as spl_fit_opts_default gives them */
+    o->alpha = 1.0;
+    return;
+  }
   o->param = SPL__FIXED_KNOTS(s) ? SPL_PARAM_KNOTS : s->param;
   o->knots = SPL__KNOTS(s);
   o->alpha = s->alpha;

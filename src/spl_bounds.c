@@ -45,7 +45,10 @@ spl_code spl_bounds (const spl_spline *s, size_t k, double *lo, double *hi,
                      spl_status *st) {
   size_t j, a, b, i;
   spl_code rc;
-  if ((rc = spl__check_geometry(s, st)) != SPL_OK) return rc;
+  if ((rc = spl__check_geometry(s, st)) != SPL_OK
+      || (rc = spl__need(lo, SPL_FIELD_OUTPUT, "lo", st)) != SPL_OK
+      || (rc = spl__need(hi, SPL_FIELD_OUTPUT, "hi", st)) != SPL_OK)
+    return rc;
   if (k != (size_t)-1 && k + 1 >= s->n)
     return spl__fail(st, SPL_EARG,
                      spl__at(SPL_FIELD_SEGMENT, SPL_ITEM_SEGMENT, k), NULL,
@@ -69,7 +72,9 @@ spl_code spl_boxes (const spl_spline *s, double *boxes, spl_status *st) {
   double *group;
   size_t k, j;
   spl_code rc;
-  if ((rc = spl__check_geometry(s, st)) != SPL_OK) return rc;
+  if ((rc = spl__check_geometry(s, st)) != SPL_OK
+      || (rc = spl__need(boxes, SPL_FIELD_OUTPUT, "boxes", st)) != SPL_OK)
+    return rc;
   group = boxes + 2 * d * m;
   for (k = 0; k < m; k++) {
     double *lo = boxes + 2 * d * k, *hi = lo + d;
@@ -149,7 +154,11 @@ spl_code spl_closest (const spl_spline *s, const double *q,
   double best = INFINITY, bu = 0.0;
   size_t bk = 0, k, g, j;
   spl_code rc;
-  if ((rc = spl__check_geometry(s, st)) != SPL_OK) return rc;
+  if ((rc = spl__check_geometry(s, st)) != SPL_OK
+      || (rc = spl__need(q, SPL_FIELD_QUERY, "q", st)) != SPL_OK
+      || (rc = spl__need(t, SPL_FIELD_OUTPUT, "t", st)) != SPL_OK
+      || (rc = spl__need(dist, SPL_FIELD_OUTPUT, "dist", st)) != SPL_OK)
+    return rc;
   for (j = 0; j < d; j++)
     if (!isfinite(q[j]))
       return spl__fail(st, SPL_ENONFINITE,
@@ -199,7 +208,9 @@ spl_code spl_curvature (const spl_spline *s, double t, double *k,
   const double *v = D + (s ? s->d : 0), *a = v + (s ? s->d : 0);
   size_t j, d;
   spl_code rc;
-  if ((rc = spl__check_geometry(s, st)) != SPL_OK) return rc;
+  if ((rc = spl__check_geometry(s, st)) != SPL_OK
+      || (rc = spl__need(k, SPL_FIELD_OUTPUT, "k", st)) != SPL_OK)
+    return rc;
   d = s->d;
   if (d < 2)
     return spl__fail(st, SPL_EARG, spl__at(SPL_FIELD_SHAPE, SPL_ITEM_NONE, 0),

@@ -143,19 +143,31 @@ static spl_code eval1 (const spl_spline *s, double t, int order, double *out,
         return SPL_OK;
     }
   }
-  if (order == 0 && t == T[n - 1]) {  /* exactly the last point, no rounding */
-    memcpy(out, SPL__POINTS(s) + (n - 1) * s->d, s->d * sizeof(double));
-    return SPL_OK;
+  if (t == T[n - 1]) k = n - 1;  /* the last knot: the last segment's end */
+  else {
+    k = spl__find_segment(s, t, cur);
+    if (t != T[k]) {
+      cubic_at(s, k, t - T[k], order, out);
+      return SPL_OK;
+    }
   }
-  k = spl__find_segment(s, t, cur);
-  cubic_at(s, k, t - T[k], order, out);
+  /* t is knot k: the stored point and tangent (the arriving one at T_n, the
+  ** leaving one elsewhere), bit for bit, where the cubic would give them up
+  ** to rounding (C_2 / h is not always P'_k) */
+  if (order <= 1)
+    memcpy(out, (order == 0 ? SPL__POINTS(s)
+                 : k == n - 1 ? SPL__TIN(s) : SPL__TOUT(s)) + k * s->d,
+           s->d * sizeof(double));
+  else if (k == n - 1) cubic_at(s, n - 2, t - T[n - 2], order, out);
+  else cubic_at(s, k, 0.0, order, out);
   return SPL_OK;
 }
 
 
 spl_code spl_eval (const spl_spline *s, double t, int order, double *out,
                    spl_cursor *cur, spl_status *st) {
-  const spl_code rc = check_call(s, t, order, st);
+  spl_code rc = check_call(s, t, order, st);
+  if (rc == SPL_OK) rc = spl__need(out, SPL_FIELD_OUTPUT, "out", st);
   if (rc != SPL_OK) return rc;
   return eval1(s, t, order, out, cur, st);
 }
@@ -165,6 +177,7 @@ spl_code spl_eval_upto (const spl_spline *s, double t, int maxorder,
                         double *out, spl_cursor *cur, spl_status *st) {
   spl_code rc = check_call(s, t, maxorder, st);
   int r;
+  if (rc == SPL_OK) rc = spl__need(out, SPL_FIELD_OUTPUT, "out", st);
   for (r = 0; rc == SPL_OK && r <= maxorder; r++)
     rc = eval1(s, t, r, out + (size_t)r * s->d, cur, st);
   return rc;
@@ -209,6 +222,10 @@ spl_code spl_eval_many (const spl_spline *s, const double *ts, size_t m,
   size_t i, d, k = 0, have = (size_t)-1;
   spl__span g;
   spl_code rc = check_call(s, 0.0, order, st);
+  if (rc == SPL_OK && m > 0)
+    rc = spl__need(ts, SPL_FIELD_T, "ts", st);
+  if (rc == SPL_OK && m > 0)
+    rc = spl__need(out, SPL_FIELD_OUTPUT, "out", st);
   if (rc != SPL_OK) return rc;
   T = SPL__KNOTS(s);
   d = s->d;

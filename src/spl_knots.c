@@ -108,7 +108,12 @@ static spl_code segment_length (const spl_fit_opts *o, const double *p,
                                 size_t d, size_t k, double *h,
                                 spl_status *st) {
   double len, t;
-  if (o->param == SPL_PARAM_UNIFORM) { *h = 1.0; return SPL_OK; }
+  /* |dP|^0 is 1 whatever dP is, repeated points included: uniform */
+  if (o->param == SPL_PARAM_UNIFORM
+      || (o->param == SPL_PARAM_POWER && o->alpha == 0.0)) {
+    *h = 1.0;
+    return SPL_OK;
+  }
   if (o->param == SPL_PARAM_LENGTHS) {
     t = o->lengths[k];
     if (!(t > 0.0) || !isfinite(t))
@@ -133,8 +138,7 @@ static spl_code segment_length (const spl_fit_opts *o, const double *p,
                      "(points %zu and %zu)", k + 1, k + 1, k + 2);
   switch (o->param) {
     case SPL_PARAM_CENTRIPETAL: t = sqrt(len); break;
-    case SPL_PARAM_POWER: t = (o->alpha == 0.0) ? 1.0 : pow(len, o->alpha);
-                          break;
+    case SPL_PARAM_POWER: t = pow(len, o->alpha); break;
     default: t = len; break;
   }
   if (!(t > 0.0) || !isfinite(t))

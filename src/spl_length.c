@@ -107,7 +107,9 @@ spl_code spl_length (const spl_spline *s, double t0, double t1, double *len,
   double C[4 * SPL__GEOM_MAX_D], lo, hi, total = 0.0, ua, ub;
   size_t ka, kb, k;
   spl_code rc;
-  if ((rc = spl__check_geometry(s, st)) != SPL_OK) return rc;
+  if ((rc = spl__check_geometry(s, st)) != SPL_OK
+      || (rc = spl__need(len, SPL_FIELD_OUTPUT, "len", st)) != SPL_OK)
+    return rc;
   if ((rc = spl__check_range(s, t0, t1, st)) != SPL_OK) return rc;
   spl_domain(s, &lo, &hi);
   if (t1 < t0) { const double x = t0; t0 = t1; t1 = x; }
@@ -127,7 +129,9 @@ spl_code spl_length_table (const spl_spline *s, double *cum, spl_status *st) {
   double C[4 * SPL__GEOM_MAX_D];
   size_t k;
   spl_code rc;
-  if ((rc = spl__check_geometry(s, st)) != SPL_OK) return rc;
+  if ((rc = spl__check_geometry(s, st)) != SPL_OK
+      || (rc = spl__need(cum, SPL_FIELD_OUTPUT, "cum", st)) != SPL_OK)
+    return rc;
   cum[0] = 0.0;
   for (k = 0; k + 1 < s->n; k++) cum[k + 1] = cum[k] + piece(s, k, 0.0, 1.0, C);
   return SPL_OK;
@@ -142,7 +146,10 @@ spl_code spl_at_length (const spl_spline *s, const double *cum, double L,
   speed v;
   int it;
   spl_code rc;
-  if ((rc = spl__check_geometry(s, st)) != SPL_OK) return rc;
+  if ((rc = spl__check_geometry(s, st)) != SPL_OK
+      || (rc = spl__need(cum, SPL_FIELD_DISTANCE, "cum", st)) != SPL_OK
+      || (rc = spl__need(t, SPL_FIELD_OUTPUT, "t", st)) != SPL_OK)
+    return rc;
   if (!(L >= 0.0 && L <= cum[n - 1]))
     return spl__fail(st, SPL_EDOMAIN,
                      spl__at_value(SPL_FIELD_DISTANCE, SPL_ITEM_NONE, 0,

@@ -69,9 +69,40 @@ static void kb_at (spl_spline *s, size_t i) {
 }
 
 
+/* The not-a-knot end of a local rule: P''' continuous at the second knot
+** (the second-to-last for the last end), the neighbour segment's cubic
+** being fixed by the rule. From B_4 = (P'_k + P'_{k+1} - 2 D) / h^2 on
+** either side:
+**     P'_end = 2 D_A - P'_nb + (h_A / h_B)^2 (P'_nb' + P'_far - 2 D_B),
+** A the end segment, B its neighbour, P'_nb the neighbour point's tangent
+** on A, P'_nb' its tangent on B, P'_far the tangent at B's far end. With 3
+** points B's far end is the other end: when that end is not-a-knot too,
+** both ends ask the same thing, and each end segment is made a parabola
+** (P''' = 0 on both sides), which for Catmull-Rom is the parabola through
+** the three points, as the C2 rule gives. */
+static void notaknot_end (spl_spline *s, int last) {
+  const size_t n = s->n, d = s->d, i = last ? n - 1 : 0;
+  const size_t A = last ? n - 2 : 0, B = last ? n - 3 : 1;
+  const size_t nb = last ? n - 2 : 1, far = last ? n - 3 : 2;
+  const double *on_A = (last ? SPL__TOUT(s) : SPL__TIN(s)) + nb * d;
+  const double *on_B = (last ? SPL__TIN(s) : SPL__TOUT(s)) + nb * d;
+  const double *at_far = (last ? SPL__TOUT(s) : SPL__TIN(s)) + far * d;
+  const int parabola = n == 3 && s->end_kind[!last] == SPL_END_NOTAKNOT;
+  const double r = seg_h(s, A) / seg_h(s, B);
+  double *out = SPL__TOUT(s) + i * d;
+  size_t j;
+  for (j = 0; j < d; j++)
+    out[j] = 2.0 * seg_D(s, A, j) - on_A[j]
+           + (parabola ? 0.0
+                       : r * r * (on_B[j] + at_far[j] - 2.0 * seg_D(s, B, j)));
+  memcpy(SPL__TIN(s) + i * d, out, d * sizeof(double));
+}
+
+
 /* An open end under a rule whose ends come from the end conditions: the
 ** end row a P'_end + b P'_nb = r with the neighbour's tangent (the one on
-** the end segment) already known gives P'_end = (r - b P'_nb) / a. */
+** the end segment) already known gives P'_end = (r - b P'_nb) / a; but
+** not-a-knot means what it says on this end's two segments (above). */
 static spl_code kb_end (spl_spline *s, int last, spl_status *st) {
   const size_t n = s->n, d = s->d, i = last ? n - 1 : 0;
   const double *nb = last ? SPL__TOUT(s) + (n - 2) * d : SPL__TIN(s) + d;
@@ -79,6 +110,10 @@ static spl_code kb_end (spl_spline *s, int last, spl_status *st) {
   spl_end ends[2];
   double a, b;
   size_t j;
+  if (s->end_kind[last] == SPL_END_NOTAKNOT && n >= 3) {
+    notaknot_end(s, last);
+    return SPL_OK;
+  }
   spl__ends_of(s, ends);
   spl__end_row(&ends[last], last, SPL__KNOTS(s), SPL__POINTS(s), n, d, &a,
                &b, out);
@@ -169,6 +204,7 @@ static spl_code pchip_end (spl_spline *s, int last, spl_status *st) {
 ** curve they wrap. */
 static double akima_m (const spl_spline *s, long k, size_t j) {
   const long m = (long)s->n - 1;  /* real segments 0..m-1 */
+  if (m == 1) return seg_D(s, 0, j);  /* two points: one slope, a line */
   if (s->wrap > 0) return seg_D(s, (size_t)(((k % m) + m) % m), j);
   if (k < 0) return 2.0 * akima_m(s, k + 1, j) - akima_m(s, k + 2, j);
   if (k >= m) return 2.0 * akima_m(s, k - 1, j) - akima_m(s, k - 2, j);
@@ -178,7 +214,9 @@ static double akima_m (const spl_spline *s, long k, size_t j) {
 
 /* Point i: t_i = (f1 m_{i-1} + f2 m_i) / (f1 + f2) with f1 = |m_{i+1} -
 ** m_i| and f2 = |m_{i-1} - m_{i-2}| (modified: plus |m_{i+1} + m_i| / 2
-** and |m_{i-1} + m_{i-2}| / 2). Where f1 + f2 vanishes the slope is
+** and |m_{i-1} + m_{i-2}| / 2), computed as m_{i-1} + f2 / (f1 + f2)
+** (m_i - m_{i-1}) so that slopes near sqrt(DBL_MAX) do not overflow in the
+** products (SciPy's test_no_overflow). Where f1 + f2 vanishes the slope is
 ** SciPy's fill value. SciPy compares f1 + f2 with 1e-9 times its largest
 ** value over the whole curve; here the scale is that of the four slopes
 ** involved, so that an edit stays local (the results agree except where
@@ -194,7 +232,7 @@ static void akima_at (spl_spline *s, size_t i) {
     const double f1 = fabs(p1 - m0) + (mod ? 0.5 * fabs(p1 + m0) : 0.0);
     const double f2 = fabs(m1 - m2) + (mod ? 0.5 * fabs(m1 + m2) : 0.0);
     const double scale = fabs(m2) + fabs(m1) + fabs(m0) + fabs(p1);
-    out[j] = (f1 + f2 > 1e-9 * scale) ? (f1 * m1 + f2 * m0) / (f1 + f2)
+    out[j] = (f1 + f2 > 1e-9 * scale) ? m1 + f2 / (f1 + f2) * (m0 - m1)
            : 0.5 * (p1 + m2);
   }
   memcpy(SPL__TIN(s) + i * s->d, out, s->d * sizeof(double));
@@ -215,8 +253,8 @@ static const spl__rule rule_table[] = {
   {{"catmullrom", 1, 1, 2, 0, 0, 0}, kb_at, kb_end},
   {{"cardinal", 1, 1, 2, 0, 0, 0}, kb_at, kb_end},
   {{"kb", 1, 1, 2, 0, 0, 1}, kb_at, kb_end},
-  {{"akima", 1, 2, 3, 1, 0, 0}, akima_at, NULL},
-  {{"makima", 1, 2, 3, 1, 0, 0}, akima_at, NULL},
+  {{"akima", 1, 2, 2, 1, 0, 0}, akima_at, NULL},
+  {{"makima", 1, 2, 2, 1, 0, 0}, akima_at, NULL},
   {{"pchip", 1, 1, 2, 1, 0, 0}, pchip_at, pchip_end},
   {{"given", 1, 0, 2, 1, 0, 1}, NULL, NULL},
   {{"finitediff", 1, 1, 2, 0, 0, 0}, finitediff_at, kb_end}
@@ -259,9 +297,15 @@ static spl_code local_tangents (spl_spline *s, const spl__rule *r, size_t lo,
         && (rc = local_tangent(s, r, i, st)) != SPL_OK)
       return rc;
   if (!s->wrap) {
-    if (lo == 0 && (rc = local_tangent(s, r, 0, st)) != SPL_OK) return rc;
-    if (hi == n - 1 && (rc = local_tangent(s, r, n - 1, st)) != SPL_OK)
-      return rc;
+    /* with 3 points a not-a-knot first end reads the last end's tangent */
+    const int last_first = n == 3 && s->end_kind[0] == SPL_END_NOTAKNOT;
+    int e;
+    for (e = 0; e < 2; e++) {
+      const size_t end = (e == last_first) ? 0 : n - 1;
+      if ((end == 0 ? lo == 0 : hi == n - 1)
+          && (rc = local_tangent(s, r, end, st)) != SPL_OK)
+        return rc;
+    }
   }
   return SPL_OK;
 }

@@ -93,6 +93,17 @@ static spl_code check_rule (const spl_fit_opts *o, size_t n, size_t d,
     return spl__fail(st, SPL_EARG, spl__at(SPL_FIELD_ENDS, SPL_ITEM_NONE, 0),
                      NULL, "anticyclic ends need the c2 rule (got %s)",
                      r->name);
+  if (r->own_ends)  /* natural is the default, so it stands for "none" */
+    for (i = 0; i < 2; i++) {
+      const spl_end_kind k = i ? o->last.kind : o->first.kind;
+      if (k != SPL_END_NATURAL && k != SPL_END_PERIODIC
+          && spl_end_info_of(k) != NULL)
+        return spl__fail(st, SPL_EARG,
+                         spl__at(SPL_FIELD_ENDS, SPL_ITEM_NONE, 0), NULL,
+                         "the %s rule makes its own end tangents: only "
+                         "periodic ends apply (got %s)", r->name,
+                         spl_end_info_of(k)->name);
+    }
   if (o->rule == SPL_RULE_GIVEN) {
     const double *t[2];
     size_t w;

@@ -45,6 +45,14 @@ spl__where spl__at_value (spl_field field, spl_item item, size_t index,
 }
 
 
+spl_code spl__need (const void *p, spl_field field, const char *what,
+                    spl_status *st) {
+  if (p != NULL) return SPL_OK;
+  return spl__fail(st, SPL_EARG, spl__at(field, SPL_ITEM_NONE, 0), NULL,
+                   "%s must not be NULL", what);
+}
+
+
 const char *spl__end_subject (int e) {
   return e ? "last end" : "first end";
 }

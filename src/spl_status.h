@@ -35,6 +35,11 @@ spl_code spl__fail (spl_status *st, spl_code code, spl__where at,
 #endif
   ;
 
+/* SPL_OK if p is not NULL, else SPL_EARG: "<what> must not be NULL", about
+** field (an array or output the call needs). */
+spl_code spl__need (const void *p, spl_field field, const char *what,
+                    spl_status *st);
+
 /* "first end" or "last end": the subject of a failure about end e. */
 const char *spl__end_subject (int e);
 

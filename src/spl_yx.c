@@ -26,7 +26,11 @@ spl_code spl_roots (const spl_spline *s, double y, double *ts, size_t cap,
                     size_t *count, spl_status *st) {
   size_t k, m = 0;
   spl_code rc;
-  if ((rc = check_1d(s, "roots", st)) != SPL_OK) return rc;
+  if ((rc = check_1d(s, "roots", st)) != SPL_OK
+      || (rc = spl__need(count, SPL_FIELD_OUTPUT, "count", st)) != SPL_OK
+      || (cap > 0
+          && (rc = spl__need(ts, SPL_FIELD_OUTPUT, "ts", st)) != SPL_OK))
+    return rc;
   if (!isfinite(y))
     return spl__fail(st, SPL_ENONFINITE,
                      spl__at_value(SPL_FIELD_QUERY, SPL_ITEM_NONE, 0,
@@ -71,7 +75,9 @@ spl_code spl_integral (const spl_spline *s, double t0, double t1, double *I,
   double lo, hi, sign = 1.0, ua, ub, total;
   size_t ka, kb, k;
   spl_code rc;
-  if ((rc = check_1d(s, "the integral", st)) != SPL_OK) return rc;
+  if ((rc = check_1d(s, "the integral", st)) != SPL_OK
+      || (rc = spl__need(I, SPL_FIELD_OUTPUT, "I", st)) != SPL_OK)
+    return rc;
   if ((rc = spl__check_range(s, t0, t1, st)) != SPL_OK) return rc;
   spl_domain(s, &lo, &hi);
   if (t1 < t0) { const double x = t0; t0 = t1; t1 = x; sign = -1.0; }

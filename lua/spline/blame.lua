@@ -1,36 +1,38 @@
---- Errors that point at the user's line: every public function of the Lua
--- layer registers itself as an entry point, and an error found however
--- deep inside the layer is raised at the line that called the nearest
--- entry point on the stack.
+--- Errors that point at the user's line: an error found however deep
+-- inside this module (lua/spline/*.lua, or the C functions it calls) is
+-- raised at the first function on the stack that is not part of it.
 local blame = {}
 
-local entries = setmetatable({}, { __mode = "k" })
+-- Where this module's files are: every chunk named "<dir>...".
+local DIR = debug.getinfo(1, "S").source:match("^(@.*[/\\])[^/\\]*$") or "@"
 
---- Register f as an entry point; returns f.
-function blame.entry(f)
-  entries[f] = true
-  return f
-end
-
---- Raise msg at the caller of the nearest entry point (plain error if the
--- layer was called some other way). extra counts the levels between the
--- caller of raise and the code that decided to raise.
-function blame.raise(msg, extra)
-  local level = 2 + (extra or 0)
+-- The level, counted from the caller of blame's caller, of the first Lua
+-- function outside the module; nil if there is none (a C host).
+local function user_level()
+  local level = 3
   while true do
-    local info = debug.getinfo(level, "f")
-    if not info then level = 1 break end
-    if entries[info.func] then level = level + 1 break end
+    local info = debug.getinfo(level, "S")
+    if not info then return nil end
+    if info.what ~= "C" and info.source:sub(1, #DIR) ~= DIR then
+      return level - 1
+    end
     level = level + 1
   end
-  error(msg, level)
+end
+
+--- Raise msg at the user's line.
+function blame.raise(msg)
+  local level = user_level()
+  error(msg, level or 0)
 end
 
 --- Raise "bad argument #n to 'name' (msg)", n who's argument `which`
 -- ("points" or "opts"): who = { name =, points =, opts = }.
 function blame.fail(who, which, msg, ...)
-  blame.raise(("bad argument #%d to '%s' (%s)"):format(who[which], who.name,
-                                                     msg:format(...)), 1)
+  local level = user_level()
+  error(("bad argument #%d to '%s' (%s)"):format(who[which], who.name,
+                                                 msg:format(...)),
+        level or 0)
 end
 
 return blame

@@ -1,11 +1,12 @@
 --- Edits of scripted fits. A spline fitted with a parameterisation, end
 -- condition or tangent rule written in Lua cannot be edited by the core
--- alone: its scripted pieces must run again. Its edits check their
--- arguments with the core's own checks (core.check_edit: the same
--- positions, the same errors), then make a fresh fit of the edited points
--- with the same options here, and give the spline the fresh fit's block
--- (core.adopt), so it keeps its identity. Edits of other splines are the
--- C methods, unchanged.
+-- alone: its scripted pieces must run again. Such a spline gets the
+-- binding's second metatable (core.set_scripted), whose edit methods are
+-- these: they check their arguments with the core's own checks
+-- (core.check_edit: the same positions, the same errors), make a fresh fit
+-- of the edited points with the same options here, and give the spline the
+-- fresh fit's block (core.adopt), so it keeps its identity. Edits of other
+-- splines are the C methods, called directly.
 local core = require "spline.core"
 local blame = require "spline.blame"
 
@@ -13,6 +14,11 @@ local edit = {}
 
 -- The options of each scripted spline, by spline (weak: they go with it).
 local scripted = setmetatable({}, { __mode = "k" })
+
+-- The splines whose scripted edit is under way: an edit of the same
+-- spline from inside it (from its parameterisation function, say) would be
+-- overwritten by the enclosing one, so it is an error instead.
+local busy = setmetatable({}, { __mode = "k" })
 
 -- The argument a failed fresh fit blames, per edit.
 local ARG = { set = 2, insert = 2, append = 2, remove = 1 }
@@ -25,6 +31,7 @@ end
 
 --- Note that s was fitted with scripted pieces in opts.
 function edit.remember(s, opts)
+  core.set_scripted(s)
   local o = copy(opts)
   if type(o.param) == "table" then  -- lengths: keep them as knots
     local knots = { 0 }
@@ -45,7 +52,7 @@ end
 -- The scripted edit `name` of s with the edit's arguments.
 local function refit(s, name, ...)
   local ok, k = pcall(core.check_edit, name, s, ...)
-  if not ok then blame.raise(k, 1) end
+  if not ok then blame.raise(k) end
   local args = { ... }
   local p, extra = args[2], args[3]
   if name == "append" then p, extra = args[1], args[2] end
@@ -70,14 +77,22 @@ local function refit(s, name, ...)
   return s
 end
 
---- The method `name` of every spline: the C edit c, or for a scripted fit
--- the fresh fit above.
-function edit.method(name, c)
-  return blame.entry(function(s, ...)
-    if scripted[s] == nil then return c(s, ...) end
-    local r = refit(s, name, ...)  -- not a tail call: blame finds this frame
-    return r
-  end)
+-- refit, but never inside another refit of the same spline.
+local function guarded(s, name, ...)
+  if busy[s] then
+    blame.raise(("calling '%s': the spline is being edited by an enclosing "
+                 .. "call"):format(name))
+  end
+  busy[s] = true
+  local ok, err = pcall(refit, s, name, ...)
+  busy[s] = nil
+  if not ok then error(err, 0) end  -- as raised: placed, or the user's own
+  return s
+end
+
+--- The edit method `name` of splines with scripted pieces.
+function edit.method(name)
+  return function(s, ...) return guarded(s, name, ...) end
 end
 
 return edit

@@ -57,12 +57,38 @@ end
 -- ("t") or arc length ("length", the default), each { t =, point =,
 -- tangent =, normal = } (and binormal = for d = 3). normal is the first
 -- frame's normal (d = 3; default: the Frenet normal, or any perpendicular).
+-- The first frame's normal as asked: 3 finite numbers, not all zero.
+local function check_normal(normal)
+  local function bad(why)
+    error(("bad argument #3 to 'frames' (normal: %s)"):format(why), 3)
+  end
+  if type(normal) ~= "table" then
+    bad(("a table of 3 numbers expected, got %s"):format(type(normal)))
+  end
+  if rawlen and rawlen(normal) ~= 3 or not rawlen and #normal ~= 3 then
+    bad(("3 coordinates expected, got %d"):format(rawlen and rawlen(normal)
+                                                  or #normal))
+  end
+  local len = 0
+  for i = 1, 3 do
+    local x = rawget(normal, i)
+    if type(x) ~= "number" or x ~= x or x == math.huge or x == -math.huge then
+      bad(("coordinate %d is not a finite number (%s)"):format(i, tostring(x)))
+    end
+    len = len + x * x
+  end
+  if len == 0 then bad("the zero vector has no direction") end
+end
+
 function frames.frames(s, m, mode, normal)
   local d = check_dim(s, { [2] = true, [3] = true }, "frames")
-  if type(m) ~= "number" or m < 2 then
+  local count = tonumber(m)  -- as luaL_checkinteger: "5" and 5.0 count
+  if not count or count < 2 or count % 1 ~= 0 then
     error(("bad argument #1 to 'frames' (m must be >= 2, got %s)")
           :format(tostring(m)), 2)
   end
+  m = count
+  if normal ~= nil then check_normal(normal) end
   mode = mode or "length"
   local ts = {}
   if mode == "length" then
@@ -95,7 +121,12 @@ function frames.frames(s, m, mode, normal)
       r = unit(axpy(e, -dot(e, t), t))
     end
   end
-  r = unit(axpy(r, -dot(r, out[1].tangent), out[1].tangent))
+  r = axpy(r, -dot(r, out[1].tangent), out[1].tangent)
+  if dot(r, r) <= 1e-24 * dot(normal or r, normal or r) then
+    error("bad argument #3 to 'frames' (normal: parallel to the tangent "
+          .. "at the start: no normal direction left)", 2)
+  end
+  r = unit(r)
   out[1].normal, out[1].binormal = r, cross(out[1].tangent, r)
   for i = 1, m - 1 do  -- the double reflection
     local x0, x1 = out[i].point, out[i + 1].point

@@ -13,6 +13,7 @@ local cut = require "spline.cut"
 local recipe = require "spline.recipe"
 local edit = require "spline.edit"
 local blame = require "spline.blame"
+local by_length = require "spline.view"
 
 local spline = {
   _VERSION = core._VERSION,
@@ -49,6 +50,25 @@ local function copy(t)
   return c
 end
 
+-- A value as an error message shows what a scripted function returned:
+-- numbers and nil as themselves, anything else by its type.
+local function shown(v)
+  if v == nil or type(v) == "number" or type(v) == "boolean" then
+    return tostring(v)
+  end
+  if type(v) == "string" then return ("a string (%q)"):format(v) end
+  return "a " .. type(v)
+end
+
+-- The points table read raw (as the core reads it: no __index, no __len),
+-- for the Lua layer's own loops; scripted functions get the table itself.
+local rawlen = rawlen or function(t) return #t end  -- 5.1: # is raw
+local function raw_points(points)
+  local c = {}
+  for i = 1, rawlen(points) do c[i] = rawget(points, i) end
+  return c
+end
+
 --- How a fit's errors read: spline.fit's own arguments, or (for the fresh
 -- fit of a scripted edit) every error as that edit's argument.
 local FIT = { name = "fit", points = 1, opts = 2 }
@@ -74,7 +94,7 @@ local function scripted_lengths(points, f, who)
     local h = f(points[k], points[k + 1], k)
     if type(h) ~= "number" or not (h > 0) or h == math.huge then
       blame.fail(who, "opts", "opts.param function returned %s for segment "
-                 .. "%d, expected a positive finite number", tostring(h), k)
+                 .. "%d, expected a positive finite number", shown(h), k)
     end
     lengths[k] = h
   end
@@ -100,27 +120,26 @@ local function resolve_end(e, i, side, points, lengths_of, who)
   if type(a) ~= "number" or type(b) ~= "number"
       or (type(r) ~= "number" and type(r) ~= "table") then
     blame.fail(who, "opts", "opts.ends[%d] function returned %s, %s, %s; "
-               .. "expected numbers a, b and a point r", i, tostring(a),
-               tostring(b), tostring(r))
+               .. "expected numbers a, b and a point r", i, shown(a),
+               shown(b), shown(r))
   end
   return { a = a, b = b, r = r }, name or "function"
 end
 
 -- The tangents of a scripted rule f(points, knots): n tangents, and
--- optionally n arriving ones.
-local function scripted_tangents(f, points, knots_of, who)
+-- optionally n arriving ones (n the raw count of the points).
+local function scripted_tangents(f, points, n, knots_of, who)
   local out, arriving = f(points, knots_of())
   for i = 1, 2 do
     local t = i == 1 and out or arriving
     if i == 1 or t ~= nil then
       if type(t) ~= "table" then
         blame.fail(who, "opts", "opts.tangents function returned %s, "
-                   .. "expected an array of %d tangents", tostring(t),
-                   #points)
+                   .. "expected an array of %d tangents", shown(t), n)
       end
-      if #t ~= #points then
+      if rawlen(t) ~= n then
         blame.fail(who, "opts", "opts.tangents function returned %d "
-                   .. "tangents, expected %d", #t, #points)
+                   .. "tangents, expected %d", rawlen(t), n)
       end
     end
   end
@@ -139,6 +158,10 @@ end
 -- pieces run, then the core fits plain data. Returns the spline and
 -- whether anything was scripted.
 local function build(points, opts, who)
+  if points == spline then
+    blame.fail(who, "points", "called as spline:fit(...); use spline.fit(points "
+               .. "[, opts]), with a dot")
+  end
   if type(points) ~= "table" then
     blame.fail(who, "points", "table of points expected, got %s",
                type(points))
@@ -147,12 +170,22 @@ local function build(points, opts, who)
   if type(opts) ~= "table" then
     blame.fail(who, "opts", "table of options expected, got %s", type(opts))
   end
+  if rawget(opts, "points") ~= nil then  -- s:recipe() given back whole
+    if rawget(opts, "points") ~= points then
+      blame.fail(who, "opts", "unknown option 'points' (the points are the "
+                 .. "first argument)")
+    end
+    opts = copy(opts)
+    opts.points = nil
+  end
+  call_core(core.check_options, opts, who.name, who.opts)  -- before any runs
+  local raw = raw_points(points)  -- as the core reads them: no metamethods
   local spec = copy(opts)
   local names = {}
   local scripted = false
   local param, pname = resolve_param(opts.param, who)
   if opts.knots == nil and type(param) == "function" then
-    spec.param, names[1] = scripted_lengths(points, param, who),
+    spec.param, names[1] = scripted_lengths(raw, param, who),
                            pname or "function"
     scripted = true
   else
@@ -179,11 +212,12 @@ local function build(points, opts, who)
   local own = type(rule) ~= "string" or (core.rules[rule] or {}).own_ends
   if rule ~= nil and own and opts.ends ~= nil and opts.ends ~= "periodic" then
     blame.fail(who, "opts", "opts.ends: the %s rule makes its own end "
-               .. "tangents; only ends = 'periodic' applies",
-               type(rule) == "string" and rule or "given")
+               .. "tangents: only periodic ends apply (got %s)",
+               type(rule) == "string" and rule or "given",
+               type(opts.ends) == "string" and opts.ends or "a table")
   end
   if type(rule) == "function" then
-    spec.tangents, spec.tangents_in = scripted_tangents(rule, points,
+    spec.tangents, spec.tangents_in = scripted_tangents(rule, points, #raw,
                                                         knots_of, who)
     names[4], scripted = "function", true
   end
@@ -216,7 +250,6 @@ local function fit(points, opts)
   if scripted then edit.remember(s, opts) end
   return s
 end
-blame.entry(fit)
 
 spline.fit = fit
 edit.build = build
@@ -229,52 +262,22 @@ local function load(text)
   local r = recipe.parse(text)
   return fit(r.points, r)
 end
-blame.entry(load)
 spline.load = load
 
---- A view of s by arc length: view:eval(distance) is the point that far
--- along the curve from its start, for moving at constant speed (a camera,
--- a game object at v units per second). On a closed curve distances wrap;
--- on an open one they must lie in [0, view:length()].
-local View = {}
-View.__index = View
-
---- The parameter t at distance d.
-function View:t(d)
-  if self.closed then d = d % self.total end
-  return self.s:at_length(d)
-end
-
-function View:length() return self.total end
-
-function View:eval(d) return self.s:eval(self:t(d)) end
-
---- The unit tangent at distance d: the direction of motion.
-function View:direction(d)
-  local v = { self.s:deriv(self:t(d)) }
-  local len = 0
-  for i = 1, #v do len = len + v[i] * v[i] end
-  len = math.sqrt(len)
-  for i = 1, #v do v[i] = v[i] / len end
-  return table.unpack(v)
-end
-
---- Every spline's methods: the C ones, the Lua ones below, and the edits
--- that know scripted fits. Add a function here to give all splines a new
--- method.
+--- Every spline's methods: the C ones and the Lua ones below. Add a
+-- function here to give all splines a new method.
 local methods = copy(core.methods)
-methods.by_length = function(s)
-  return setmetatable({ s = s, total = s:length(), closed = s:closed() },
-                      View)
-end
+methods.by_length = by_length
 methods.frenet = frames.frenet
 methods.frames = frames.frames
 methods.flatten = cut.flatten
 methods.split = function(s, t) return cut.split(s, t, fit) end
-for _, name in ipairs { "set", "insert", "remove", "append" } do
-  methods[name] = edit.method(name, core.methods[name])
-end
 spline.methods = methods
-core.set_methods(methods)
+-- splines with scripted pieces: the same methods, but edits that refit
+local scripted = setmetatable({}, { __index = methods })
+for _, name in ipairs { "set", "insert", "remove", "append" } do
+  scripted[name] = edit.method(name)
+end
+core.set_methods(methods, scripted)
 
 return spline

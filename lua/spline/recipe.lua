@@ -44,6 +44,11 @@ end
 
 --- The text of s's recipe (s:recipe()).
 function recipe.dump(s)
+  if not pcall(core.methods.dim, s) then
+    local blame = require "spline.blame"
+    blame.raise(("bad argument #1 to 'dump' (spline expected, got %s)")
+                :format(type(s)))
+  end
   local r = s:recipe()
   local out = { "spline-recipe " .. VERSION, "dim " .. s:dim() }
   local function put(line) out[#out + 1] = line end

@@ -14,6 +14,7 @@ static const double base[] = {0, 0, 1, 2, 3, 3, 4, 1, 6, 0, 7, 2, 7.5, 4,
                               9, 4.5};
 #define BASE_N 8
 static const double loop[] = {0, 0, 2, -1, 4, 0, 5, 2, 3, 4, 0, 3, 0, 0};
+static const double loop3[] = {0, 0, 2, -1, 0, 0};  /* 2 + the closing point */
 #define LOOP_N 7
 
 typedef struct variant {
@@ -246,8 +247,8 @@ static void bad_edits (void **state) {
   assert_fails(spl_remove(&s, 0, &st), st, SPL_EARG,
                "2 points left, and this spline needs at least 2");
   spl_free(s);
-  o.rule = SPL_RULE_AKIMA;
-  s = fit_ok(base, 3, D, &o);
+  o.first.kind = o.last.kind = SPL_END_PERIODIC;  /* a loop needs 3 */
+  s = fit_ok(loop3, 3, D, &o);
   assert_fails(spl_remove(&s, 1, &st), st, SPL_EARG, "needs at least 3");
   spl_free(s);
   /* a placed spline cannot grow in place: the _into call can */

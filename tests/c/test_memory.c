@@ -172,7 +172,7 @@ static void recipe_rebuilds_the_spline (void **state) {
   o[1].first.value = v; o[1].last.kind = SPL_END_NOTAKNOT;
   o[2].rule = SPL_RULE_KB; o[2].continuity = 0.4; o[2].param = SPL_PARAM_POWER;
   o[2].alpha = 0.3; o[2].t0 = 7; o[2].extrapolate = SPL_EXTRAP_LINEAR;
-  o[3].rule = SPL_RULE_GIVEN; o[3].tangents = tan; o[3].last.kind = SPL_END_SECOND;
+  o[3].rule = SPL_RULE_GIVEN; o[3].tangents = tan;
   o[3].last.value = v;
   for (c = 0; c < 4; c++) {
     spl_spline *a = fit_ok(p, 5, 2, &o[c]), *b;

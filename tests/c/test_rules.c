@@ -294,9 +294,6 @@ static void bad_rule_options (void **state) {
   (void)state;
   assert_fails(spl_fit(path, PATH_N, 2, &o, NULL, NULL, &s, &st), st,
                SPL_EARG, "unknown tangent rule 77");
-  o = rule_opts(SPL_RULE_AKIMA);
-  assert_fails(spl_fit(path, 2, 2, &o, NULL, NULL, &s, &st), st, SPL_EARG,
-               "the akima rule needs at least 3 points (got 2)");
   o = rule_opts(SPL_RULE_KB);
   o.continuity = NAN;
   assert_fails(spl_fit(path, PATH_N, 2, &o, NULL, NULL, &s, &st), st,

@@ -29,7 +29,7 @@ describe("scripted functions that misbehave", function()
     for k = 1, #PATH - 1 do
       fails_with("raised at call " .. k, spline.fit, PATH,
                  { param = param_failing_at(k, "raise") })
-      fails_with("opts.param function returned table: ", spline.fit, PATH,
+      fails_with("opts.param function returned a table for", spline.fit, PATH,
                  { param = param_failing_at(k, "garbage") })
     end
     for _, side in ipairs { "first", "last" } do

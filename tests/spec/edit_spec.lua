@@ -155,9 +155,11 @@ describe("bad edits", function()
     fails_with("a spline needs at least 2 points", function()
       return two:remove(1)
     end)
-    local ak = spline.fit({ 1, 2, 3 }, { tangents = "akima" })
+    local loop = spline.fit({ { 0, 0 }, { 2, -1 }, { 1, 2 }, { 0, 0 } },
+                            { ends = "periodic", tangents = "akima" })
+    loop:remove(2)  -- 3 points: the fewest a closed curve has
     fails_with("this spline needs at least 3", function()
-      return ak:remove(2)
+      return loop:remove(2)
     end)
   end)
 end)

@@ -104,9 +104,11 @@ describe("bad input to spline.fit", function()
     fails_with("opts.ends[1]: coordinate 2 of the value is not finite",
                spline.fit, PATH, { ends = { { tangent = { 1, 0 / 0 } },
                                             "natural" } })
+    fails_with("opts.ends[1]: unknown key 'tangnet' (did you mean "
+               .. "'tangent'?)", spline.fit, PATH,
+               { ends = { { tangnet = { 1, 0 } }, "natural" } })
     fails_with("opts.ends[1]: expected a field tangent, second or r",
-               spline.fit, PATH, { ends = { { tangnet = { 1, 0 } },
-                                            "natural" } })
+               spline.fit, PATH, { ends = { {}, "natural" } })
   end)
 end)
 
@@ -117,11 +119,13 @@ describe("scripted pieces that misbehave", function()
 
   it("rejects a parameterisation that returns a non-number, zero, a "
      .. "negative number or NaN", function()
-    for _, v in ipairs { "1", 0, -2, 0 / 0, math.huge } do
+    for _, v in ipairs { 0, -2, 0 / 0, math.huge } do
       fails_with("opts.param function returned " .. tostring(v)
                  .. " for segment 1, expected a positive finite number",
                  spline.fit, PATH, { param = param_returning(v) })
     end
+    fails_with('opts.param function returned a string ("1") for segment 1',
+               spline.fit, PATH, { param = param_returning("1") })
     fails_with("returned nil for segment 1", spline.fit, PATH,
                { param = param_returning(nil) })
   end)
@@ -143,7 +147,8 @@ describe("scripted pieces that misbehave", function()
     fails_with("opts.ends[1] function returned nil, nil, nil; expected "
                .. "numbers a, b and a point r", spline.fit, PATH,
                { ends = { function() end, "natural" } })
-    fails_with("opts.ends[2] function returned 1, x, table", spline.fit, PATH,
+    fails_with('opts.ends[2] function returned 1, a string ("x"), a table',
+               spline.fit, PATH,
                { ends = { "natural", function() return 1, "x", {} end } })
     fails_with("opts.ends[2].r has 1 coordinates, expected 2", spline.fit,
                PATH, { ends = { "natural", function() return 1, 0, { 1 } end } })

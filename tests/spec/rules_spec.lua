@@ -161,11 +161,14 @@ describe("bad tangent options", function()
                .. "boolean", spline.fit, PATH, { tangents = true })
   end)
 
-  it("rejects a rule given fewer points than it needs", function()
-    fails_with("the akima rule needs at least 3 points (got 2)", spline.fit,
-               { 1, 2 }, { tangents = "akima" })
-    fails_with("the makima rule needs at least 3 points", spline.fit,
-               { { 0, 0 }, { 1, 1 } }, { tangents = "makima" })
+  it("akima and makima through two points: the straight line", function()
+    for _, rule in ipairs { "akima", "makima", "pchip" } do
+      local s = spline.fit({ { 0, 1 }, { 4, 3 } }, { tangents = rule })
+      local len = math.sqrt(20)
+      near(s:tangents(), { { 4 / len, 2 / len }, { 4 / len, 2 / len } }, 1e-15)
+      near({ s:eval(len / 4) }, { 1, 1.5 }, 1e-15)
+      near({ s:deriv(1, 2) }, { 0, 0 }, 1e-15)
+    end
   end)
 
   it("rejects tension, continuity or bias that is not a finite number",
