@@ -78,7 +78,7 @@ void lspl_read_points (lua_State *L, const lspl_who *who, size_t n, size_t d,
                        double *p);
 double *lspl_scratch (lua_State *L, size_t count);
 int lspl_find_name (const char *name, const char *const list[]);
-int lspl_getfield (lua_State *L, int t, const char *k);
+int lspl_rawfield (lua_State *L, int t, const char *k);
 void lspl_check_keys (lua_State *L, int t, const char *const known[],
                       int arg, const char *fname, const char *what);
 

@@ -68,14 +68,14 @@ static void read_extra (lua_State *L, int extra, const char *fname, size_t d,
     lspl_argfail(L, extra - 1, fname, "table {knot = t, tangent = v} "
                  "expected, got %s", luaL_typename(L, extra));
   lspl_check_keys(L, extra, keys, extra - 1, fname, "unknown key");
-  if (lspl_getfield(L, extra, "knot") != LUA_TNIL) {
+  if (lspl_rawfield(L, extra, "knot") != LUA_TNIL) {
     if (lua_type(L, -1) != LUA_TNUMBER)
       lspl_argfail(L, extra - 1, fname, "knot: number expected, got %s",
               luaL_typename(L, -1));
     *knot = (double)lua_tonumber(L, -1);
   }
   lua_pop(L, 1);
-  if (lspl_getfield(L, extra, "tangent") != LUA_TNIL) {
+  if (lspl_rawfield(L, extra, "tangent") != LUA_TNIL) {
     double *v = lspl_scratch(L, d);
     lua_insert(L, -2);
     lspl_read_point(L, -1, d, v, extra - 1, fname, "tangent", 0);

@@ -64,7 +64,7 @@ static int end_by_name (const char *name) {
 /* opts.param: a name, an exponent alpha, or n-1 lengths. */
 static void read_param (lua_State *L, const lspl_who *who, int o, size_t n,
                         spl_fit_opts *fo) {
-  lspl_getfield(L, o, "param");
+  lspl_rawfield(L, o, "param");
   if (lua_isnil(L, -1)) fo->param = SPL_PARAM_CHORD;
   else if (lua_type(L, -1) == LUA_TSTRING) {
     /* the parameterisations a name gives whole: not alpha, lengths, knots */
@@ -105,7 +105,7 @@ static void read_knots (lua_State *L, const lspl_who *who, int o, size_t n,
                         spl_fit_opts *fo) {
   double *k;
   size_t i;
-  if (lspl_getfield(L, o, "knots") == LUA_TNIL) { lua_pop(L, 1); return; }
+  if (lspl_rawfield(L, o, "knots") == LUA_TNIL) { lua_pop(L, 1); return; }
   if (!lua_istable(L, -1))
     lspl_argfail(L, who->opts, who->fname, "opts.knots: array of numbers expected, got %s",
             luaL_typename(L, -1));
@@ -144,7 +144,7 @@ static void read_end (lua_State *L, const lspl_who *who, int e, size_t d,
             luaL_typename(L, e));
   for (i = 0; (info = spl_end_info_of((spl_end_kind)i)) != NULL; i++) {
     if (info->key == NULL) continue;  /* the kinds with a value, by its key */
-    if (lspl_getfield(L, e, info->key) != LUA_TNIL) {
+    if (lspl_rawfield(L, e, info->key) != LUA_TNIL) {
       const char *vname = lua_pushfstring(L, "%s.%s", what, info->key);
       lspl_read_point(L, -2, d, val, who->opts, who->fname, vname, 0);
       lua_pop(L, 2);
@@ -159,8 +159,8 @@ static void read_end (lua_State *L, const lspl_who *who, int e, size_t d,
         lua_pop(L, 1);
       }
       if (end->kind == SPL_END_ROW) {
-        lspl_getfield(L, e, "a");
-        lspl_getfield(L, e, "b");
+        lspl_rawfield(L, e, "a");
+        lspl_rawfield(L, e, "b");
         end->a = (double)lua_tonumber(L, -2);
         end->b = (double)lua_tonumber(L, -1);
         if (lua_type(L, -2) != LUA_TNUMBER || lua_type(L, -1) != LUA_TNUMBER)
@@ -187,7 +187,7 @@ static void read_end (lua_State *L, const lspl_who *who, int e, size_t d,
 static void read_ends (lua_State *L, const lspl_who *who, int o, size_t d,
                        spl_fit_opts *fo) {
   double *val;
-  int t = lspl_getfield(L, o, "ends");
+  int t = lspl_rawfield(L, o, "ends");
   if (t == LUA_TNIL) { lua_pop(L, 1); return; }
   if (t == LUA_TSTRING) {
     const int i = end_by_name(lua_tostring(L, -1));
@@ -250,7 +250,7 @@ static void read_rule (lua_State *L, const lspl_who *who, int o, size_t n,
   dst[1] = &fo->continuity;
   dst[2] = &fo->bias;
   for (i = 0; i < 3; i++) {
-    if (lspl_getfield(L, o, tcb[i]) != LUA_TNIL) {
+    if (lspl_rawfield(L, o, tcb[i]) != LUA_TNIL) {
       if (lua_type(L, -1) != LUA_TNUMBER)
         lspl_argfail(L, who->opts, who->fname, "opts.%s: number expected, got %s", tcb[i],
                 luaL_typename(L, -1));
@@ -258,7 +258,7 @@ static void read_rule (lua_State *L, const lspl_who *who, int o, size_t n,
     }
     lua_pop(L, 1);
   }
-  t = lspl_getfield(L, o, "tangents");
+  t = lspl_rawfield(L, o, "tangents");
   if (t == LUA_TSTRING) {
     const spl_rule r = lspl_rule_named(lua_tostring(L, -1));
     if (r == SPL_RULE_GIVEN)
@@ -270,7 +270,7 @@ static void read_rule (lua_State *L, const lspl_who *who, int o, size_t n,
     fo->rule = SPL_RULE_GIVEN;
     fo->tangents = read_tangents(L, who, -1, n, d, "opts.tangents[%d]");
     lua_pop(L, 1);
-    if (lspl_getfield(L, o, "tangents_in") == LUA_TTABLE)
+    if (lspl_rawfield(L, o, "tangents_in") == LUA_TTABLE)
       fo->tangents_in = read_tangents(L, who, -1, n, d, "opts.tangents_in[%d]");
     lua_pop(L, 1);
     return;
@@ -303,7 +303,7 @@ void lspl_read_opts (lua_State *L, const lspl_who *who, size_t n, size_t d,
   read_knots(L, who, 2, n, fo);
   read_ends(L, who, 2, d, fo);
   read_rule(L, who, 2, n, d, fo);
-  lspl_getfield(L, 2, "extrapolate");
+  lspl_rawfield(L, 2, "extrapolate");
   if (!lua_isnil(L, -1)) {
     const char *name = lua_tostring(L, -1);
     const int i = name ? find_named(name, extrap_named) : -1;
@@ -373,7 +373,7 @@ void lspl_set_label (lua_State *L, int obj, const spl_fit_opts *fo) {
   const char *names[4] = {NULL, NULL, NULL, NULL};
   luaL_Buffer b;
   int i;
-  if (!lua_isnoneornil(L, 2) && lspl_getfield(L, 2, "_names") == LUA_TTABLE) {
+  if (!lua_isnoneornil(L, 2) && lspl_rawfield(L, 2, "_names") == LUA_TTABLE) {
     for (i = 0; i < 4; i++) {
       lua_rawgeti(L, -1 - i, i + 1);
       names[i] = lua_tostring(L, -1);

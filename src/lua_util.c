@@ -311,7 +311,7 @@ void lspl_check_keys (lua_State *L, int t, const char *const known[],
 
 /* t[k] pushed, read raw (user tables are data: no __index runs), and its
 ** type. */
-int lspl_getfield (lua_State *L, int t, const char *k) {
+int lspl_rawfield (lua_State *L, int t, const char *k) {
   t = lua_absindex(L, t);
   lua_pushstring(L, k);
   lua_rawget(L, t);

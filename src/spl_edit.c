@@ -159,11 +159,20 @@ static spl_code check_insert (const spl_spline *src, size_t k,
   }
   if (SPL__FIXED_KNOTS(src)) {
     const double *T = SPL__KNOTS(src);
+    const spl__where at = spl__at_value(SPL_FIELD_KNOT, SPL_ITEM_KNOT, k,
+                                        SPL_NO_COORD, knot);
+    if (isnan(knot) && k > 0 && k < n)  /* none given */
+      return spl__fail(st, SPL_EKNOTS, at, NULL, "this spline's knots are "
+                       "the caller's: the inserted point needs its knot, "
+                       "between %.17g and %.17g", T[k - 1], T[k]);
+    if (isnan(knot))
+      return spl__fail(st, SPL_EKNOTS, at, NULL, "this spline's knots are "
+                       "the caller's: the inserted point needs its knot, %s "
+                       "%.17g", k == 0 ? "below" : "above",
+                       k == 0 ? T[0] : T[n - 1]);
     if (!isfinite(knot) || (k > 0 && !(knot > T[k - 1]))
         || (k < n && !(knot < T[k])))
-      return spl__fail(st, SPL_EKNOTS,
-                       spl__at_value(SPL_FIELD_KNOT, SPL_ITEM_KNOT, k,
-                                     SPL_NO_COORD, knot), NULL,
+      return spl__fail(st, SPL_EKNOTS, at, NULL,
                        "the inserted knot (%g) must lie strictly between its "
                        "neighbours' knots", knot);
   }

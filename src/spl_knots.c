@@ -153,14 +153,50 @@ static spl_code segment_length (const spl_fit_opts *o, const double *p,
 }
 
 
-spl_code spl__make_knots (const double *points, size_t n, size_t d,
-                          const spl_fit_opts *o, double *knots,
-                          spl_status *st) {
+/* knots[k + 1] = knots[k] + h_k from knots[0] = t0, in place. When
+** changed is not NULL, knots holds the knots of before, and changed[0..1]
+** receives the first and last segment whose length differs from before in
+** any bit (first > last: none), so that an edit recomputes exactly the
+** tangents a fresh fit would compute differently. */
+static spl_code sum_knots (const double *points, size_t n, size_t d,
+                           const spl_fit_opts *o, double *knots,
+                           size_t *changed, spl_status *st) {
   /* whose fault a length is: the user's lengths, or the points */
   const spl_field from = o->param == SPL_PARAM_LENGTHS ? SPL_FIELD_LENGTHS
                                                        : SPL_FIELD_POINTS;
+  double before = knots[0];  /* the old knot k, once knot k is new */
   spl_code rc;
   size_t k;
+  if (changed) changed[0] = n, changed[1] = 0;
+  knots[0] = o->t0;
+  for (k = 0; k + 1 < n; k++) {
+    const double old_next = knots[k + 1];
+    double h = 0.0;
+    if ((rc = segment_length(o, points, d, k, &h, st)) != SPL_OK) return rc;
+    knots[k + 1] = knots[k] + h;
+    if (!isfinite(knots[k + 1]))
+      return spl__fail(st, SPL_ENONFINITE, spl__at(from, SPL_ITEM_SEGMENT, k),
+                       NULL, "the knots overflow at segment %zu (%g + %g)",
+                       k + 1, knots[k], h);
+    /* a length lost in rounding against a large knot leaves no segment */
+    if (!(knots[k + 1] > knots[k]))
+      return spl__fail(st, SPL_EZEROLEN, spl__at(from, SPL_ITEM_SEGMENT, k),
+                       NULL, "segment %zu (length %g) vanishes against knot "
+                       "%g", k + 1, h, knots[k]);
+    if (changed && knots[k + 1] - knots[k] != old_next - before) {
+      if (k < changed[0]) changed[0] = k;
+      changed[1] = k;
+    }
+    before = old_next;
+  }
+  return SPL_OK;
+}
+
+
+spl_code spl__make_knots (const double *points, size_t n, size_t d,
+                          const spl_fit_opts *o, double *knots,
+                          spl_status *st) {
+  spl_code rc;
   if ((rc = check_points(points, n, d, st)) != SPL_OK) return rc;
   switch (o->param) {
     case SPL_PARAM_KNOTS:
@@ -191,22 +227,7 @@ spl_code spl__make_knots (const double *points, size_t n, size_t d,
                      spl__at_value(SPL_FIELD_T0, SPL_ITEM_NONE, 0,
                                    SPL_NO_COORD, o->t0), NULL,
                      "t0 is not finite (%g)", o->t0);
-  knots[0] = o->t0;
-  for (k = 0; k + 1 < n; k++) {
-    double h = 0.0;
-    if ((rc = segment_length(o, points, d, k, &h, st)) != SPL_OK) return rc;
-    knots[k + 1] = knots[k] + h;
-    if (!isfinite(knots[k + 1]))
-      return spl__fail(st, SPL_ENONFINITE, spl__at(from, SPL_ITEM_SEGMENT, k),
-                       NULL, "the knots overflow at segment %zu (%g + %g)",
-                       k + 1, knots[k], h);
-    /* a length lost in rounding against a large knot leaves no segment */
-    if (!(knots[k + 1] > knots[k]))
-      return spl__fail(st, SPL_EZEROLEN, spl__at(from, SPL_ITEM_SEGMENT, k),
-                       NULL, "segment %zu (length %g) vanishes against knot "
-                       "%g", k + 1, h, knots[k]);
-  }
-  return SPL_OK;
+  return sum_knots(points, n, d, o, knots, NULL, st);
 }
 
 
@@ -231,11 +252,16 @@ int spl__knots_agree (const spl_spline *s) {
 }
 
 
-spl_code spl__knots_again (spl_spline *s, spl_status *st) {
+spl_code spl__knots_again (spl_spline *s, size_t changed[2],
+                           spl_status *st) {
   spl_fit_opts o;
+  spl_code rc;
   memset(&o, 0, sizeof o);
   o.param = s->param;
   o.alpha = s->alpha;
   o.t0 = s->t0;
-  return spl__make_knots(SPL__POINTS(s), s->n, s->d, &o, SPL__KNOTS(s), st);
+  if ((rc = check_points(SPL__POINTS(s), s->n, s->d, st)) != SPL_OK)
+    return rc;
+  return sum_knots(SPL__POINTS(s), s->n, s->d, &o, SPL__KNOTS(s), changed,
+                   st);
 }

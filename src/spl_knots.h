@@ -18,8 +18,11 @@ spl_code spl__make_knots (const double *points, size_t n, size_t d,
                           spl_status *st);
 
 /* The knots again from the block's own points under its stored
-** parameterisation (not for the user's knots or lengths, which stay). */
-spl_code spl__knots_again (spl_spline *s, spl_status *st);
+** parameterisation (not for the user's knots or lengths, which stay), and
+** changed[0..1], the first and last segment whose length changed in any
+** bit (changed[0] > changed[1]: none). */
+spl_code spl__knots_again (spl_spline *s, size_t changed[2],
+                           spl_status *st);
 
 /* 1 if the block's knots are those its points and stored parameterisation
 ** give (always, for the user's knots): what an edit's refit relies on. */

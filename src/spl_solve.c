@@ -209,9 +209,17 @@ static spl_code check_tangents (const spl_spline *s, size_t lo, size_t hi,
 spl_code spl__refresh (spl_spline *s, size_t lo, size_t hi,
                        spl__change change, spl_status *st) {
   const int again = change != SPL__FITTED && !SPL__FIXED_KNOTS(s);
-  size_t wlo, whi;
+  size_t wlo, whi, changed[2];
   spl_code rc;
-  if (again && (rc = spl__knots_again(s, st)) != SPL_OK) return rc;
+  if (again) {
+    if ((rc = spl__knots_again(s, changed, st)) != SPL_OK) return rc;
+    /* the points at either end of a segment whose length moved by even an
+    ** ulp get their tangents again: exactly what a fresh fit gives */
+    if (changed[0] <= changed[1]) {
+      if (changed[0] < lo) lo = changed[0];
+      if (changed[1] + 1 > hi) hi = changed[1] + 1;
+    }
+  }
   if ((rc = spl__rule_tangents(s, lo, hi, &wlo, &whi, st)) != SPL_OK)
     return rc;
   if ((rc = check_tangents(s, wlo, whi, st)) != SPL_OK) return rc;
@@ -241,7 +249,9 @@ spl_code spl_solve (spl_spline *s, const spl_fit_opts *opts,
   spl__store_recipe(s, opts);
   if (opts->first.kind == SPL_END_PERIODIC) {  /* snap, then lengths again */
     if ((rc = close_curve(SPL__POINTS(s), n, d, st)) != SPL_OK) return rc;
-    if (!SPL__FIXED_KNOTS(s) && (rc = spl__knots_again(s, st)) != SPL_OK)
+    size_t changed[2];  /* a fresh fit: every tangent is made anyway */
+    if (!SPL__FIXED_KNOTS(s)
+        && (rc = spl__knots_again(s, changed, st)) != SPL_OK)
       return rc;
   }
   if (opts->rule == SPL_RULE_GIVEN) {

@@ -10,6 +10,7 @@ local function as_point(v, d) if d == 1 then return v[1] end return v end
 -- (a cubic is fixed by its ends' points and tangents).
 function cut.split(s, t, fit)
   local t0, t1 = s:domain()
+  t = tonumber(t) or t  -- a numeric string, as the C methods take it
   if type(t) ~= "number" or not (t > t0 and t < t1) then
     error(("bad argument #1 to 'split' (t must lie inside the domain (%g, "
            .. "%g), got %s)"):format(t0, t1, tostring(t)), 2)
@@ -54,16 +55,32 @@ local function to_segment(p, a, b)
   return math.sqrt(ap)
 end
 
+-- The smallest tolerance flatten takes, relative to the curve's size (the
+-- diagonal of its box): below it, rounding in the control points is of the
+-- order of the tolerance and subdivision would not end in useful time.
+local FLOOR = 1e-10
+
 --- s:flatten(tol) -> an array of points, a polyline within tol of the
 -- curve: each piece of each segment is split until the inner Bezier
 -- control points lie within tol of its chord (the convex hull property
--- then bounds the whole piece).
+-- then bounds the whole piece). tol must be at least 1e-10 of the curve's
+-- size, which bounds the work (about 1e5 pieces per segment at worst).
 function cut.flatten(s, tol)
   if type(tol) ~= "number" or not (tol > 0) or tol == math.huge then
     error(("bad argument #1 to 'flatten' (tolerance must be a positive "
            .. "number, got %s)"):format(tostring(tol)), 2)
   end
   local d, knots = s:dim(), s:knots()
+  local lo, hi = s:bounds()
+  if d == 1 then lo, hi = { lo }, { hi } end
+  local size = 0
+  for j = 1, d do size = size + (hi[j] - lo[j]) ^ 2 end
+  size = math.sqrt(size)
+  if tol < FLOOR * size then
+    error(("bad argument #1 to 'flatten' (tolerance %.3g is below the "
+           .. "smallest this curve allows, %.3g: 1e-10 of its size)")
+          :format(tol, FLOOR * size), 2)
+  end
   local line = { { s:eval(knots[1]) } }
   for k = 1, #knots - 1 do
     local B = { s:coefficients(k) }

@@ -23,9 +23,11 @@ local busy = setmetatable({}, { __mode = "k" })
 -- The argument a failed fresh fit blames, per edit.
 local ARG = { set = 2, insert = 2, append = 2, remove = 1 }
 
-local function copy(t)
+local rawlen = rawlen or function(t) return #t end  -- 5.1: # is raw
+
+local function copy(t)  -- raw, as the module reads every table
   local c = {}
-  for k, v in pairs(t) do c[k] = v end
+  for k, v in next, t do c[k] = v end
   return c
 end
 
@@ -35,7 +37,7 @@ function edit.remember(s, opts)
   local o = copy(opts)
   if type(o.param) == "table" then  -- lengths: keep them as knots
     local knots = { 0 }
-    for i, h in ipairs(o.param) do knots[i + 1] = knots[i] + h end
+    for i = 1, rawlen(o.param) do knots[i + 1] = knots[i] + o.param[i] end
     o.param, o.knots = nil, o.knots or knots
   end
   scripted[s] = o

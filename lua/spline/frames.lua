@@ -73,7 +73,8 @@ local function check_normal(normal)
   for i = 1, 3 do
     local x = rawget(normal, i)
     if type(x) ~= "number" or x ~= x or x == math.huge or x == -math.huge then
-      bad(("coordinate %d is not a finite number (%s)"):format(i, tostring(x)))
+      bad(("coordinate %d is not a finite number (%s)")
+          :format(i, x ~= x and "nan" or tostring(x)))
     end
     len = len + x * x
   end

@@ -44,9 +44,11 @@ local function names_of(t)
   return table.concat(list, ", ")
 end
 
+-- A raw copy: the caller's tables are data, read without their metamethods
+-- (no __index, __len or __pairs runs).
 local function copy(t)
   local c = {}
-  for k, v in pairs(t) do c[k] = v end
+  for k, v in next, t do c[k] = v end
   return c
 end
 
@@ -170,12 +172,12 @@ local function build(points, opts, who)
   if type(opts) ~= "table" then
     blame.fail(who, "opts", "table of options expected, got %s", type(opts))
   end
-  if rawget(opts, "points") ~= nil then  -- s:recipe() given back whole
-    if rawget(opts, "points") ~= points then
+  opts = copy(opts)  -- read raw from here on
+  if opts.points ~= nil then  -- s:recipe() given back whole
+    if opts.points ~= points then
       blame.fail(who, "opts", "unknown option 'points' (the points are the "
                  .. "first argument)")
     end
-    opts = copy(opts)
     opts.points = nil
   end
   call_core(core.check_options, opts, who.name, who.opts)  -- before any runs
@@ -228,9 +230,10 @@ local function build(points, opts, who)
     ends = { ends, ends }  -- a preset for both ends
   end
   if type(ends) == "table" then
-    if #ends ~= 2 then
+    ends = copy(ends)
+    if rawlen(ends) ~= 2 then
       blame.fail(who, "opts", "opts.ends has %d elements, expected 2 "
-                 .. "(first, last)", #ends)
+                 .. "(first, last)", rawlen(ends))
     end
     spec.ends = {}
     spec.ends[1], names[2] = resolve_end(ends[1], 1, "first", points,

@@ -83,7 +83,10 @@ static spl_spline *fresh (const variant *v, const data *x) {
 }
 
 
-/* Same knots, points, tangents and coefficients. */
+/* Same knots, points, tangents and coefficients, bit for bit: an edit
+** gives exactly what a fresh fit gives (under chord-like lengths every knot
+** after the edit is summed again, and a tangent whose segment length moved
+** by an ulp is made again). */
 static void assert_same (const spl_spline *a, const spl_spline *b,
                          const char *what) {
   const size_t n = spl_count(b);
@@ -92,18 +95,17 @@ static void assert_same (const spl_spline *a, const spl_spline *b,
     print_error("%s: %zu points, expected %zu\n", what, spl_count(a), n);
     fail();
   }
-  for (i = 0; i < n; i++) assert_near(spl_knots(a)[i], spl_knots(b)[i], 1e-13);
-  for (i = 0; i < n * D; i++) {
-    assert_near(spl_points(a)[i], spl_points(b)[i], 0.0);
-    assert_near(spl_tangents_out(a)[i], spl_tangents_out(b)[i], 1e-11);
-    assert_near(spl_tangents_in(a)[i], spl_tangents_in(b)[i], 1e-11);
-  }
+  assert_memory_equal(spl_knots(a), spl_knots(b), n * sizeof(double));
+  assert_memory_equal(spl_points(a), spl_points(b), n * D * sizeof(double));
+  assert_memory_equal(spl_tangents_out(a), spl_tangents_out(b),
+                      n * D * sizeof(double));
+  assert_memory_equal(spl_tangents_in(a), spl_tangents_in(b),
+                      n * D * sizeof(double));
   for (i = 0; i + 1 < n; i++) {
     double ba[4 * D], bb[4 * D];
-    size_t j;
     assert_int_equal(spl_coeffs(a, i, ba), SPL_OK);
     assert_int_equal(spl_coeffs(b, i, bb), SPL_OK);
-    for (j = 0; j < 4 * D; j++) assert_near(ba[j], bb[j], 1e-10);
+    assert_memory_equal(ba, bb, sizeof ba);
   }
 }
 
@@ -214,7 +216,10 @@ static void a_failed_edit_changes_nothing (void **state) {
   assert_fails(spl_insert(&s, 2, base, x.knots[3], NULL, &st), st,
                SPL_EKNOTS, "must lie strictly between its neighbours' knots");
   assert_fails(spl_insert(&s, 2, base, NAN, NULL, &st), st, SPL_EKNOTS,
-               "(nan)");
+               "the inserted point needs its knot, between 1.6000000000000001 "
+               "and 3.3999999999999999");
+  assert_fails(spl_insert(&s, 2, base, INFINITY, NULL, &st), st, SPL_EKNOTS,
+               "the inserted knot (inf) must lie strictly between");
   spl_free(s);
   free(copy);
 }

@@ -90,9 +90,10 @@ describe("editing a spline", function()
     same(s, spline.fit({ 0, 1, 0, 5, 2 }, { knots = { 0, 1, 2, 3, 4 } }))
     s:append(1, { knot = 6 })
     assert.are.same({ 0, 1, 2, 3, 4, 6 }, s:knots())
-    fails_with("bad argument #3 to 'insert' (the inserted knot (nan) must lie "
-               .. "strictly between its neighbours' knots)",
-               function() return s:insert(2, 1) end)
+    fails_with("bad argument #3 to 'insert' (this spline's knots are the "
+               .. "caller's: the inserted point needs its knot, between 0 "
+               .. "and 1)", function() return s:insert(2, 1) end)
+    fails_with("needs its knot, above 6", function() return s:append(1) end)
     fails_with("the inserted knot (5) must lie strictly between",
                function() return s:insert(2, 1, { knot = 5 }) end)
   end)
