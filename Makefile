@@ -12,6 +12,7 @@
 #   make fuzz       the libFuzzer target for FUZZ_SECONDS (default 60)
 #   make bench, make bench-lua   timings (never part of make test)
 #   make embed, make pictures    the static host; the README's PNGs
+#   make env        the LUA_PATH/LUA_CPATH lines for this checkout
 #   make install    PREFIX=/usr/local DESTDIR= (both honoured)
 #   make uninstall, make clean
 #
@@ -49,7 +50,7 @@ C_TESTS = scipy identities eval errors memory blend rules edit index numbers \
           threads big geometry attach semantics null
 C_TEST_BIN = $(C_TESTS:%=$(B)/test_%)
 
-.PHONY: all lib module test check test-c test-lua test-rock demo run-demo \
+.PHONY: all lib module test check env test-c test-lua test-rock demo run-demo \
         layers-check eval-only-check \
         test-compat sanitize san-check tsan-check memcheck fuzz embed \
         plots-check pictures \
@@ -130,6 +131,7 @@ check: all $(C_TEST_BIN) $(B)/test_lua_oom
 	  "$(MAKE) --no-print-directory test-rock" \
 	  "sh tests/install_check.sh '$(MAKE)' $(LUA)" \
 	  "$(MAKE) --no-print-directory embed" \
+	  "sh tools/check-env.sh '$(MAKE)' $(LUA)" \
 	  "$(MAKE) --no-print-directory plots-check"
 
 test-c: $(C_TEST_BIN)
@@ -224,6 +226,12 @@ fuzz:
 	  -artifact_prefix=$(B)/ $(B)/fuzz-corpus fuzz/corpus 2>&1 \
 	  | tee $(B)/fuzz.log | grep -E "^(#[0-9]+ *(INITED|DONE)|Done|stat::number_of_executed_units|==|SUMMARY)" ; \
 	  grep -q "^Done" $(B)/fuzz.log && echo "fuzz: 1 passed, 0 failed"
+
+# make env: the shell lines that let lua5.4 find the module in this
+# checkout (eval "$(make -s env)"); tools/check-env.sh tests them.
+env:
+	@echo 'export LUA_PATH="$(CURDIR)/lua/?.lua;$(CURDIR)/lua/?/init.lua;;"'
+	@echo 'export LUA_CPATH="$(CURDIR)/$(B)/?.so;;"'
 
 # ---------------------------------------------------------------- demo
 

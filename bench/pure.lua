@@ -17,7 +17,7 @@ function pure.fit(points)
       T[i] = T[i - 1] + math.sqrt(s)
     end
   end
-  -- natural ends: 2P'_1 + P'_2 = 3D_1; interior rows MATH.md
+  -- natural ends: 2P'_1 + P'_2 = 3D_1; interior rows as docs/math.md
   local sub, dia, sup, R = {}, {}, {}, {}
   for i = 1, n do
     local a = i > 1 and T[i] - T[i - 1] or nil

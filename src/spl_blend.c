@@ -1,5 +1,5 @@
 /*
-** spl_blend.c -- the Hermite blending functions (MATH.md, "Blending
+** spl_blend.c -- the Hermite blending functions (docs/math.md, "Blending
 ** functions"): P(u) = F1 P_k + F2 P'_k + F3 P_{k+1} + F4 P'_{k+1}.
 */
 #include <math.h>

@@ -7,14 +7,14 @@
 **     P(t) = B_1 + B_2 tau + B_3 tau^2 + B_4 tau^3,   tau = t - T_k,
 **
 ** with B_1..B_4 fixed by P_k, P_{k+1}, the tangent leaving P_k and the tangent
-** arriving at P_{k+1} (MATH.md, "One segment"). The global C2 spline finds the
+** arriving at P_{k+1} (docs/math.md, "One segment"). The global C2 spline finds the
 ** tangents from one tridiagonal (or cyclic tridiagonal) system.
 **
 ** Conventions
 ** - Arrays of points are row-major doubles: [x_1, y_1, x_2, y_2, ...] for
 **   d = 2. n counts points, not doubles.
 ** - C indices are 0-based. Messages number points and segments from 1, as
-**   MATH.md does, so that they read the same in C and in Lua; spl_status.index
+**   docs/math.md does, so that they read the same in C and in Lua; spl_status.index
 **   holds the 0-based index.
 ** - Every function that can fail returns an spl_code (SPL_OK = 0) and, when
 **   given a non-NULL spl_status, writes a message naming what and where.
@@ -131,7 +131,7 @@ SPL_API const char *spl_strerror (spl_code code);
 ** Options
 ** ---------------------------------------------------------------------- */
 
-/* How the segment parameter lengths t_{k+1} are made (MATH.md,
+/* How the segment parameter lengths t_{k+1} are made (docs/math.md,
 ** "Parameterisations"). */
 typedef enum spl_param {
   SPL_PARAM_CHORD = 0,     /* |P_{k+1} - P_k|                 (default) */
@@ -142,7 +142,7 @@ typedef enum spl_param {
   SPL_PARAM_KNOTS          /* opts.knots: n strictly increasing knots    */
 } spl_param;
 
-/* End conditions (MATH.md, "End conditions"). Each non-cyclic one is a row
+/* End conditions (docs/math.md, "End rows"). Each non-cyclic one is a row
 **     a P'_end + b P'_neighbour = r
 ** with end = 1, neighbour = 2 at the first end and end = n, neighbour = n-1
 ** at the last. SPL_END_PERIODIC and SPL_END_ANTICYCLIC close the curve and
@@ -174,12 +174,14 @@ typedef enum spl_extrap {
   SPL_EXTRAP_ERROR      /* SPL_EDOMAIN, outputs untouched                    */
 } spl_extrap;
 
-/* How the tangents are made (MATH.md, "Tangent rules that share this
-** representation"). Every rule gives the same kind of spline, evaluated by
-** the same code; only the tangents differ.
+/* How the tangents are made (docs/math.md, "The C2 tangents" and "Local
+** rules"). Every rule gives the same kind of spline, evaluated by the same
+** code; only the tangents differ.
 **   C2          the global C2 spline: one tridiagonal solve, all ends
 **   CATMULLROM  non-uniform Catmull-Rom, P'_k = (h_k D_{k-1} + h_{k-1} D_k)
-**               / (h_{k-1} + h_k); ends from the end rows
+**               / (h_{k-1} + h_k); ends from the end conditions, each
+**               meaning what it says on the end's segments (not-a-knot:
+**               P''' continuous at the second knot)
 **   CARDINAL    (1 - tension) times Catmull-Rom
 **   KB          Kochanek-Bartels (tension, continuity, bias): continuity
 **               != 0 makes a point's arriving and leaving tangents differ
@@ -191,9 +193,9 @@ typedef enum spl_extrap {
 **   FINITEDIFF  the mean of the two neighbouring slopes, (D_{k-1} + D_k) / 2
 **               (the "finite difference" tangent); ends from the end rows
 ** spl_rule_info_of describes each. AKIMA, MAKIMA and PCHIP use their own
-** end formulas: of the end conditions
-** only SPL_END_PERIODIC applies to them. Every rule but C2 rejects
-** SPL_END_ANTICYCLIC. */
+** end formulas and GIVEN has its tangents: for these rules the ends must
+** be SPL_END_NATURAL (the default: none asked for) or SPL_END_PERIODIC;
+** any other is SPL_EARG. Every rule but C2 rejects SPL_END_ANTICYCLIC. */
 typedef enum spl_rule {
   SPL_RULE_C2 = 0,
   SPL_RULE_CATMULLROM,
@@ -522,7 +524,7 @@ SPL_API spl_extrap spl_extrap_of (const spl_spline *s);
 SPL_API void spl_recipe (const spl_spline *s, spl_fit_opts *opts);
 
 /* ------------------------------------------------------------------------
-** Blending functions (MATH.md, "Blending functions")
+** Blending functions (docs/math.md, "Blending functions")
 ** ---------------------------------------------------------------------- */
 
 /* F[0..3] = F_1..F_4 at local u for a segment of length h, or their

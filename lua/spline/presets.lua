@@ -4,7 +4,7 @@
 -- `spline.params.NAME = f`.
 --
 -- An end condition is `function(side, points, lengths)` returning `a, b, r`
--- for the row `a * P'_end + b * P'_neighbour = r` (MATH.md, "End
+-- for the row `a * P'_end + b * P'_neighbour = r` (docs/math.md, "End
 -- conditions"). A parameterisation is `function(p, q, k)` returning the
 -- parameter length of segment k, from point p to point q.
 

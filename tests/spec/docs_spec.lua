@@ -32,3 +32,53 @@ for _, path in ipairs { "README.md", "docs/lua.md" } do
     end
   end)
 end
+
+-- The repository stands alone: no file points at a document outside it,
+-- and every relative link in the Markdown files leads to a file that is
+-- there.
+describe("the repository's documents", function()
+  local function files()
+    local list, p = {}, io.popen("git ls-files 2>/dev/null")
+    for line in p:lines() do list[#list + 1] = line end
+    p:close()
+    return list
+  end
+
+  local function read(path)
+    local f = io.open(path, "rb")
+    if not f then return nil end
+    local text = f:read("*a")
+    f:close()
+    return text
+  end
+
+  it("refer to nothing outside the repository", function()
+    local list = files()
+    assert.is_true(#list > 50)
+    -- (spelt in pieces, so that this file does not match itself)
+    local outside = { "%.%./" .. "shared", "MATH" .. "%.md" }
+    for _, path in ipairs(list) do
+      local text = read(path)
+      if text and not path:match("%.png$") then
+        for _, pat in ipairs(outside) do
+          assert(not text:find(pat),
+                 ("%s refers to %s, outside the repository"):format(path, pat))
+        end
+      end
+    end
+  end)
+
+  it("link only to files that exist", function()
+    for _, path in ipairs(files()) do
+      if path:match("%.md$") then
+        local dir = path:match("^(.*/)") or ""
+        for target in read(path):gmatch("%]%(([^)#%s]+)[^)]*%)") do
+          if not target:match("^%a+:") then  -- not http:, mailto:
+            assert(read(dir .. target) or io.open(dir .. target .. "/."),
+                   ("%s links to %s, which is not there"):format(path, target))
+          end
+        end
+      end
+    end
+  end)
+end)
