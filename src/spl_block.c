@@ -2,6 +2,8 @@
 ** spl_block.c -- the block: its size, placing it in memory, copying it,
 ** freeing it, the recipe its header keeps, and read access.
 */
+#include <float.h>
+#include <math.h>
 #include <stdint.h>
 #include <string.h>
 
@@ -71,16 +73,25 @@ spl_code spl__check_mem (const void *mem, spl_spline **out, spl_status *st) {
 }
 
 
+/* 1 if t lies in [lo, hi] or within rounding of it: 4 units in the last
+** place of the domain's largest end (t0 + (t1 - t0) * m / m, say). */
+static int in_domain (double t, double lo, double hi) {
+  const double slack = 4.0 * DBL_EPSILON
+                       * (fabs(lo) > fabs(hi) ? fabs(lo) : fabs(hi));
+  return t >= lo - slack && t <= hi + slack;
+}
+
+
 spl_code spl__check_range (const spl_spline *s, double t0, double t1,
                            spl_status *st) {
   const double lo = SPL__KNOTS(s)[0], hi = SPL__KNOTS(s)[s->n - 1];
-  const int in0 = t0 >= lo && t0 <= hi;
-  if (in0 && t1 >= lo && t1 <= hi) return SPL_OK;
+  const int in0 = in_domain(t0, lo, hi);
+  if (in0 && in_domain(t1, lo, hi)) return SPL_OK;
   return spl__fail(st, SPL_EDOMAIN,
                    spl__at_value(SPL_FIELD_T, SPL_ITEM_NONE, 0, SPL_NO_COORD,
                                  in0 ? t1 : t0), NULL,
-                   "the range [%g, %g] is not inside the domain [%g, %g]",
-                   t0, t1, lo, hi);
+                   "the range [%.17g, %.17g] is not inside the domain "
+                   "[%.17g, %.17g]", t0, t1, lo, hi);
 }
 
 

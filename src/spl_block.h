@@ -110,7 +110,8 @@ spl_code spl__check_solved (const spl_spline *s, spl_status *st);
 ** NULL first, then SPL_EARG if mem or out is NULL. */
 spl_code spl__check_mem (const void *mem, spl_spline **out, spl_status *st);
 
-/* SPL_EDOMAIN unless t0 and t1 both lie in s's domain. */
+/* SPL_EDOMAIN unless t0 and t1 both lie in s's domain, or within rounding
+** of its ends (4 ulps of the larger end): the callers clamp such values. */
 spl_code spl__check_range (const spl_spline *s, double t0, double t1,
                            spl_status *st);
 

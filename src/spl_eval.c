@@ -135,8 +135,8 @@ static spl_code eval1 (const spl_spline *s, double t, int order, double *out,
         return spl__fail(st, SPL_EDOMAIN,
                          spl__at_value(SPL_FIELD_T, SPL_ITEM_NONE, 0,
                                        SPL_NO_COORD, t), NULL,
-                         "t = %g is outside the domain [%g, %g]", t, T[0],
-                         T[n - 1]);
+                         "t = %.17g is outside the domain [%.17g, %.17g]", t,
+                         T[0], T[n - 1]);
       default:  /* the end cubic continues */
         k = last ? n - 2 : 0;
         cubic_at(s, k, t - T[k], order, out);

@@ -80,6 +80,8 @@ spl_code spl_integral (const spl_spline *s, double t0, double t1, double *I,
     return rc;
   if ((rc = spl__check_range(s, t0, t1, st)) != SPL_OK) return rc;
   spl_domain(s, &lo, &hi);
+  t0 = t0 < lo ? lo : t0 > hi ? hi : t0;  /* within rounding of an end */
+  t1 = t1 < lo ? lo : t1 > hi ? hi : t1;
   if (t1 < t0) { const double x = t0; t0 = t1; t1 = x; sign = -1.0; }
   spl_locate(s, t0, &ka, &ua, NULL, NULL);
   spl_locate(s, t1, &kb, &ub, NULL, NULL);
