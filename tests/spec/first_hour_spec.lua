@@ -267,7 +267,7 @@ end)
 describe("parameters at the ends of the domain", function()
   it("within rounding of an end are the end; beyond, the error shows both "
      .. "numbers in full", function()
-    local s = spline.fit(PATH, { ends = "periodic" and "natural" })
+    local s = spline.fit(PATH)
     local t0, t1 = s:domain()
     local past = t1 * (1 + 2 ^ -52)
     assert.is_true(past > t1)
