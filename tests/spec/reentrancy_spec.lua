@@ -127,6 +127,20 @@ describe("metamethods of the caller's tables", function()
     assert.are.equal(0, runs)
   end)
 
+  it("__tostring, where an error message shows a caller's value, may edit "
+     .. "and collect", function()
+    local s = spline.fit(PATH)
+    local odd = setmetatable({}, { __tostring = function()
+      s:remove(2)
+      collectgarbage()
+      return "odd"
+    end })
+    fails_with("opts.extrapolate: unknown mode 'odd'", spline.fit, PATH,
+               { extrapolate = odd })
+    assert.are.equal(#PATH - 1, #s)
+    near({ s:eval(1) }, { spline.fit(s:points()):eval(1) }, 0)
+  end)
+
   it("a points table whose __len lies: read raw, by the core and the Lua "
      .. "layer alike", function()
     local pts = setmetatable({ { 0, 0 }, { 1, 1 }, { 2, 0 }, { 3, 1 }, { 4, 0 } },
