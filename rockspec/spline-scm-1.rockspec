@@ -50,6 +50,8 @@ build = {
         "src/spl_status.c",
         "src/spl_tridiag.c",
         "src/spl_yx.c",
+        "src/spl_energy.c",
+        "src/spl_curvmax.c",
       },
       incdirs = { "src" },
       libraries = { "m" },

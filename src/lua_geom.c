@@ -1,10 +1,10 @@
 /*
 ** lua_geom.c -- the geometry methods of a spline object: length, the
 ** inverse, sampling in t or in arc length, bounds, the nearest point,
-** curvature, y(x) roots and integrals. The length table and the boxes a
-** query needs are built on first use and kept in the object's cache (user
-** value LSPL_UV_CACHE: userdata, so the GC owns them); every edit drops
-** them.
+** curvature, y(x) roots and integrals, the bending energy and the
+** largest curvature. The length table and the boxes a query needs are
+** built on first use and kept in the object's cache (user value
+** LSPL_UV_CACHE: userdata, so the GC owns them); every edit drops them.
 */
 #include <math.h>
 #include <string.h>
@@ -220,18 +220,55 @@ static int m_roots (lua_State *L) {
 }
 
 
+/* The optional range [t0, t1] at arguments 2 and 3 (default: the domain). */
+static void opt_range (lua_State *L, const spl_spline *s, double *t0,
+                       double *t1) {
+  spl_domain(s, t0, t1);
+  *t0 = (double)luaL_optnumber(L, 2, *t0);
+  *t1 = (double)luaL_optnumber(L, 3, *t1);
+}
+
+
+typedef spl_code (*range_fn) (const spl_spline *s, double t0, double t1,
+                              double *out, spl_status *st);
+
+
+/* A number over the optional range: s:integral, s:energy. */
+static int range_number (lua_State *L, range_fn f, const char *fname) {
+  const spl_spline *s = tospline(L, 1);
+  double t0, t1, v;
+  spl_status st;
+  opt_range(L, s, &t0, &t1);
+  if (f(s, t0, t1, &v, &st) != SPL_OK)
+    return lspl_argfail(L, 1, fname, "%s", st.message);
+  lua_pushnumber(L, v);
+  return 1;
+}
+
+
 /* s:integral([t0, t1]) -> the integral of the 1-D spline */
 static int m_integral (lua_State *L) {
+  return range_number(L, spl_integral, "integral");
+}
+
+
+/* s:energy([t0, t1]) -> the bending energy (default: the whole domain) */
+static int m_energy (lua_State *L) {
+  return range_number(L, spl_energy, "energy");
+}
+
+
+/* s:max_curvature([t0, t1]) -> k, t: the largest curvature and where */
+static int m_max_curvature (lua_State *L) {
   const spl_spline *s = tospline(L, 1);
-  double t0, t1, I;
+  double t0, t1, t, k;
   spl_status st;
-  spl_domain(s, &t0, &t1);
-  t0 = (double)luaL_optnumber(L, 2, t0);
-  t1 = (double)luaL_optnumber(L, 3, t1);
-  if (spl_integral(s, t0, t1, &I, &st) != SPL_OK)
-    return lspl_argfail(L, 1, "integral", "%s", st.message);
-  lua_pushnumber(L, I);
-  return 1;
+  opt_range(L, s, &t0, &t1);
+  if (spl_max_curvature(s, t0, t1, &t, &k, &st) != SPL_OK)
+    return lspl_argfail(L, 1, "max_curvature", "%s", st.message);
+  lua_pushnumber(L, k);
+  lua_pushnumber(L, t);
+  return 2;
 }
 
 
@@ -244,5 +281,7 @@ const luaL_Reg lspl_geometry_methods[] = {
   {"curvature", m_curvature},
   {"roots", m_roots},
   {"integral", m_integral},
+  {"energy", m_energy},
+  {"max_curvature", m_max_curvature},
   {NULL, NULL}
 };

@@ -22,4 +22,23 @@ static inline spl_code spl__check_geometry (const spl_spline *s,
   return SPL_OK;
 }
 
+/* Where the range [t0, t1] (t0 <= t1, both in the domain: checked by
+** spl__check_range) starts and ends: segment *ka at u = *ua to segment *kb
+** at u = *ub, u in [0, 1]. The domain's end T_n is the last segment's
+** u = 1, also on a periodic spline (where spl_locate wraps it to T_1). */
+static inline void spl__range_of (const spl_spline *s, double t0, double t1,
+                                  size_t *ka, double *ua, size_t *kb,
+                                  double *ub) {
+  const double *T = SPL__KNOTS(s);
+  double tau;
+  spl_locate(s, t0, ka, &tau, NULL, NULL);
+  *ua = tau / (T[*ka + 1] - T[*ka]);
+  spl_locate(s, t1, kb, &tau, NULL, NULL);
+  *ub = tau / (T[*kb + 1] - T[*kb]);
+  if (t0 == T[s->n - 1]) { *ka = s->n - 2; *ua = 1.0; }
+  if (t1 == T[s->n - 1]) { *kb = s->n - 2; *ub = 1.0; }
+  if (*ua > 1.0) *ua = 1.0;
+  if (*ub > 1.0) *ub = 1.0;
+}
+
 #endif

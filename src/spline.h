@@ -490,6 +490,26 @@ SPL_API spl_code spl_roots (const spl_spline *s, double y, double *ts,
 SPL_API spl_code spl_integral (const spl_spline *s, double t0, double t1,
                                double *I, spl_status *st);
 
+/* The bending energy between t0 and t1 (either order, both in the domain):
+** the integral of |P''(t)|^2 dt, exact for the piecewise cubic (a closed
+** form per segment). It measures a curve's fairness under its own
+** parameterisation; for y(x), the integral of y''(x)^2 dx.
+** @return SPL_OK, SPL_EDOMAIN, SPL_ESTATE, SPL_EARG, SPL_ENONFINITE (the
+**         energy exceeds DBL_MAX) */
+SPL_API spl_code spl_energy (const spl_spline *s, double t0, double t1,
+                             double *E, spl_status *st);
+
+/* The largest curvature between t0 and t1 (either order, both in the
+** domain) into *k, and the t where it is into *t: per segment, the best of
+** a grid and of the speed's minima, refined by golden-section search to
+** 1e-9 in t (or to the resolution of t near it). A 1-D spline y(t) gives
+** the curvature of its graph (t, y(t)). Where the tangent vanishes (a
+** cusp) the curvature is unbounded: *k = inf.
+** @return SPL_OK, SPL_EDOMAIN, SPL_ESTATE, SPL_EARG (d > 64) */
+SPL_API spl_code spl_max_curvature (const spl_spline *s, double t0,
+                                    double t1, double *t, double *k,
+                                    spl_status *st);
+
 /* ------------------------------------------------------------------------
 ** Reading a spline (pointers stay valid while the spline lives)
 ** ---------------------------------------------------------------------- */
