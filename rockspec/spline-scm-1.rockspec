@@ -63,6 +63,8 @@ build = {
     ["spline.frames"] = "lua/spline/frames.lua",
     ["spline.presets"] = "lua/spline/presets.lua",
     ["spline.recipe"] = "lua/spline/recipe.lua",
+    ["spline.graph"] = "lua/spline/graph.lua",
+    ["spline.svg"] = "lua/spline/svg.lua",
   },
 }
 test_dependencies = { "busted" }
