@@ -159,12 +159,15 @@ local function polyline(out, pts, map, a, b, color, width)
                       table.concat(d, " "), color, width)
 end
 
+-- Dots at the points: smaller and fainter the more there are, so that a
+-- thousand do not hide the curve.
 local function markers(out, pts, map, a, b, color)
-  local r = #pts <= 50 and 4 or #pts <= 200 and 2.5 or 1.5
+  local r = #pts <= 50 and 4 or #pts <= 200 and 2.5 or 1.2
+  local style = #pts <= 200 and "" or ' fill-opacity="0.5"'
   for _, p in ipairs(pts) do
     local x, y = map(p[a], p[b])
-    out[#out + 1] = fmt('<circle cx="%.1f" cy="%.1f" r="%g" fill="%s"/>', x,
-                        y, r, color)
+    out[#out + 1] = fmt('<circle cx="%.1f" cy="%.1f" r="%g" fill="%s"%s/>',
+                        x, y, r, color, style)
   end
 end
 
@@ -197,8 +200,8 @@ local function strip(out, c, x0, y, w)
     local x = x0 + w * (T[k] - t0) / (t1 - t0)
     d[k] = fmt("M%.2f,%.1f v-6", x, y + 3)
   end
-  out[#out + 1] = fmt('<path d="%s" stroke="%s" stroke-width="1"/>',
-                      table.concat(d, " "), c.color)
+  out[#out + 1] = fmt('<path d="%s" stroke="%s" stroke-width="%g"/>',
+                      table.concat(d, " "), c.color, #T <= 200 and 1 or 0.4)
 end
 
 -- How tall a panel's parts are.
