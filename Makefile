@@ -12,7 +12,8 @@
 #   make fuzz       the libFuzzer target for FUZZ_SECONDS (default 60)
 #   make bench, make bench-lua   timings (never part of make test)
 #   make embed, make pictures    the static host; the README's PNGs
-#   make install    PREFIX=/usr/local DESTDIR= (both honoured)
+#   make install    PREFIX=/usr/local DESTDIR= (both honoured); the
+#                   library, the module and the `spline` command
 #   make uninstall, make clean
 #
 # Every location is a variable, so LuaRocks or a packager can override it.
@@ -21,6 +22,7 @@ PREFIX ?= /usr/local
 DESTDIR ?=
 LIBDIR ?= $(PREFIX)/lib
 INCDIR ?= $(PREFIX)/include
+BINDIR ?= $(PREFIX)/bin
 LUA_VERSION ?= 5.4
 LUA ?= lua$(LUA_VERSION)
 LUA_INCDIR ?= /usr/include/lua$(LUA_VERSION)
@@ -38,7 +40,7 @@ CWARNS = -Wall -Wextra -pedantic -Wmissing-prototypes -Wstrict-prototypes \
 ALL_CFLAGS = -std=c99 $(CWARNS) $(CFLAGS) -fPIC
 
 TEST_PKGS = gcc g++ make pkg-config lua5.4 liblua5.4-dev libcmocka-dev \
-            lua-busted luarocks
+            lua-busted luarocks librsvg2-bin
 DEMO_PKGS = gcc make lua5.4 liblua5.4-dev
 
 B = build
@@ -68,6 +70,7 @@ $(B)/obj/%.o: src/%.c $(CORE_HDR)
 # The binding's files are the only ones that see a Lua header.
 LUA_SRC = $(wildcard src/lua_*.c)
 LUA_MODS = $(wildcard lua/spline/*.lua)
+CLI_MODS = $(wildcard lua/spline/cli/*.lua)
 LUA_OBJ = $(LUA_SRC:src/%.c=$(B)/obj/%.o)
 
 $(B)/obj/lua_%.o: src/lua_%.c src/lua_binding.h src/lua_compat.h src/spline.h
@@ -141,11 +144,11 @@ test-lua: module
 # The rockspec, built offline from a copy of the sources (luarocks' builtin
 # backend compiles in place) into a scratch tree, then required from there.
 test-rock:
-	@for f in $(CORE_SRC) $(LUA_SRC) $(LUA_MODS); do \
+	@for f in $(CORE_SRC) $(LUA_SRC) $(LUA_MODS) $(CLI_MODS) bin/spline; do \
 	  grep -q "\"$$f\"" rockspec/spline-scm-1.rockspec \
 	    || { echo "rockspec: $$f is not listed"; exit 1; }; done
 	@rm -rf $(B)/rocksrc $(B)/rocktree && mkdir -p $(B)/rocksrc
-	@cp -r src lua rockspec $(B)/rocksrc/
+	@cp -r src lua bin rockspec $(B)/rocksrc/
 	@cd $(B)/rocksrc && $(LUAROCKS) --lua-version $(LUA_VERSION) \
 	  --tree $(CURDIR)/$(B)/rocktree make rockspec/spline-scm-1.rockspec \
 	  >$(CURDIR)/$(B)/rock.log 2>&1 || { cat $(CURDIR)/$(B)/rock.log; exit 1; }
@@ -153,6 +156,8 @@ test-rock:
 	  LUA_PATH="$(CURDIR)/$(B)/rocktree/share/lua/$(LUA_VERSION)/?.lua;$(CURDIR)/$(B)/rocktree/share/lua/$(LUA_VERSION)/?/init.lua" \
 	  LUA_CPATH="$(CURDIR)/$(B)/rocktree/lib/lua/$(LUA_VERSION)/?.so" \
 	  $(LUA) $(CURDIR)/tests/rock_check.lua
+	@$(B)/rocktree/bin/spline metrics $(CURDIR)/tests/data/points.csv \
+	  | grep -q "^energy " && echo "rock: the spline command runs"
 
 # make test-compat: the module built against Lua 5.3, 5.1 and LuaJIT 2.1
 # (src/lua_compat.h), and the busted specs under each.
@@ -254,8 +259,9 @@ embed: $(B)/embed_host
 	@./$(B)/embed_host examples/embed/level.lua lua \
 	  && echo "embed: 1 passed, 0 failed"
 
-# The pictures: examples/plot.lua writes SVGs; `make pictures` renders the
-# committed PNGs (Debian's librsvg2-bin); `make test` checks the script runs.
+# The pictures: examples/plot.lua writes SVGs, and `spline compare` the
+# README's contact sheet; `make pictures` renders the committed PNGs
+# (Debian's librsvg2-bin); `make test` checks the script runs.
 plots-check: module
 	@mkdir -p $(B)/plots
 	@LUA_PATH="./lua/?.lua;./lua/?/init.lua" LUA_CPATH="./$(B)/?.so" \
@@ -268,7 +274,12 @@ pictures: module
 	@sh tools/ensure-deps.sh librsvg2-bin
 	LUA_PATH="./lua/?.lua;./lua/?/init.lua" LUA_CPATH="./$(B)/?.so" \
 	  $(LUA) examples/plot.lua docs/img
-	for f in docs/img/*.svg; do rsvg-convert -w 640 "$$f" -o "$${f%.svg}.png"; done
+	for f in params ends periodic rules; do \
+	  rsvg-convert -w 640 docs/img/$$f.svg -o docs/img/$$f.png; done
+	cd tests/data && $(LUA) ../../bin/spline compare points.csv \
+	  --vary param=uniform,chord,centripetal --vary tangents=c2,pchip \
+	  --width 300 --height 190 --columns 3 -o ../../docs/img/compare.svg >/dev/null
+	rsvg-convert docs/img/compare.svg -o docs/img/compare.png
 
 # ---------------------------------------------------------------- bench
 
@@ -304,13 +315,18 @@ install: all
 	install -m 644 src/spline.h $(DESTDIR)$(INCDIR)/spline.h
 	install -m 755 $(B)/spline/core.so $(DESTDIR)$(LUA_CMODDIR)/spline/core.so
 	install -m 644 $(LUA_MODS) $(DESTDIR)$(LUA_MODDIR)/spline/
+	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(LUA_MODDIR)/spline/cli
+	install -m 644 $(CLI_MODS) $(DESTDIR)$(LUA_MODDIR)/spline/cli/
+	install -m 755 bin/spline $(DESTDIR)$(BINDIR)/spline
 
 uninstall:
 	rm -f $(DESTDIR)$(LIBDIR)/pkgconfig/spline.pc \
 	  $(DESTDIR)$(LIBDIR)/libspline.a $(DESTDIR)$(LIBDIR)/libspline.so \
 	  $(DESTDIR)$(LIBDIR)/libspline.so.0 $(DESTDIR)$(INCDIR)/spline.h \
 	  $(DESTDIR)$(LUA_CMODDIR)/spline/core.so \
-	  $(LUA_MODS:lua/spline/%=$(DESTDIR)$(LUA_MODDIR)/spline/%)
+	  $(LUA_MODS:lua/spline/%=$(DESTDIR)$(LUA_MODDIR)/spline/%) \
+	  $(CLI_MODS:lua/spline/cli/%=$(DESTDIR)$(LUA_MODDIR)/spline/cli/%) \
+	  $(DESTDIR)$(BINDIR)/spline
 
 clean:
 	rm -rf $(B)

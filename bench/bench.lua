@@ -87,3 +87,53 @@ report("eval_table_1d", best(function() local r = y1:eval(ts1) end),
 report("eval_array_1d", best(function()
   y1:eval(spline.array(ts1), spline.array(N))
 end))
+
+-- The command line: a 12-variant sheet (3 parameterisations by 4 tangent
+-- rules) of a 1000-point 2-D data set, the whole `spline compare` in this
+-- process (reading, 12 fits, their metrics, the SVG written), wall time,
+-- best of 3; the target is one second (ratio < 1). The PNG line adds
+-- rsvg-convert's rendering, when it is installed.
+local function wall()
+  local p = io.popen("date +%s.%N")
+  local t = tonumber(p:read("l"))
+  p:close()
+  return t
+end
+local data = "build/bench_sheet.csv"
+do
+  local f = assert(io.open(data, "w"))
+  math.randomseed(1)
+  f:write("x,y\n")
+  for i = 1, 1000 do
+    local a = 0.02 * i
+    f:write(("%.6f,%.6f\n"):format((3 + a) * math.cos(a) + 0.05 * math.random(),
+                                   (3 + a) * math.sin(a) + 0.05 * math.random()))
+  end
+  f:close()
+end
+local main = require "spline.cli.main"
+local function sheet(out)
+  local stdout, stderr = io.stdout, io.stderr
+  local sink = { write = function() end }
+  local b = math.huge
+  for _ = 1, RUNS do
+    io.stdout, io.stderr = sink, sink
+    local t = wall()
+    local rc = main.main({ "compare", data, "--vary", "param=uniform,chord,centripetal",
+                           "--vary", "tangents=c2,pchip,catmullrom,akima", "-o", out })
+    b = math.min(b, wall() - t)
+    io.stdout, io.stderr = stdout, stderr
+    assert(rc == 0, "spline compare failed")
+  end
+  return b * 1e3
+end
+local svg_ms = sheet("build/bench_sheet.svg")
+print(("bench-lua: cli_sheet_12x1000 ours_ms=%.0f ref_ms=1000 ratio=%.2f")
+      :format(svg_ms, svg_ms / 1000))
+if os.execute("command -v rsvg-convert >/dev/null 2>&1") then
+  local png_ms = sheet("build/bench_sheet.png")
+  print(("bench-lua: cli_sheet_12x1000_png ours_ms=%.0f ref_ms=1000 ratio=%.2f")
+        :format(png_ms, png_ms / 1000))
+else
+  print("bench-lua: cli_sheet_12x1000_png skipped (rsvg-convert: apt-get install librsvg2-bin)")
+end

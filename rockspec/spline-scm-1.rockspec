@@ -65,6 +65,17 @@ build = {
     ["spline.recipe"] = "lua/spline/recipe.lua",
     ["spline.graph"] = "lua/spline/graph.lua",
     ["spline.svg"] = "lua/spline/svg.lua",
+    ["spline.cli.args"] = "lua/spline/cli/args.lua",
+    ["spline.cli.commands"] = "lua/spline/cli/commands.lua",
+    ["spline.cli.data"] = "lua/spline/cli/data.lua",
+    ["spline.cli.fail"] = "lua/spline/cli/fail.lua",
+    ["spline.cli.fitopts"] = "lua/spline/cli/fitopts.lua",
+    ["spline.cli.main"] = "lua/spline/cli/main.lua",
+    ["spline.cli.metrics"] = "lua/spline/cli/metrics.lua",
+    ["spline.cli.report"] = "lua/spline/cli/report.lua",
+  },
+  install = {
+    bin = { spline = "bin/spline" },  -- the command (docs/cli.md)
   },
 }
 test_dependencies = { "busted" }

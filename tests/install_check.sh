@@ -1,7 +1,8 @@
 #!/bin/sh
 # install_check.sh MAKE LUA -- install into a staging tree, then build a C
 # program against the installed library through pkg-config, compile the
-# header as C++, and require the installed Lua module.
+# header as C++, require the installed Lua module, and run the installed
+# `spline` command.
 set -e
 MAKE=${1:-make}
 LUA=${2:-lua5.4}
@@ -23,6 +24,10 @@ LD_LIBRARY_PATH="$stage/usr/lib" ./build/header_check
   LUA_CPATH="$stage/usr/lib/lua/5.4/?.so" \
   $LUA -e 'local s = require("spline").fit({{0,0},{1,1},{2,0}}, {ends = "bessel"})
            assert(#s == 3 and s:length() > 2)')
+(cd /tmp && LUA_PATH="$stage/usr/share/lua/5.4/?.lua;$stage/usr/share/lua/5.4/?/init.lua" \
+  LUA_CPATH="$stage/usr/lib/lua/5.4/?.so" \
+  "$stage/usr/bin/spline" metrics "$OLDPWD/tests/data/points.csv") \
+  | grep -q "^energy " || { echo "the installed spline command did not run"; exit 1; }
 $MAKE --no-print-directory -s uninstall DESTDIR="$stage" PREFIX=/usr
 left=$(find "$stage" -type f | wc -l)
 [ "$left" -eq 0 ] || { echo "uninstall left $left files"; exit 1; }

@@ -63,8 +63,12 @@ local O = {
                .. "standard output."
       end
       local default = cmd == "plot" and "DATA.svg"
-                      or cmd == "run" and "EXPERIMENT.svg (beside it)"
-                      or "DATA.compare.svg"
+                      or cmd == "run" and "EXPERIMENT.svg (the file's name "
+                                          .. "without .lua)"
+                      or cmd == "compare" and "DATA.compare.svg"
+                      or "DATA.svg (plot), DATA.compare.svg (compare), "
+                         .. "EXPERIMENT.svg (run); sample writes CSV, to "
+                         .. "standard output by default"
       return "The picture to write: a name ending in .svg or .png (PNG is "
              .. "rendered by rsvg-convert, Debian's librsvg2-bin), or - for "
              .. "SVG on standard output. Default: " .. default .. "."
@@ -429,10 +433,10 @@ function args.help(name)
       out[#out + 1] = "    e.g. " .. c.example
     end
     out[#out + 1] = ""
-    out[#out + 1] = "DATA is CSV, TSV or whitespace columns (a header line "
-                    .. "optional, # comments), or JSON; - reads standard "
-                    .. "input. Exit status: 0 done, 1 bad data, 2 bad usage, "
-                    .. "3 internal error."
+    out[#out + 1] = wrap("DATA is CSV, TSV or whitespace columns (a header "
+                         .. "line optional, # comments), or JSON; - reads "
+                         .. "standard input. Exit status: 0 done, 1 bad data, "
+                         .. "2 bad usage, 3 internal error.", 76, "")
   end
   local keys = {}
   for _, c in ipairs(cmds) do

@@ -56,8 +56,8 @@ local function read_table(name, text)
       local fields, cols = split(line, delim)
       if width == nil then
         width = #fields
-        for _, f in ipairs(fields) do
-          if not number(f) then header, header_line = fields, lineno break end
+        for _, f in ipairs(fields) do  -- a word that is no number at all
+          if not tonumber(f) then header, header_line = fields, lineno break end
         end
       end
       if fields ~= header then
