@@ -207,11 +207,14 @@ VALGRIND = valgrind -q --error-exitcode=9 --leak-check=full \
            --errors-for-leak-kinds=definite,indirect \
            --show-leak-kinds=definite,indirect
 MEMCHECK_TESTS = $(filter-out $(B)/test_big,$(C_TEST_BIN)) $(B)/test_lua_oom
+# The spline command's specs run programs that are not ours: PNG rendering
+# (librsvg, whose own allocations valgrind reports) and the shell's tools.
+VALGRIND_SKIP = --trace-children-skip='*/rsvg-convert,*/stat,*/sleep,*/date'
 
 memcheck: all $(MEMCHECK_TESTS)
 	@sh tools/ensure-deps.sh $(TEST_PKGS) valgrind
 	@sh tools/run-tests.sh $(MEMCHECK_TESTS:%="$(VALGRIND) ./%") \
-	  "$(VALGRIND) --trace-children=yes $(BUSTED) --lua=$(LUA) tests/spec"
+	  "$(VALGRIND) --trace-children=yes $(VALGRIND_SKIP) $(BUSTED) --lua=$(LUA) tests/spec"
 
 # make fuzz: the libFuzzer target (fuzz/fuzz_spline.c) with ASan and UBSan,
 # from a copy of the committed seed corpus, for FUZZ_SECONDS.

@@ -5,7 +5,8 @@
 -- scaled apart; a 2-D one as it is, x and y on one scale; a 3-D one as its
 -- three projections (xy, xz, yz) side by side in one panel. Every panel of
 -- a sheet has the same scale, so variants compare by eye. Used by
--- examples/plot.lua and the `spline` command (bin/spline).
+-- examples/plot.lua and the `spline` command (bin/spline). Like the rest of
+-- the module it runs under Lua 5.1, 5.3, 5.4 and LuaJIT.
 --
 --   local text = svg.sheet {
 --     title = "...", columns = 3, width = 400, height = 300,
@@ -38,7 +39,7 @@ local function ticks(a, b, count)
   local span = b - a
   if not (span > 0) then return {} end
   local raw = span / count
-  local p = 10 ^ math.floor(math.log(raw, 10))
+  local p = 10 ^ math.floor(math.log(raw) / math.log(10))
   local step = p
   for _, m in ipairs { 1, 2, 5, 10 } do
     if m * p >= raw then step = m * p break end
@@ -138,7 +139,7 @@ local function axes(out, x0, y0, w, h, unmap, count)
                         .. '%s</text>', px, y0 + h, px, y0 + h + 4, px,
                         y0 + h + 13, label_of(v))
   end
-  for _, v in ipairs(ticks(ya, yb, math.max(2, count * h // w))) do
+  for _, v in ipairs(ticks(ya, yb, math.max(2, math.floor(count * h / w)))) do
     local py = y0 + h - h * (v - ya) / (yb - ya)
     out[#out + 1] = fmt('<line x1="%.1f" y1="%.1f" x2="%.1f" y2="%.1f" '
                         .. 'stroke="#ccc"/><text x="%.1f" y="%.1f" '
@@ -278,7 +279,7 @@ function svg.sheet(spec)
   end
   if #defs > 0 then out[#out + 1] = "<defs>" .. table.concat(defs) .. "</defs>" end
   for p, panel in ipairs(spec.panels) do
-    local col, row = (p - 1) % columns, (p - 1) // columns
+    local col, row = (p - 1) % columns, math.floor((p - 1) / columns)
     local px = MARGIN + col * (cell_w + GAP)
     local py = top + row * (cell_h + GAP)
     local lines, legend = panel_layout(panel, spec)
@@ -303,7 +304,7 @@ function svg.sheet(spec)
     for q, pr in ipairs(projections) do
       local ax = px + left + (q - 1) * (w + sub_gap)
       local map, unmap = mapper(box[q], ax, ay, w, h, sx, sy)
-      if axes_on then axes(out, ax, ay, w, h, unmap, math.max(2, w // 80)) end
+      if axes_on then axes(out, ax, ay, w, h, unmap, math.max(2, math.floor(w / 80))) end
       if np > 1 then
         out[#out + 1] = fmt('<text x="%.1f" y="%.1f" fill="#777" '
                             .. 'font-size="11">%s%s</text>', ax + 4, ay + 13,
@@ -326,7 +327,7 @@ function svg.sheet(spec)
         end
       end
     end
-    local sy0 = ay + h + (axes_on and AXES_BOTTOM or 0) + STRIP // 2
+    local sy0 = ay + h + (axes_on and AXES_BOTTOM or 0) + STRIP / 2
     for _, c in ipairs(panel.curves or {}) do
       if c.knots then
         strip(out, c, px + left, sy0, cell_w - left)

@@ -10,6 +10,13 @@ local graph = require "spline.graph"
 local support = require "support"
 local near = support.near
 
+if _VERSION ~= "Lua 5.4" or jit then  -- make test-compat
+  describe("the spline command", function()
+    pending("is a Lua 5.4 script: its specs run under Lua 5.4")
+  end)
+  return
+end
+
 local OUT = "build/cli"
 os.execute("mkdir -p " .. OUT .. "/empty")
 
@@ -459,6 +466,11 @@ describe("bad data", function()
       assert.are.equal("spline: tests/data/" .. case[2] .. "\n", err)
       assert.are.equal(1, rc)
     end
+    local _, err, rc = run("plot tests/data/four.txt -o " .. OUT .. "/four.svg")
+    assert.are.equal("spline: tests/data/four.txt:3:7: 4 columns of points; a "
+                     .. "picture shows 1, 2 or 3 (choose them with --cols)\n", err)
+    assert.are.equal(1, rc)
+    assert.are.equal(0, select(3, run("metrics tests/data/four.txt")))
   end)
 end)
 

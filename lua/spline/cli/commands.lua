@@ -149,6 +149,15 @@ local function read_data(r)
   return data.read(r.operand, { cols = r.cols, knots_col = r.knots_col })
 end
 
+-- Data a picture can show: 1, 2 or 3 coordinates.
+local function drawable(d)
+  if d.dim <= 3 then return d end
+  local at = d.where and d.where[1]
+  fail.data("%s:%d:%d: %d columns of points; a picture shows 1, 2 or 3 "
+            .. "(choose them with --cols)", d.name, at and at.line or 1,
+            at and at.cols[4] or 1, d.dim)
+end
+
 local function describe(d)
   return ("%s: %d points, %d-D"):format(d.name, #d.points, d.dim)
 end
@@ -163,7 +172,7 @@ end
 
 --- spline plot DATA
 function commands.plot(r)
-  local d = read_data(r)
+  local d = drawable(read_data(r))
   local s = fit(d, data_opts(fitopts.build(r.fit, d.dim), d))
   local label = fixed_label(r)
   local v = { name = label ~= "" and label or "defaults", s = s, m = metrics.of(s) }
@@ -192,7 +201,7 @@ end
 
 --- spline compare DATA --vary KEY=V1,V2 ...
 function commands.compare(r)
-  local d = read_data(r)
+  local d = drawable(read_data(r))
   local variants = {}
   for i, c in ipairs(combinations(r)) do
     local s = fit(d, data_opts(fitopts.build(c.values, d.dim), d))
@@ -318,6 +327,7 @@ function commands.run(r)
     d = { name = path, points = e.data,
           dim = type(first) == "table" and #first or 1 }
   end
+  drawable(d)
   local variants = {}
   for i, v in ipairs(e.variants) do
     local opts = copy(v)
