@@ -161,15 +161,25 @@ local function polyline(out, pts, map, a, b, color, width)
 end
 
 -- Dots at the points: smaller and fainter the more there are, so that a
--- thousand do not hide the curve.
+-- thousand do not hide the curve; past 200, one path of them all (a
+-- renderer draws that far faster than as many circles).
 local function markers(out, pts, map, a, b, color)
-  local r = #pts <= 50 and 4 or #pts <= 200 and 2.5 or 1.2
-  local style = #pts <= 200 and "" or ' fill-opacity="0.5"'
-  for _, p in ipairs(pts) do
-    local x, y = map(p[a], p[b])
-    out[#out + 1] = fmt('<circle cx="%.1f" cy="%.1f" r="%g" fill="%s"%s/>',
-                        x, y, r, color, style)
+  if #pts <= 200 then
+    local r = #pts <= 50 and 4 or 2.5
+    for _, p in ipairs(pts) do
+      local x, y = map(p[a], p[b])
+      out[#out + 1] = fmt('<circle cx="%.1f" cy="%.1f" r="%g" fill="%s"/>',
+                          x, y, r, color)
+    end
+    return
   end
+  local d = {}
+  for k, p in ipairs(pts) do
+    local x, y = map(p[a], p[b])
+    d[k] = fmt("M%.1f,%.1fm-1.2,0a1.2,1.2 0 1,0 2.4,0a1.2,1.2 0 1,0 -2.4,0", x, y)
+  end
+  out[#out + 1] = fmt('<path d="%s" fill="%s" fill-opacity="0.5"/>',
+                      table.concat(d), color)
 end
 
 local function arrows(out, c, map, a, b, sx, sy, most, marker)
