@@ -18,7 +18,7 @@ fitopts.KEYS = { "param", "ends", "tangents", "tension", "continuity",
                  "bias", "extrapolate" }
 
 -- Other spellings of the core's names that read better on a command
--- line: the end kind with a tangent value is "clamped" in docs/math.md.
+-- line: the end kind with a tangent value is SPL_END_CLAMPED in spline.h.
 local ALIASES = { clamped = "tangent" }
 
 local function by_index(t)
