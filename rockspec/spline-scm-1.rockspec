@@ -50,6 +50,8 @@ build = {
         "src/spl_status.c",
         "src/spl_tridiag.c",
         "src/spl_yx.c",
+        "src/spl_energy.c",
+        "src/spl_curvmax.c",
       },
       incdirs = { "src" },
       libraries = { "m" },
@@ -62,6 +64,19 @@ build = {
     ["spline.presets"] = "lua/spline/presets.lua",
     ["spline.recipe"] = "lua/spline/recipe.lua",
     ["spline.view"] = "lua/spline/view.lua",
+    ["spline.graph"] = "lua/spline/graph.lua",
+    ["spline.svg"] = "lua/spline/svg.lua",
+    ["spline.cli.args"] = "lua/spline/cli/args.lua",
+    ["spline.cli.commands"] = "lua/spline/cli/commands.lua",
+    ["spline.cli.data"] = "lua/spline/cli/data.lua",
+    ["spline.cli.fail"] = "lua/spline/cli/fail.lua",
+    ["spline.cli.fitopts"] = "lua/spline/cli/fitopts.lua",
+    ["spline.cli.main"] = "lua/spline/cli/main.lua",
+    ["spline.cli.metrics"] = "lua/spline/cli/metrics.lua",
+    ["spline.cli.report"] = "lua/spline/cli/report.lua",
+  },
+  install = {
+    bin = { spline = "bin/spline" },  -- the command (docs/cli.md)
   },
 }
 test_dependencies = { "busted" }
