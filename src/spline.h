@@ -433,20 +433,34 @@ SPL_API spl_code spl_locate (const spl_spline *s, double t, size_t *seg,
 ** Geometry (never allocates; splines of d <= 64)
 ** ---------------------------------------------------------------------- */
 
-/* The arc length between t0 and t1 (either order, both in the domain), by
-** adaptive 8-point Gauss-Legendre per segment: relative error below 1e-12.
+/* The arc length between t0 and t1 (either order, both in the domain).
+** Each segment is split where its speed has extrema (docs/math.md, "Arc
+** length"): in 1-D the length is then the exact total variation, in d >= 2
+** adaptive 8-point Gauss-Legendre over the pieces. Error below 1e-12 of
+** the length of the segments the range touches (so relative 1e-12 for
+** the whole curve); measured at most 3e-15. From T_1 it never decreases
+** in t and at a knot equals the table's entry.
 ** @return SPL_OK, SPL_EDOMAIN, SPL_ESTATE, SPL_EARG */
 SPL_API spl_code spl_length (const spl_spline *s, double t0, double t1,
                              double *len, spl_status *st);
 
 /* Cumulative arc length at each knot into cum[0..n-1] (cum[0] = 0,
-** cum[n-1] the whole length): the table spl_at_length searches. */
+** cum[n-1] the whole length, summed with compensation; never decreasing):
+** the table spl_at_length searches. Same bound as spl_length. */
 SPL_API spl_code spl_length_table (const spl_spline *s, double *cum,
                                    spl_status *st);
 
-/* The t at which the arc length from T_1 is L (0 <= L <= cum[n-1]): binary
-** search in the table, then Newton's method safeguarded by bisection, to
-** 1e-14 of the segment's length. @return SPL_OK, SPL_EDOMAIN */
+/* The t at which the arc length from T_1 is L, with cum from
+** spl_length_table and W = cum[n-1] the curve's length: binary search in
+** the table, then Newton's method safeguarded by bisection inside one cell
+** of the quadrature, so that spl_length(T_1, t) is L within 8 DBL_EPSILON
+** W. The ends: L within 4 DBL_EPSILON W of 0 gives T_1 exactly, within
+** that of W gives T_n exactly, whatever zero-length segments (a hold) lie
+** next to them; elsewhere a distance held over a stretch of zero length
+** gives the stretch's first t. L outside [-4 DBL_EPSILON W, W + 4
+** DBL_EPSILON W] is SPL_EDOMAIN (field SPL_FIELD_DISTANCE, value L; the
+** message prints both numbers to 17 digits).
+** @return SPL_OK, SPL_EDOMAIN, SPL_ESTATE, SPL_EARG */
 SPL_API spl_code spl_at_length (const spl_spline *s, const double *cum,
                                 double L, double *t, spl_status *st);
 

@@ -47,7 +47,7 @@ static void at_length_inverts_length (void **state) {
     assert_near(len, L, 1e-12);
   }
   assert_fails(spl_at_length(s, cum, -0.5, &t, &st), st, SPL_EDOMAIN,
-               "the distance -0.5 is outside [0, 13.6292]");
+               "the distance -0.5 is outside [0, 13.6291878791");
   assert_fails(spl_at_length(s, cum, 14.0, &t, &st), st, SPL_EDOMAIN,
                "outside [0,");
   assert_fails(spl_length(s, -1.0, 2.0, &len, &st), st, SPL_EDOMAIN,

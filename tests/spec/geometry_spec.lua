@@ -55,7 +55,7 @@ describe("arc length", function()
 
   it("rejects a distance outside [0, length]", function()
     fails_with("bad argument #1 to 'at_length' (the distance -1 is outside "
-               .. "[0, 13.6292]", function() return s:at_length(-1) end)
+               .. "[0, 13.6291878791", function() return s:at_length(-1) end)
     fails_with("the distance 20 is outside", function()
       return s:by_length():eval(20)
     end)
