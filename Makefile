@@ -219,9 +219,14 @@ memcheck: all $(MEMCHECK_TESTS)
 	  "$(VALGRIND) --trace-children=yes $(VALGRIND_SKIP) $(BUSTED) --lua=$(LUA) tests/spec"
 
 # make fuzz: the libFuzzer target (fuzz/fuzz_spline.c) with ASan and UBSan,
-# from a copy of the committed seed corpus, for FUZZ_SECONDS.
+# from a copy of the committed seed corpus, for FUZZ_SECONDS; then the Lua
+# API's differential fuzzer for FUZZ_LUA_CASES cases.
 FUZZ_SECONDS ?= 60
 FUZZ_CC ?= clang
+# the Lua API's differential fuzzer (tests/spec/fuzz_spec.lua): make test
+# runs 300 cases; make fuzz this many, from a seed that changes daily
+FUZZ_LUA_CASES ?= 3000
+FUZZ_LUA_SEED ?= $(shell date +%j)
 
 fuzz:
 	@sh tools/ensure-deps.sh clang libclang-rt-14-dev
@@ -234,6 +239,8 @@ fuzz:
 	  -artifact_prefix=$(B)/ $(B)/fuzz-corpus fuzz/corpus 2>&1 \
 	  | tee $(B)/fuzz.log | grep -E "^(#[0-9]+ *(INITED|DONE)|Done|stat::number_of_executed_units|==|SUMMARY)" ; \
 	  grep -q "^Done" $(B)/fuzz.log && echo "fuzz: 1 passed, 0 failed"
+	@SPLINE_FUZZ_CASES=$(FUZZ_LUA_CASES) SPLINE_FUZZ_SEED=$(FUZZ_LUA_SEED) \
+	  $(BUSTED) --lua=$(LUA) tests/spec/fuzz_spec.lua
 
 # make env: the shell lines that let lua5.4 find the module in this
 # checkout (eval "$(make -s env)"); tools/check-env.sh tests them.

@@ -281,3 +281,28 @@ describe("parameters at the ends of the domain", function()
                function() e:eval(t1 * 1.001) end)
   end)
 end)
+
+describe("distances at the ends of the curve", function()
+  it("within a few ulps of 0 or the length are the ends, also beside "
+     .. "segments of no length", function()
+    local s = spline.fit(PATH)
+    local t0, t1 = s:domain()
+    local L = s:length()
+    assert.are.equal(t1, s:at_length(L))
+    assert.are.equal(t1, s:at_length(L * (1 + 2 ^ -52)))
+    assert.are.equal(t1, s:at_length(L * 3 / 3))
+    assert.are.equal(t0, s:at_length(0))
+    local last = s:sample(7, "length")[7]
+    near(last, PATH[#PATH], 0)
+    fails_with(("the distance %.17g is outside [0, %.17g]"):format(L * (1 + 1e-10), L),
+               function() s:at_length(L * (1 + 1e-10)) end)
+    -- a keyframe track that holds at its start and its end
+    local hold = spline.fit({ 0, 0, 1, 1 }, { knots = { 0, 1, 2, 3 },
+                                              tangents = "pchip" })
+    assert.are.equal(1, hold:length())
+    assert.are.equal(0, hold:at_length(0))
+    assert.are.equal(3, hold:at_length(hold:length()))
+    local view = hold:by_length()
+    near(view:eval(view:length()), 1, 0)
+  end)
+end)
