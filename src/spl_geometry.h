@@ -1,7 +1,8 @@
 /*
-** spl_geometry.h -- layer 7: what the geometric queries (spl_length.c,
-** spl_bounds.c) share: their stack buffers hold 4 coefficients of up to
-** SPL__GEOM_MAX_D coordinates. Not installed.
+** spl_geometry.h -- layers 7 and 8: what the geometric queries
+** (spl_length.c, spl_bounds.c, spl_bvh.c, spl_frames.c, spl_tess.c) share:
+** their stack buffers hold 4 coefficients of up to SPL__GEOM_MAX_D
+** coordinates; the exact box of a segment. Not installed.
 */
 #ifndef SPL_GEOMETRY_H
 #define SPL_GEOMETRY_H
@@ -21,5 +22,10 @@ static inline spl_code spl__check_geometry (const spl_spline *s,
                      SPL__GEOM_MAX_D, s->d);
   return SPL_OK;
 }
+
+/* Segment k's exact box merged into lo[d]/hi[d] (which the caller
+** initialised, to +-INFINITY for the box alone): spl_bounds.c. */
+void spl__segment_box (const spl_spline *s, size_t k, double *lo,
+                       double *hi);
 
 #endif

@@ -91,8 +91,19 @@ typedef enum spl_field {
   SPL_FIELD_DISTANCE,     /* an arc length asked for                          */
   SPL_FIELD_QUERY,        /* a query point or value (closest, roots)          */
   SPL_FIELD_OUTPUT,       /* an output pointer                                */
-  SPL_FIELD_MEMORY        /* a caller's block: NULL, too small, misaligned,
+  SPL_FIELD_MEMORY,       /* a caller's block: NULL, too small, misaligned,
                              or not a spline                                  */
+  SPL_FIELD_RANGE,        /* a parameter range {t0, t1} (closest)             */
+  SPL_FIELD_HINT,         /* a hint t (closest)                               */
+  SPL_FIELD_BVH,          /* a bounding-volume hierarchy: NULL or not built
+                             for this spline                                  */
+  SPL_FIELD_NORMAL,       /* a normal vector (frames, crossings)              */
+  SPL_FIELD_UP,           /* an up vector (frames)                            */
+  SPL_FIELD_ROLL,         /* roll angles or their spline (frames)             */
+  SPL_FIELD_FRAMES,       /* a frame table, or frame options                  */
+  SPL_FIELD_WIDTH,        /* a ribbon's width                                 */
+  SPL_FIELD_TOLERANCE,    /* a distance tolerance (flatten, ribbon)           */
+  SPL_FIELD_COUNT         /* a number of samples m                            */
 } spl_field;
 
 /* What spl_status.index counts. */
@@ -461,8 +472,9 @@ SPL_API spl_code spl_bounds (const spl_spline *s, size_t k, double *lo,
 ** minimum, from every root of (P(u) - q) . P'(u) per segment. boxes is
 ** NULL (every segment is solved) or what spl_boxes filled: then groups and
 ** segments whose box is farther than the best so far are skipped, so a
-** query on a long curve solves few segments. @return SPL_OK, SPL_EARG,
-** SPL_ENONFINITE (q) */
+** query on a long curve solves few segments. spl_closest_opts with a
+** hierarchy (below) is faster on long curves and takes a range and a hint.
+** @return SPL_OK, SPL_EARG, SPL_ENONFINITE (q) */
 SPL_API spl_code spl_closest (const spl_spline *s, const double *q,
                               const double *boxes, double *t, double *dist,
                               spl_status *st);
@@ -531,6 +543,199 @@ SPL_API void spl_recipe (const spl_spline *s, spl_fit_opts *opts);
 ** order-th derivatives with respect to u (order 0..3).
 ** @return SPL_OK, SPL_EARG (order), SPL_ENONFINITE (u or h not finite) */
 SPL_API spl_code spl_blend (double u, double h, int order, double F[4]);
+
+/* ------------------------------------------------------------------------
+** Engine geometry: nearest points in O(log n), crossings, frames with roll,
+** up and closing, tessellation and ribbons. As everywhere: sizes are
+** asked for first, memory is the caller's, nothing allocates, and a
+** spline is only read (so threads may query one spline at once). d <= 64.
+** ---------------------------------------------------------------------- */
+
+/* A bounding-volume hierarchy over a spline's n-1 segments: every
+** segment's exact box (spl_bounds), then the union of each pair, up to one
+** root (a tree over index ranges: a curve's neighbouring segments are
+** neighbours in space). spl_bvh_size(n, d) doubles (about 4 d n); 0 when
+** n < 2, d < 1, d > 64 or on overflow. spl_bvh_build fills it in O(n).
+** A hierarchy records the n and d it was built for and is refused by a
+** spline of another shape; after any edit of the spline (a moved point
+** too) build it again. */
+SPL_API size_t spl_bvh_size (size_t n, size_t d);
+SPL_API spl_code spl_bvh_build (const spl_spline *s, double *bvh,
+                                spl_status *st);
+
+/* What a nearest-point query may add. Zeroed: none. */
+typedef struct spl_near_opts {
+  const double *range;  /* NULL, or {t0, t1} with T_1 <= t0 <= t1 <= T_n:
+                           the answer is the minimum over that interval
+                           (its ends are candidates); no wrapping */
+  const double *hint;   /* NULL, or a finite t, typically the previous
+                           answer: its segment is solved first. The answer
+                           is the same; the work is less when the query
+                           moved little. Wrapped on a closed curve, clamped
+                           into the domain and the range */
+  int chain;            /* spl_closest_many: each query after the first is
+                           hinted with the answer before it */
+} spl_near_opts;
+
+/* The point of the curve nearest to q[d], over the domain or o->range:
+** its t, its distance and (point not NULL) the point itself, d doubles.
+** The global minimum, exact up to rounding: bvh (from spl_bvh_build, or
+** NULL to solve every segment) prunes every node whose box is farther
+** than the best so far, and each remaining segment is solved exactly
+** (Newton's method where its squared distance is provably convex, every
+** root of the quintic otherwise). O(log n) on ordinary curves. Of
+** equidistant points, the one of smallest t. o may be NULL.
+** @return SPL_OK, SPL_EARG (bvh of another shape), SPL_ENONFINITE (q),
+**         SPL_EDOMAIN (range not finite, t0 > t1 or outside the domain;
+**         hint not finite) */
+SPL_API spl_code spl_closest_opts (const spl_spline *s, const double *bvh,
+                                   const double *q, const spl_near_opts *o,
+                                   double *t, double *dist, double *point,
+                                   spl_status *st);
+
+/* spl_closest_opts for m points qs[m*d] into ts[m], dists[m] and (if not
+** NULL) points[m*d]. On a failure st->index is the query's. */
+SPL_API spl_code spl_closest_many (const spl_spline *s, const double *bvh,
+                                   const double *qs, size_t m,
+                                   const spl_near_opts *o, double *ts,
+                                   double *dists, double *points,
+                                   spl_status *st);
+
+/* Every t in the domain where normal . P(t) = c (normal: d doubles, not
+** all zero): a plane in 3-D, a line in 2-D, a value in 1-D. Ascending
+** into ts[0..cap-1]; *count is how many there are (it may exceed cap:
+** call again with more room). Roots of one cubic per segment, exact up to
+** rounding; bvh (or NULL) skips every subtree whose box the plane misses.
+** A crossing at a knot is reported once, so is the closing point of a
+** closed curve; a stretch of segments lying in the plane is reported once,
+** by its start. @return SPL_OK, SPL_EARG, SPL_ENONFINITE */
+SPL_API spl_code spl_crossings (const spl_spline *s, const double *bvh,
+                                const double *normal, double c, double *ts,
+                                size_t cap, size_t *count, spl_status *st);
+
+/* A frame (a pose on the curve): the unit tangent T, the normal N and the
+** binormal B = T x N.
+** For d = 2 the third coordinates are 0, N is the left normal and B is
+** (0, 0, 1). */
+typedef struct spl_pose {
+  double t;
+  double point[3], tangent[3], normal[3], binormal[3];
+} spl_pose;
+
+typedef enum spl_closing {
+  SPL_CLOSE_AUTO = 0,  /* closed frames on a periodic curve    (default) */
+  SPL_CLOSE_NO,        /* the plain RMF, also on a periodic curve         */
+  SPL_CLOSE_YES        /* closed frames; SPL_EARG on an open curve        */
+} spl_closing;
+
+/* How frames are made (d = 3; a 2-D curve's frames take none but closed).
+** Zeroed: rotation-minimising frames from the Frenet normal, closed on a
+** periodic curve. docs/math.md, "Frames: roll, up and closing". */
+typedef struct spl_frame_opts {
+  const double *normal;    /* the first frame's normal (3 doubles), made
+                              perpendicular to the first tangent; NULL: the
+                              Frenet normal there, or on a straight stretch
+                              the x (or y) axis made perpendicular */
+  const double *up;        /* NULL, or 3 doubles: every normal is up made
+                              perpendicular to the tangent; where less than
+                              1e-6 of |up| is left (the tangent parallel to
+                              up) the frame is carried from the last good
+                              one by double reflection. Excludes normal;
+                              frames made this way are not closed */
+  const spl_spline *roll;  /* NULL, or a 1-D spline of roll angles (radians)
+                              over the curve's domain (spl_roll_opts makes
+                              the options of one through the curve's
+                              points): an angle a turns N into
+                              cos(a) N + sin(a) B */
+  const double *angles;    /* NULL, or one more roll angle per frame: m for
+                              spl_frames, 1 for spl_frame, count for
+                              spl_ribbon */
+  spl_closing closed;      /* closing (RMF on a periodic curve): the loop's
+                              twist phi is spread as a roll of phi s / L, s
+                              the arc length, so the last frame is the
+                              first */
+} spl_frame_opts;
+
+/* The fit options of a roll spline for s: fit n angles (one per point of
+** s; on a closed curve the last equal to the first) as a 1-D spline with
+** these (s's knots, the C2 rule, natural ends, or periodic ones when s is
+** periodic), and pass it as spl_frame_opts.roll. o->knots points into s. */
+SPL_API void spl_roll_opts (const spl_spline *s, spl_fit_opts *o);
+
+/* m frames at ts[0..m-1] (ascending; finite) into out[m]. The
+** rotation-minimising frame is carried from each sample to the next by
+** double reflection (Wang et al. 2008), so it depends on the samples: ask
+** for enough of them. cum (spl_length_table) is needed for closed frames,
+** may be NULL otherwise. Closing makes the last frame the first when ts
+** run from T_1 to T_n. @return SPL_OK, SPL_EARG (d not 2 or 3, options),
+** SPL_ENONFINITE (a vector), SPL_EDOMAIN (a t not finite) */
+SPL_API spl_code spl_frames (const spl_spline *s, const double *cum,
+                             const double *ts, size_t m,
+                             const spl_frame_opts *o, spl_pose *out,
+                             spl_status *st);
+
+/* The frame at any t, for an object on the rail, through a table of the
+** rotation-minimising frame at the knots (spl_frame_table_size(n)
+** doubles, built once per spline and first normal: o's normal is read,
+** its other fields are not), carried 8 steps per segment: agrees with
+** spl_frames of many samples to the accuracy of the double reflection,
+** and closes exactly. t wraps on a closed curve. In up mode table may be
+** NULL. cum as for spl_frames. @return as spl_frames, and SPL_EDOMAIN for
+** t outside an open curve's domain */
+SPL_API size_t spl_frame_table_size (size_t n);
+SPL_API spl_code spl_frame_table (const spl_spline *s,
+                                  const spl_frame_opts *o, double *table,
+                                  spl_status *st);
+SPL_API spl_code spl_frame (const spl_spline *s, const double *cum,
+                            const double *table, double t,
+                            const spl_frame_opts *o, spl_pose *out,
+                            spl_status *st);
+
+/* m >= 2 samples evenly spaced in arc length, the first and the last at
+** the domain's ends: their t into ts[m] and their points into points[m*d]
+** (either may be NULL; the last point is P_n exactly). cum from
+** spl_length_table. @return SPL_OK, SPL_EARG (m < 2) */
+SPL_API spl_code spl_sample_length (const spl_spline *s, const double *cum,
+                                    size_t m, double *ts, double *points,
+                                    spl_status *st);
+
+/* A polyline within distance tol of the curve: its points into
+** points[cap*d] and their t into ts[cap] (either may be NULL); *count is
+** how many there are (call with cap = 0 to learn it). Each segment is
+** halved until the inner Bezier control points of every piece lie within
+** tol of its chord (at most 40 levels). tol must be at least 1e-10 of the
+** curve's size (its box's diagonal): below that rounding in the control
+** points is of the order of tol. @return SPL_OK, SPL_EARG (tol) */
+SPL_API spl_code spl_flatten (const spl_spline *s, double tol, double *ts,
+                              double *points, size_t cap, size_t *count,
+                              spl_status *st);
+
+/* The curve cut at t (strictly inside the domain) into two splines that
+** trace it exactly: the user's knots and given tangents, the pieces of s
+** on either side (a new point at t, unless t is a knot). spl_split_size
+** gives the two blocks' byte counts; spl_split places them in mem_left
+** and mem_right (aligned for double) as placed splines that own nothing.
+** @return SPL_OK, SPL_EDOMAIN (t), SPL_ESIZE (a block too small) */
+SPL_API spl_code spl_split_size (const spl_spline *s, double t, size_t *left,
+                                 size_t *right, spl_status *st);
+SPL_API spl_code spl_split (const spl_spline *s, double t, void *mem_left,
+                            size_t size_left, void *mem_right,
+                            size_t size_right, spl_spline **left,
+                            spl_spline **right, spl_status *st);
+
+/* A ribbon for road and rail meshes (d = 2 or 3): the curve flattened to
+** tol (spl_flatten), a frame at each point (spl_frames' options; closed
+** frames on a closed curve), and the edges width/2 to either side: left =
+** P + width/2 (N x T) in 3-D (left of forward T with N up), P + width/2 N
+** in 2-D (N the left normal); right the other side. Into ts[cap],
+** left[cap*d], right[cap*d]; *count is how many (cap = 0 first to learn
+** it). A closed ribbon repeats its first edge points at the end.
+** @return SPL_OK, SPL_EARG (width <= 0, tol, options) */
+SPL_API spl_code spl_ribbon (const spl_spline *s, const double *cum,
+                             double width, double tol,
+                             const spl_frame_opts *o, double *ts,
+                             double *left, double *right, size_t cap,
+                             size_t *count, spl_status *st);
 
 #ifdef __cplusplus
 }
