@@ -7,6 +7,7 @@
 **   lua_edit.c     set, insert, remove, append, and adopt for the Lua layer
 **   lua_opts.c     option tables into spl_fit_opts; statuses into messages
 **   lua_geom.c     the geometry methods
+**   lua_rail.c     frames, ribbons and split (objects on a rail)
 **   lua_recipe.c   s:recipe()
 **   lua_array.c    spline.array
 **   lua_util.c     argument errors, reading and pushing points
@@ -36,7 +37,7 @@ typedef struct lspline {
 } lspline;
 
 enum { LSPL_UV_LABEL = 1, LSPL_UV_BLOCK, LSPL_NUV = 2 };
-#define LSPL_BLOCK_NUV 2
+#define LSPL_BLOCK_NUV 3  /* the length table, the hierarchy, the frame table */
 
 #define tolspline(L, i) lspl_checkspline(L, i)
 #define tospline(L, i) (tolspline(L, i)->s)
@@ -102,10 +103,23 @@ extern const luaL_Reg lspl_object_functions[];
 extern const luaL_Reg lspl_edit_methods[];
 extern const luaL_Reg lspl_edit_functions[];
 
-/* lua_geom.c: the geometry methods; the cached length table and boxes of
-** the object at index obj dropped after an edit */
+/* lua_geom.c: the geometry methods; the cached length table, hierarchy
+** and frame table of the object at index obj dropped after an edit */
 extern const luaL_Reg lspl_geometry_methods[];
 void lspl_forget_geometry (lua_State *L, int obj);
+enum { LSPL_CACHE_CUM = 1, LSPL_CACHE_BVH, LSPL_CACHE_FRAMES };
+typedef spl_code (*lspl_fill_fn) (const spl_spline *s, double *out,
+                                  spl_status *st);
+/* The array in the block's user value slot (the block held at stack index
+** blk), made by fill on first use; left on the stack. */
+const double *lspl_cached (lua_State *L, int blk, const spl_spline *s,
+                           int slot, size_t count, lspl_fill_fn fill,
+                           const char *fname);
+const double *lspl_length_table (lua_State *L, int blk, const spl_spline *s,
+                                 const char *fname);
+
+/* lua_rail.c: frames, ribbons, split */
+extern const luaL_Reg lspl_rail_methods[];
 
 /* lua_recipe.c */
 extern const luaL_Reg lspl_recipe_methods[];

@@ -1,11 +1,12 @@
 /*
 ** lua_geom.c -- the geometry methods of a spline object: length, the
-** inverse, sampling in t or in arc length, bounds, the nearest point,
-** curvature, y(x) roots and integrals. The length table and the boxes a
-** query needs are built on first use and kept as the block's own user
-** values (userdata, so the GC owns them): they go with the block, so an
-** edit that makes a new block starts without them, and a set, which
-** changes the block in place, drops them.
+** inverse, sampling in t or in arc length, bounds, the nearest point (one
+** or many), plane crossings, curvature, flattening, y(x) roots and
+** integrals. The length table, the bounding-volume hierarchy and the frame
+** table the queries need are built on first use and kept as the block's
+** own user values (userdata, so the GC owns them): they go with the
+** block, so an edit that makes a new block starts without them, and a
+** set, which changes the block in place, drops them.
 **
 ** Every method that allocates holds the block on the stack (lspl_hold)
 ** and its caches too, so that Lua code run meanwhile (a finalizer, during
@@ -16,13 +17,10 @@
 
 #include "lua_binding.h"
 
-enum { CACHE_CUM = 1, CACHE_BOXES = 2 };  /* the block's user values */
-
-
 void lspl_forget_geometry (lua_State *L, int obj) {
   int slot;
   lua_getiuservalue(L, obj, LSPL_UV_BLOCK);
-  for (slot = CACHE_CUM; slot <= CACHE_BOXES; slot++) {
+  for (slot = LSPL_CACHE_CUM; slot <= LSPL_CACHE_FRAMES; slot++) {
     lua_pushnil(L);
     lua_setiuservalue(L, -2, slot);
   }
@@ -30,16 +28,12 @@ void lspl_forget_geometry (lua_State *L, int obj) {
 }
 
 
-typedef spl_code (*fill_fn) (const spl_spline *s, double *out,
-                             spl_status *st);
-
-
 /* The cached array in user value slot of the block at stack index blk (the
 ** held block of s), made by fill on first use, left on the stack so that
 ** it lives as long as the call. */
-static const double *cached (lua_State *L, int blk, const spl_spline *s,
-                             int slot, size_t count, fill_fn fill,
-                             const char *fname) {
+const double *lspl_cached (lua_State *L, int blk, const spl_spline *s,
+                           int slot, size_t count, lspl_fill_fn fill,
+                           const char *fname) {
   double *v;
   spl_status st;
   if (lua_getiuservalue(L, blk, slot) == LUA_TUSERDATA)
@@ -54,18 +48,24 @@ static const double *cached (lua_State *L, int blk, const spl_spline *s,
 
 
 /* The cumulative length at each knot (n doubles) of the held block. */
+const double *lspl_length_table (lua_State *L, int blk, const spl_spline *s,
+                                 const char *fname) {
+  return lspl_cached(L, blk, s, LSPL_CACHE_CUM, spl_count(s),
+                     spl_length_table, fname);
+}
+
 static const double *length_table (lua_State *L, int blk,
                                    const spl_spline *s) {
-  return cached(L, blk, s, CACHE_CUM, spl_count(s), spl_length_table,
-                "length");
+  return lspl_length_table(L, blk, s, "length");
 }
 
 
-/* Every segment's box and the group boxes spl_closest prunes with. */
-static const double *boxes (lua_State *L, int blk, const spl_spline *s) {
-  return cached(L, blk, s, CACHE_BOXES,
-                spl_boxes_size(spl_count(s), spl_dim(s)), spl_boxes,
-                "closest");
+/* The bounding-volume hierarchy over the segments. */
+static const double *hierarchy (lua_State *L, int blk, const spl_spline *s,
+                                const char *fname) {
+  return lspl_cached(L, blk, s, LSPL_CACHE_BVH,
+                     spl_bvh_size(spl_count(s), spl_dim(s)), spl_bvh_build,
+                     fname);
 }
 
 
@@ -124,6 +124,8 @@ static int m_sample (lua_State *L) {
   spl_status st;
   size_t i;
   if (m < 2) return lspl_argfail(L, 1, "sample", "m must be >= 2, got %d", (int)m);
+  if ((size_t)m > ((size_t)-1 / sizeof(double)) / (d + 1))
+    return lspl_argfail(L, 1, "sample", "m is too large (%d)", (int)m);
   if (mode < 0)
     return lspl_argfail(L, 2, "sample", "unknown mode '%s' (t or length)",
                         lua_type(L, 3) == LUA_TSTRING ? lua_tostring(L, 3)
@@ -138,25 +140,24 @@ static int m_sample (lua_State *L) {
                         luaL_typename(L, 4));
   lua_settop(L, 4);
   s = lspl_hold(L);  /* index 5 */
-  if (mode == 1) cum = length_table(L, 5, s);
-  v = out ? NULL : lspl_scratch(L, d);
-  if (out == NULL) lua_createtable(L, (int)m, 0); else lua_pushvalue(L, 4);
-  for (i = 0; i < (size_t)m; i++) {
-    double *dst = out ? out->v + i * d : v;
-    double t = t0 + (t1 - t0) * ((double)i / (double)(m - 1));
-    if (mode == 1 && i > 0 && i + 1 < (size_t)m
-        && spl_at_length(s, cum, cum[n - 1] * ((double)i / (double)(m - 1)),
-                         &t, &st) != SPL_OK)
+  v = out ? NULL : lspl_scratch(L, (size_t)m * d);
+  if (mode == 1) {
+    cum = length_table(L, 5, s);
+    if (spl_sample_length(s, cum, (size_t)m, NULL, out ? out->v : v, &st)
+        != SPL_OK)
       return lspl_argfail(L, 1, "sample", "%s", st.message);
-    if (i + 1 == (size_t)m)  /* exactly the last point (closing, if periodic) */
-      memcpy(dst, spl_points(s) + (n - 1) * d, d * sizeof(double));
-    else
-      spl_eval(s, t, 0, dst, &cur, NULL);  /* t is finite and in range */
-    if (out == NULL) {
-      lspl_push_point(L, v, d);
-      lua_rawseti(L, -2, (lua_Integer)i + 1);
-    }
   }
+  else
+    for (i = 0; i < (size_t)m; i++) {
+      double *dst = (out ? out->v : v) + i * d;
+      const double t = t0 + (t1 - t0) * ((double)i / (double)(m - 1));
+      if (i + 1 == (size_t)m)  /* exactly the last point (closing, if periodic) */
+        memcpy(dst, spl_points(s) + (n - 1) * d, d * sizeof(double));
+      else
+        spl_eval(s, t, 0, dst, &cur, NULL);  /* t is finite and in range */
+    }
+  if (out != NULL) { lua_pushvalue(L, 4); return 1; }
+  lspl_push_points(L, v, (size_t)m, d);
   return 1;
 }
 
@@ -184,22 +185,177 @@ static int m_bounds (lua_State *L) {
 }
 
 
-/* s:closest(p) -> t, distance */
+/* The options of closest (at index idx, or none) into o: range = {t0, t1},
+** hint = t; range points into r. */
+static void read_near (lua_State *L, int idx, spl_near_opts *o, double *r,
+                       double *hint, const char *fname) {
+  static const char *const keys[] = {"range", "hint", NULL};
+  memset(o, 0, sizeof *o);
+  if (lua_isnoneornil(L, idx)) return;
+  if (!lua_istable(L, idx))
+    lspl_argfail(L, idx - 1, fname, "table of options expected, got %s",
+                 luaL_typename(L, idx));
+  lspl_check_keys(L, idx, keys, idx - 1, fname, "unknown option");
+  if (lspl_rawfield(L, idx, "range") != LUA_TNIL) {
+    if (!lua_istable(L, -1) || lua_rawlen(L, -1) != 2)
+      lspl_argfail(L, idx - 1, fname, "opts.range: a table of 2 numbers {t0, "
+                   "t1} expected, got %s", lua_istable(L, -1)
+                   ? lua_pushfstring(L, "%d values", (int)lua_rawlen(L, -1))
+                   : luaL_typename(L, -1));
+    r[0] = lspl_number_at(L, -1, 1, idx - 1, fname, "opts.range");
+    r[1] = lspl_number_at(L, -1, 2, idx - 1, fname, "opts.range");
+    o->range = r;
+  }
+  lua_pop(L, 1);
+  if (lspl_rawfield(L, idx, "hint") != LUA_TNIL) {
+    if (lua_type(L, -1) != LUA_TNUMBER)
+      lspl_argfail(L, idx - 1, fname, "opts.hint: number expected, got %s",
+                   luaL_typename(L, -1));
+    *hint = (double)lua_tonumber(L, -1);
+    o->hint = hint;
+  }
+  lua_pop(L, 1);
+}
+
+
+/* A failed query's message: the options' names for their fields. */
+static int near_error (lua_State *L, int arg, const char *fname,
+                       const spl_status *st) {
+  if (st->field == SPL_FIELD_RANGE || st->field == SPL_FIELD_HINT)
+    return lspl_argfail(L, arg, fname, "opts.%s", st->message);
+  return lspl_argfail(L, 1, fname, "%s", st->message);
+}
+
+
+/* s:closest(p [, opts]) -> t, distance, point */
 static int m_closest (lua_State *L) {
   const spl_spline *s;
+  spl_near_opts o;
   size_t d;
-  double *q, t, dist;
+  double *q, t, dist, r[2], hint;
   spl_status st;
-  lua_settop(L, 2);
-  s = lspl_hold(L);  /* index 3 */
+  lua_settop(L, 3);
+  s = lspl_hold(L);  /* index 4 */
   d = spl_dim(s);
-  q = lspl_scratch(L, d);
+  q = lspl_scratch(L, 2 * d);
   lspl_read_point(L, 2, d, q, 1, "closest", "point", 0);
-  if (spl_closest(s, q, boxes(L, 3, s), &t, &dist, &st) != SPL_OK)
-    return lspl_argfail(L, 1, "closest", "%s", st.message);
+  read_near(L, 3, &o, r, &hint, "closest");
+  if (spl_closest_opts(s, hierarchy(L, 4, s, "closest"), q, &o, &t, &dist,
+                       q + d, &st) != SPL_OK)
+    return near_error(L, 2, "closest", &st);
   lua_pushnumber(L, t);
   lua_pushnumber(L, dist);
+  lspl_push_point(L, q + d, d);
+  return 3;
+}
+
+
+/* s:closest_many(qs [, out]) -> ts, dists (tables of m numbers), or out: a
+** spline.array of m by 2 filled with rows (t, dist). qs is a table of
+** points or a spline.array of m by d. Each query after the first is hinted
+** with the answer before it. */
+static int m_closest_many (lua_State *L) {
+  const lspl_array *qa, *out;
+  const spl_spline *s;
+  spl_near_opts o;
+  size_t d, m, i;
+  double *qs, *ts, *ds;
+  spl_status st;
+  lua_settop(L, 3);
+  s = lspl_hold(L);  /* index 4 */
+  d = spl_dim(s);
+  qa = lspl_test_array(L, 2);
+  out = lspl_test_array(L, 3);
+  if (qa == NULL && !lua_istable(L, 2))
+    return lspl_argfail(L, 1, "closest_many", "qs: a table of points or a "
+                        "spline.array expected, got %s", luaL_typename(L, 2));
+  if (qa != NULL && qa->d != d)
+    return lspl_argfail(L, 1, "closest_many", "qs: points of dimension %d "
+                        "expected, got a spline.array of dimension %d",
+                        (int)d, (int)qa->d);
+  m = qa ? qa->m : lua_rawlen(L, 2);
+  if (out == NULL && !lua_isnil(L, 3))
+    return lspl_argfail(L, 2, "closest_many", "out: spline.array expected, "
+                        "got %s", luaL_typename(L, 3));
+  if (out != NULL && (out->m != m || out->d != 2))
+    return lspl_argfail(L, 2, "closest_many", "out is %d by %d, expected %d "
+                        "by 2", (int)out->m, (int)out->d, (int)m);
+  if (m > ((size_t)-1 / sizeof(double)) / (d + 2))
+    return lspl_argfail(L, 1, "closest_many", "too many points (%d)", (int)m);
+  qs = qa ? NULL : lspl_scratch(L, m * d);
+  ts = lspl_scratch(L, 2 * m);
+  ds = ts + m;
+  for (i = 0; qa == NULL && i < m; i++) {
+    lua_rawgeti(L, 2, (lua_Integer)i + 1);
+    lspl_read_point(L, -1, d, qs + i * d, 1, "closest_many", "qs[%d]",
+                    (int)i + 1);
+    lua_pop(L, 1);
+  }
+  memset(&o, 0, sizeof o);
+  o.chain = 1;
+  if (spl_closest_many(s, hierarchy(L, 4, s, "closest_many"),
+                       qa ? qa->v : qs, m, &o, ts, ds, NULL, &st) != SPL_OK)
+    return lspl_argfail(L, 1, "closest_many", "qs[%d]: %s", (int)st.index + 1,
+                        st.message);
+  if (out != NULL) {
+    for (i = 0; i < m; i++) {
+      ((lspl_array *)out)->v[2 * i] = ts[i];
+      ((lspl_array *)out)->v[2 * i + 1] = ds[i];
+    }
+    lua_pushvalue(L, 3);
+    return 1;
+  }
+  lspl_push_points(L, ts, m, 1);
+  lspl_push_points(L, ds, m, 1);
   return 2;
+}
+
+
+/* s:crossings(normal, c) -> every t where normal . P(t) = c, ascending */
+static int m_crossings (lua_State *L) {
+  const spl_spline *s;
+  double *nv, *ts, c;
+  size_t d, count;
+  spl_status st;
+  lua_settop(L, 3);
+  s = lspl_hold(L);  /* index 4 */
+  d = spl_dim(s);
+  nv = lspl_scratch(L, d);
+  lspl_read_point(L, 2, d, nv, 1, "crossings", "normal", 0);
+  c = lspl_checknumber(L, 3, "crossings");
+  if (spl_crossings(s, hierarchy(L, 4, s, "crossings"), nv, c, NULL, 0,
+                    &count, &st) != SPL_OK)
+    return lspl_argfail(L, st.field == SPL_FIELD_QUERY ? 2 : 1, "crossings",
+                        "%s", st.message);
+  ts = lspl_scratch(L, count);
+  spl_crossings(s, hierarchy(L, 4, s, "crossings"), nv, c, ts, count, &count,
+                NULL);
+  lspl_push_points(L, ts, count, 1);
+  return 1;
+}
+
+
+/* s:flatten(tol) -> a polyline within tol of the curve (an array of
+** points) */
+static int m_flatten (lua_State *L) {
+  const spl_spline *s;
+  double tol, *p;
+  size_t count;
+  spl_status st;
+  lua_settop(L, 2);
+  if (!lua_isnumber(L, 2))
+    return lspl_argfail(L, 1, "flatten", "tolerance must be a positive "
+                        "number, got %s", lua_isnil(L, 2) ? "nil"
+                        : lua_type(L, 2) == LUA_TSTRING ? lua_tostring(L, 2)
+                        : luaL_typename(L, 2));
+  tol = (double)lua_tonumber(L, 2);
+  s = lspl_hold(L);
+  if (spl_flatten(s, tol, NULL, NULL, 0, &count, &st) != SPL_OK)
+    return lspl_argfail(L, 1, "flatten", "%s", st.message);
+  p = lspl_scratch(L, count * spl_dim(s));
+  spl_flatten(s, tol, NULL, p, count, &count, NULL);
+  lspl_push_points(L, p, count, spl_dim(s));
+  return 1;
 }
 
 
@@ -257,6 +413,9 @@ const luaL_Reg lspl_geometry_methods[] = {
   {"sample", m_sample},
   {"bounds", m_bounds},
   {"closest", m_closest},
+  {"closest_many", m_closest_many},
+  {"crossings", m_crossings},
+  {"flatten", m_flatten},
   {"curvature", m_curvature},
   {"roots", m_roots},
   {"integral", m_integral},

@@ -497,14 +497,15 @@ static spl_code start_query (query *Q, const spl_spline *s, const double *bvh,
                        spl__at_value(SPL_FIELD_QUERY, SPL_ITEM_NONE, 0, j,
                                      q[j]), NULL,
                        "coordinate %zu of the query point is not finite (%g)",
-                       j + 1, q[j]);
+                       j + 1, spl__shown(q[j]));
   if (o != NULL && o->range != NULL) {
     const double a = o->range[0], b = o->range[1];
     if (!isfinite(a) || !isfinite(b))
       return spl__fail(st, SPL_EDOMAIN,
                        spl__at_value(SPL_FIELD_RANGE, SPL_ITEM_NONE, 0,
                                      SPL_NO_COORD, isfinite(a) ? b : a), NULL,
-                       "range {%g, %g} is not finite", a, b);
+                       "range {%g, %g} is not finite", spl__shown(a),
+                       spl__shown(b));
     if (a > b)
       return spl__fail(st, SPL_EDOMAIN,
                        spl__at_value(SPL_FIELD_RANGE, SPL_ITEM_NONE, 0,
@@ -523,7 +524,7 @@ static spl_code start_query (query *Q, const spl_spline *s, const double *bvh,
     return spl__fail(st, SPL_EDOMAIN,
                      spl__at_value(SPL_FIELD_HINT, SPL_ITEM_NONE, 0,
                                    SPL_NO_COORD, *o->hint), NULL,
-                     "hint is not finite (%g)", *o->hint);
+                     "hint is not finite (%g)", spl__shown(*o->hint));
   Q->ka = 0;
   Q->kb = s->n - 2;
   if (o != NULL && o->range != NULL) {
@@ -829,7 +830,7 @@ spl_code spl_crossings (const spl_spline *s, const double *bvh,
                        spl__at_value(SPL_FIELD_NORMAL, SPL_ITEM_NONE, 0, j,
                                      normal[j]), NULL,
                        "normal: coordinate %zu is not finite (%g)", j + 1,
-                       normal[j]);
+                       spl__shown(normal[j]));
     nn += fabs(normal[j]);
   }
   if (nn == 0.0)
@@ -839,7 +840,7 @@ spl_code spl_crossings (const spl_spline *s, const double *bvh,
     return spl__fail(st, SPL_ENONFINITE,
                      spl__at_value(SPL_FIELD_QUERY, SPL_ITEM_NONE, 0,
                                    SPL_NO_COORD, c), NULL,
-                     "c is not finite (%g)", c);
+                     "c is not finite (%g)", spl__shown(c));
   X.s = s;
   X.bvh = bvh;
   X.nv = normal;

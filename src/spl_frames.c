@@ -216,7 +216,7 @@ static spl_code check_vec (const double *v, const char *what, spl_field f,
       return spl__fail(st, SPL_ENONFINITE,
                        spl__at_value(f, SPL_ITEM_NONE, 0, j, v[j]), NULL,
                        "%s: coordinate %zu is not a finite number (%g)", what,
-                       j + 1, v[j]);
+                       j + 1, spl__shown(v[j]));
     n += fabs(v[j]);
   }
   if (n == 0.0)
@@ -359,7 +359,8 @@ spl_code spl__frames_run (const spl_spline *s, const double *cum,
       return spl__fail(st, SPL_EDOMAIN,
                        spl__at_value(SPL_FIELD_T, SPL_ITEM_ELEMENT, i,
                                      SPL_NO_COORD, ts[i]), NULL,
-                       "t %zu is not finite (%g)", i + 1, ts[i]);
+                       "t %zu is not finite (%g)", i + 1,
+                       spl__shown(ts[i]));
   if (s->d == 2) {  /* the left normal is rotation-minimising in the plane */
     for (i = 0; i < m; i++) {
       base_at(s, ts[i], i ? prev.tangent : NULL, &f, &cur);
@@ -590,7 +591,8 @@ spl_code spl_frame (const spl_spline *s, const double *cum,
   if (!isfinite(t))
     return spl__fail(st, SPL_EDOMAIN,
                      spl__at_value(SPL_FIELD_T, SPL_ITEM_NONE, 0, SPL_NO_COORD,
-                                   t), NULL, "t is not finite (%g)", t);
+                                   t), NULL, "t is not finite (%g)",
+                     spl__shown(t));
   if (s->wrap > 0 && (t < T[0] || t > T[s->n - 1])) {  /* wrapped */
     const double per = T[s->n - 1] - T[0];
     t = T[0] + fmod(t - T[0], per);

@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "spl_frames.h"
+#include "spl_geometry.h"
 
 typedef struct edges {
   size_t d;
@@ -54,7 +55,8 @@ spl_code spl_ribbon (const spl_spline *s, const double *cum, double width,
     return spl__fail(st, SPL_EARG,
                      spl__at_value(SPL_FIELD_WIDTH, SPL_ITEM_NONE, 0,
                                    SPL_NO_COORD, width), NULL,
-                     "width must be a positive number, got %g", width);
+                     "width must be a positive number, got %g",
+                     spl__shown(width));
   if ((rc = spl_flatten(s, tol, NULL, NULL, 0, &m, st)) != SPL_OK) return rc;
   *count = m;
   if (m > cap) return SPL_OK;  /* the size, for the caller to make room */

@@ -146,7 +146,8 @@ static spl_code check_tolerance (const spl_spline *s, double tol,
     return spl__fail(st, SPL_EARG,
                      spl__at_value(SPL_FIELD_TOLERANCE, SPL_ITEM_NONE, 0,
                                    SPL_NO_COORD, tol), NULL,
-                     "tolerance must be a positive number, got %g", tol);
+                     "tolerance must be a positive number, got %g",
+                     spl__shown(tol));
   spl_bounds(s, (size_t)-1, lo, hi, NULL);
   size = spl__norm(lo, hi, s->d);
   if (tol < FLOOR * size)
@@ -211,7 +212,7 @@ static spl_code split_shape (const spl_spline *s, double t, size_t *k,
                      spl__at_value(SPL_FIELD_T, SPL_ITEM_NONE, 0, SPL_NO_COORD,
                                    t), NULL,
                      "t must lie inside the domain (%g, %g), got %g", T[0],
-                     T[s->n - 1], t);
+                     T[s->n - 1], spl__shown(t));
   *k = spl__find_segment(s, t, NULL);
   *at_knot = t == T[*k];
   *nl = *k + (*at_knot ? 1 : 2);

@@ -9,7 +9,6 @@
 local core = require "spline.core"
 local presets = require "spline.presets"
 local frames = require "spline.frames"
-local cut = require "spline.cut"
 local recipe = require "spline.recipe"
 local edit = require "spline.edit"
 local blame = require "spline.blame"
@@ -272,9 +271,6 @@ spline.load = load
 local methods = copy(core.methods)
 methods.by_length = by_length
 methods.frenet = frames.frenet
-methods.frames = frames.frames
-methods.flatten = cut.flatten
-methods.split = function(s, t) return cut.split(s, t, fit) end
 spline.methods = methods
 -- splines with scripted pieces: the same methods, but edits that refit
 local scripted = setmetatable({}, { __index = methods })
