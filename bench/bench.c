@@ -4,8 +4,10 @@
 ** line that matters is the ratio measured in the same run.
 **
 **   bench: <workload> ours_ns=<x> gsl_ns=<y> ratio=<x/y>
+**   bench: <workload> ours_ns=<x> ref_ns=<y> ratio=<x/y>
 **
-** ns are per point. Build and run with `make bench` (GSL from Debian's
+** ns are per point (per query for the nearest points, whose reference is
+** our own query in another setting: a shorter track, or no hint). Build and run with `make bench` (GSL from Debian's
 ** libgsl-dev, for the benchmark only; without it the GSL columns are
 ** skipped with a message).
 */
@@ -189,6 +191,114 @@ static double gsl_eval (const data *D, gsl_spline *g, double *out) {
 #endif
 
 
+/* ---------------------------------------------------------------- closest */
+
+/* A helix of n points, 100 a turn (radius 1, rising 0.05 a radian), its
+** hierarchy, and m queries near it: points of the curve moved by up to
+** 0.05 in each coordinate, anywhere along it; or (moving) a point going
+** slowly along it, a fifth of a segment per query, 0.03 outside it. */
+typedef struct track {
+  spl_spline *s;
+  double *bvh, *q;
+  size_t m;
+} track;
+
+
+static void make_track (track *R, size_t n, size_t m, int moving) {
+  double *p = malloc(3 * n * sizeof(double)), t0, t1, h;
+  unsigned long seed = 99;
+  size_t i, j;
+  R->q = malloc(3 * m * sizeof(double));
+  if (p == NULL || R->q == NULL) { fprintf(stderr, "oom\n"); exit(1); }
+  for (i = 0; i < n; i++) {
+    const double a = 2.0 * 3.141592653589793 * (double)i / 100.0;
+    p[3 * i] = cos(a);
+    p[3 * i + 1] = sin(a);
+    p[3 * i + 2] = 0.05 * a;
+  }
+  if (spl_fit(p, n, 3, NULL, NULL, NULL, &R->s, NULL) != SPL_OK) exit(2);
+  free(p);
+  R->bvh = malloc(spl_bvh_size(n, 3) * sizeof(double));
+  if (R->bvh == NULL || spl_bvh_build(R->s, R->bvh, NULL) != SPL_OK) exit(2);
+  R->m = m;
+  spl_domain(R->s, &t0, &t1);
+  h = (t1 - t0) / (double)(n - 1);
+  for (i = 0; i < m; i++) {
+    double P[3];
+    const double t = moving ? t0 + 0.3 * (t1 - t0) + 0.2 * h * (double)i
+                            : t0 + (t1 - t0) * rnd(&seed);
+    spl_eval(R->s, t, 0, P, NULL, NULL);
+    for (j = 0; j < 3; j++)
+      R->q[3 * i + j] = moving ? P[j] * (j < 2 ? 1.03 : 1.0)
+                               : P[j] + 0.1 * (rnd(&seed) - 0.5);
+  }
+}
+
+
+static void free_track (track *R) {
+  spl_free(R->s);
+  free(R->bvh);
+  free(R->q);
+}
+
+
+/* All m queries; hint: each with the answer before it. */
+static double closest_run (const track *R, int hint) {
+  spl_near_opts o;
+  double t = now(), acc = 0.0, prev = 0.0;
+  size_t i;
+  memset(&o, 0, sizeof o);
+  for (i = 0; i < R->m; i++) {
+    double ti, di;
+    o.hint = hint && i > 0 ? &prev : NULL;
+    if (spl_closest_opts(R->s, R->bvh, R->q + 3 * i, &o, &ti, &di, NULL,
+                         NULL) != SPL_OK)
+      exit(4);
+    prev = ti;
+    acc += di;
+  }
+  t = now() - t;
+  sink = acc;
+  return t;
+}
+
+
+/* Two query settings timed in turns (so that a busy machine slows both),
+** warm: the hierarchies built and each setting run once before. */
+static void closest_pair (const char *name, const track *a, int ha,
+                          const track *b, int hb) {
+  double ta = 1e30, tb = 1e30;
+  int r;
+  closest_run(a, ha);
+  closest_run(b, hb);
+  for (r = 0; r < 4 * RUNS; r++) {
+    const double x = closest_run(a, ha), y = closest_run(b, hb);
+    if (x < ta) ta = x;
+    if (y < tb) tb = y;
+  }
+  ta *= 1e9 / (double)a->m;
+  tb *= 1e9 / (double)b->m;
+  printf("bench: %s ours_ns=%.2f ref_ns=%.2f ratio=%.3f\n", name, ta, tb,
+         ta / tb);
+  fflush(stdout);
+}
+
+
+static void closest_benches (void) {
+  track small, large, moving;
+  make_track(&small, 1000, 20000, 0);
+  make_track(&large, 100000, 20000, 0);
+  make_track(&moving, 100000, 20000, 1);
+  printf("bench: nearest points on helices of 100 points a turn, queries "
+         "near the curve, warm (hierarchy built and queried once before)\n");
+  closest_pair("closest_1e5_vs_1e3", &large, 0, &small, 0);
+  closest_pair("closest_hint", &moving, 1, &moving, 0);
+  free_track(&small);
+  free_track(&large);
+  free_track(&moving);
+}
+
+
 /* ---------------------------------------------------------------- runs */
 
 static void report (const char *name, double ours, double gsl, size_t per) {
@@ -283,5 +393,7 @@ int main (void) {
   spl_free(s);
   free(out);
   free_data(&D);
+
+  closest_benches();
   return 0;
 }

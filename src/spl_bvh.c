@@ -36,6 +36,9 @@
 #define BVH_MAGIC 1651928674.0  /* the first double of a hierarchy */
 #define BVH_HEAD 4        /* magic, n, d, levels */
 #define MAX_LEVELS 66     /* more than any size_t count of segments needs */
+#define WINDOW 2          /* a hint's neighbours: segments k-2 .. k+2 */
+#define STRAY(bvh, k) ((bvh)[BVH_HEAD + (k)])
+#define CLEAR(bvh, m, k) ((bvh)[BVH_HEAD + (m) + (k)])
 
 
 /*
@@ -70,7 +73,7 @@ static int level_counts (size_t m, size_t *cnt) {
 static int level_offsets (size_t m, size_t d, size_t *cnt, size_t *off) {
   const int levels = level_counts(m, cnt);
   int L;
-  off[0] = BVH_HEAD + m;
+  off[0] = BVH_HEAD + 2 * m;
   for (L = 1; L < levels; L++) off[L] = off[L - 1] + 2 * d * cnt[L - 1];
   return levels;
 }
@@ -83,8 +86,9 @@ size_t spl_bvh_size (size_t n, size_t d) {
   m = n - 1;
   levels = level_counts(m, cnt);
   for (L = 0; L < levels; L++) nodes += cnt[L];  /* < m A / (A - 1) + levels */
-  if (nodes > ((size_t)-1 - BVH_HEAD - m) / (2 * d)) return 0;
-  return BVH_HEAD + m + 2 * d * nodes;
+  if (m > (size_t)-1 / 4 || nodes > ((size_t)-1 - BVH_HEAD - 2 * m) / (2 * d))
+    return 0;
+  return BVH_HEAD + 2 * m + 2 * d * nodes;
 }
 
 
@@ -123,6 +127,87 @@ static double chord_stray (const spl_spline *s, size_t k) {
 }
 
 
+/* The squared distance between two boxes (0 if they meet). */
+static double boxes_d2 (const double *a, const double *b, size_t d) {
+  double s2 = 0.0;
+  size_t j;
+  for (j = 0; j < d; j++) {
+    const double g1 = a[j] - b[d + j], g2 = b[j] - a[d + j];
+    const double g = 0.5 * ((g1 + fabs(g1)) + (g2 + fabs(g2)));
+    s2 += g * g;
+  }
+  return s2;
+}
+
+
+/* 1 if segments first..last all lie in the window of segment k: within
+** WINDOW of it (around the closing point too when closed). */
+static int in_window (size_t first, size_t last, size_t k, size_t m,
+                      int closed) {
+  size_t j;
+  if (last - first > 2 * WINDOW) return 0;
+  for (j = first; j <= last; j++) {
+    size_t gap = j > k ? j - k : k - j;
+    if (closed && m - gap < gap) gap = m - gap;
+    if (gap > WINDOW) return 0;
+  }
+  return 1;
+}
+
+
+/* Segment k's clearance: how far its box is from the box of every segment
+** outside its window, found through the boxes built so far (a lower bound
+** of the distance between the segments, shrunk by a rounding's worth). A
+** hint's query that finds a point nearer than half of it, with the window
+** solved, needs to look no further. */
+static double clearance (const double *bvh, int closed, size_t m, size_t d,
+                         int levels, const size_t *cnt, const size_t *off,
+                         size_t k) {
+  struct { int L; size_t i; double d2; } stack[ARITY * MAX_LEVELS], c[ARITY];
+  const double *box = bvh + off[0] + 2 * d * k;
+  double c2 = INFINITY;
+  int sp = 0;
+  if (k + WINDOW + 1 < m)  /* a first candidate: the next outside */
+    c2 = boxes_d2(box, bvh + off[0] + 2 * d * (k + WINDOW + 1), d);
+  else if (k > WINDOW)
+    c2 = boxes_d2(box, bvh + off[0] + 2 * d * (k - WINDOW - 1), d);
+  stack[sp].L = levels - 1;
+  stack[sp].i = 0;
+  stack[sp++].d2 = 0.0;
+  while (sp > 0) {  /* nearest first, so that c2 shrinks early */
+    const int L = stack[--sp].L;
+    const size_t i = stack[sp].i;
+    size_t ci;
+    int nc = 0, x, y;
+    if (stack[sp].d2 >= c2) continue;
+    if (L == 0) { c2 = stack[sp].d2; continue; }
+    for (ci = ARITY * i; ci < ARITY * i + ARITY && ci < cnt[L - 1]; ci++) {
+      size_t first = ci, last = ci;
+      double d2;
+      int l;
+      for (l = 0; l < L - 1; l++) {
+        first *= ARITY;
+        last = last * ARITY + ARITY - 1;
+      }
+      if (last >= m) last = m - 1;
+      if (in_window(first, last, k, m, closed)) continue;
+      d2 = boxes_d2(box, bvh + off[L - 1] + 2 * d * ci, d);
+      if (d2 >= c2) continue;
+      c[nc].L = L - 1;
+      c[nc].i = ci;
+      c[nc++].d2 = d2;
+    }
+    for (y = 0; y < nc; y++) {  /* farthest pushed first */
+      int far = y;
+      for (x = y + 1; x < nc; x++) if (c[x].d2 > c[far].d2) far = x;
+      stack[sp++] = c[far];
+      c[far] = c[y];
+    }
+  }
+  return sqrt(c2) * (1.0 - 1e-12);
+}
+
+
 spl_code spl_bvh_build (const spl_spline *s, double *bvh, spl_status *st) {
   size_t cnt[MAX_LEVELS], off[MAX_LEVELS], d, m, k, i, j, c;
   int L, levels;
@@ -141,7 +226,7 @@ spl_code spl_bvh_build (const spl_spline *s, double *bvh, spl_status *st) {
     double *lo = bvh + off[0] + 2 * d * k, *hi = lo + d;
     for (j = 0; j < d; j++) lo[j] = INFINITY, hi[j] = -INFINITY;
     spl__segment_box(s, k, lo, hi);
-    bvh[BVH_HEAD + k] = chord_stray(s, k);
+    STRAY(bvh, k) = chord_stray(s, k);
   }
   for (L = 1; L < levels; L++)
     for (i = 0; i < cnt[L]; i++) {
@@ -155,6 +240,8 @@ spl_code spl_bvh_build (const spl_spline *s, double *bvh, spl_status *st) {
         }
       }
     }
+  for (k = 0; k < m; k++)
+    CLEAR(bvh, m, k) = clearance(bvh, s->wrap > 0, m, d, levels, cnt, off, k);
   return SPL_OK;
 }
 
@@ -291,10 +378,21 @@ static double segment_nearest (const spl_spline *s, size_t k,
   M2 = sqrt(fmax(m0, m1));
   S = sqrt(s2) - 0.5 * M2;
   if (S > 0.0 && S * S > (1.0 + 1e-8) * R * M2) {  /* convex: Newton */
-    double lo = ua, hi = ub, u, dg;
+    double lo = ua, hi = ub, u, dg, g0 = 0.0, g1 = 0.0;
     int it;
-    if (g_at(a, d, ua, NULL) >= 0.0) u = ua;
-    else if (g_at(a, d, ub, NULL) <= 0.0) u = ub;
+    if (ua == 0.0 && ub == 1.0)  /* g at the ends without Horner */
+      for (j = 0; j < d; j++) {
+        const double a0 = a[j], a1 = a[d + j], a2 = a[2 * d + j];
+        const double a3 = a[3 * d + j];
+        g0 += a0 * a1;
+        g1 += (a0 + a1 + a2 + a3) * (a1 + 2.0 * a2 + 3.0 * a3);
+      }
+    else {
+      g0 = g_at(a, d, ua, NULL);
+      g1 = g_at(a, d, ub, NULL);
+    }
+    if (g0 >= 0.0) u = ua;
+    else if (g1 <= 0.0) u = ub;
     else {
       u = u0 > lo && u0 < hi ? u0 : 0.5 * (lo + hi);
       for (it = 0; it < 100; it++) {
@@ -377,17 +475,18 @@ typedef struct query {
 
 
 /* Solve segment k (inside the range) and keep it if it is better; a tie
-** goes to the smaller t, so the answer does not depend on the order. u0
-** is where Newton's method starts (< 0: from q's place along the chord). */
-static void visit_leaf (query *Q, size_t k, double u0) {
+** goes to the smaller t, so the answer does not depend on the order.
+** prune: skip it if its chord's bound is no better than the best. */
+static void visit_leaf (query *Q, size_t k, int prune) {
   const spl_spline *s = Q->s;
   const double *T = SPL__KNOTS(s);
   const double ua = k == Q->ka ? u_in(s, k, Q->ta) : 0.0;
   const double ub = k == Q->kb ? u_in(s, k, Q->tb) : 1.0;
-  double u, t, dist;
-  if (u0 < 0.0) {  /* first the chord's bound: the segment strays little */
+  double u, u0, t, dist;
+  {  /* first the chord's bound (the segment strays little from its
+     ** chord), and where Newton's method starts: q's place along it */
     const double cd = chord_distance(s, k, Q->q, &u0);
-    if (Q->bvh != NULL && cd - Q->bvh[BVH_HEAD + k] > Q->best) return;
+    if (prune && Q->bvh != NULL && cd - STRAY(Q->bvh, k) > Q->best) return;
   }
   dist = segment_nearest(s, k, Q->q, ua, ub, u0, &u);
   if (k == Q->ka && u == ua) t = Q->ta;       /* the range's ends exactly */
@@ -422,6 +521,30 @@ static double node_d2 (const query *Q, int L, size_t i) {
 }
 
 
+/* Ask for what a node pushed will need when popped: its children's boxes,
+** or a segment's points and tangents, so that the misses of a long curve
+** overlap instead of following one another. */
+static void prefetch_node (const query *Q, int L, size_t i) {
+#if defined(__GNUC__) && !defined(SPL_NO_PREFETCH)
+  if (L > 0) {
+    const double *c = Q->bvh + Q->off[L - 1] + 2 * Q->d * ARITY * i;
+    __builtin_prefetch(c);
+    __builtin_prefetch(c + 8);
+    __builtin_prefetch(c + 16);
+  }
+  else {
+    const spl_spline *s = Q->s;
+    __builtin_prefetch(SPL__POINTS(s) + i * s->d);
+    __builtin_prefetch(SPL__TOUT(s) + i * s->d);
+    __builtin_prefetch(SPL__TIN(s) + (i + 1) * s->d);
+    __builtin_prefetch(Q->bvh + BVH_HEAD + i);
+  }
+#else
+  (void)Q; (void)L; (void)i;
+#endif
+}
+
+
 typedef struct node {
   int L;
   size_t i;
@@ -449,6 +572,7 @@ static int push_children (const query *Q, int L, size_t c0, size_t c1,
   for (y = 0; y < nc; y++) {  /* farthest first (selection: a few at most) */
     int far = y;
     for (x = y + 1; x < nc; x++) if (d2[x] > d2[far]) far = x;
+    prefetch_node(Q, L, idx[far]);
     stack[sp].L = L;
     stack[sp].i = idx[far];
     stack[sp++].d2 = d2[far];
@@ -465,7 +589,7 @@ static void descend (query *Q, node *stack, int sp) {
   while (sp > 0) {
     const node nd = stack[--sp];
     if (nd.d2 > Q->best2) continue;
-    if (nd.L == 0) { visit_leaf(Q, nd.i, -1.0); continue; }
+    if (nd.L == 0) { visit_leaf(Q, nd.i, 1); continue; }
     sp = push_children(Q, nd.L - 1, ARITY * nd.i, ARITY * nd.i + ARITY,
                        (size_t)-1, stack, sp);
   }
@@ -475,7 +599,7 @@ static void descend (query *Q, node *stack, int sp) {
 /* Every segment of the range, solved: the query without a hierarchy. */
 static void scan (query *Q) {
   size_t k;
-  for (k = Q->ka; k <= Q->kb; k++) visit_leaf(Q, k, -1.0);
+  for (k = Q->ka; k <= Q->kb; k++) visit_leaf(Q, k, 1);
 }
 
 
@@ -537,8 +661,37 @@ static spl_code start_query (query *Q, const spl_spline *s, const double *bvh,
   Q->bt = INFINITY;
   Q->bu = 0.0;
   Q->bk = Q->ka;
-  Q->levels = bvh ? level_offsets(s->n - 1, s->d, Q->cnt, Q->off) : 0;
+  Q->levels = 0;  /* the levels' offsets when first needed */
+  Q->off[0] = BVH_HEAD + 2 * (s->n - 1);
   return SPL_OK;
+}
+
+
+/* After the hinted segment k: its window solved (what the box and the
+** chord's bound do not rule out), 1 if that is the answer: every segment
+** outside the window is at least k's clearance from k's box, so at least
+** the clearance less q's distance to the box from q. */
+static int certified (query *Q, size_t k) {
+  const size_t m = Q->s->n - 1;
+  const int closed = Q->s->wrap > 0;  /* the window of the clearance */
+  const double *box = Q->bvh + Q->off[0] + 2 * Q->d * k;
+  size_t o;
+  for (o = 1; o <= WINDOW; o++) {
+    int side;
+    for (side = 0; side < 2; side++) {
+      size_t j;
+      if (side == 0) {
+        if (k >= o) j = k - o; else if (closed) j = k + m - o; else continue;
+      }
+      else {
+        if (k + o < m) j = k + o; else if (closed) j = k + o - m; else continue;
+      }
+      if (j < Q->ka || j > Q->kb || node_d2(Q, 0, j) > Q->best2) continue;
+      visit_leaf(Q, j, 1);
+    }
+  }
+  return CLEAR(Q->bvh, m, k) - sqrt(box_d2(box, box + Q->d, Q->q, Q->d))
+         >= Q->best;
 }
 
 
@@ -561,13 +714,16 @@ static void run_query (query *Q, const double *hint) {
     k = spl__find_segment(s, h, NULL);
     if (k < Q->ka) k = Q->ka;
     if (k > Q->kb) k = Q->kb;
-    visit_leaf(Q, k, u_in(s, k, h));
+    visit_leaf(Q, k, 0);  /* solved first, whatever its bounds */
+    if (certified(Q, k)) return;
+    Q->levels = level_offsets(s->n - 1, s->d, Q->cnt, Q->off);
     for (L = 0, i = k; L + 1 < Q->levels; L++, i /= ARITY) {
       const size_t c0 = i / ARITY * ARITY;
       descend(Q, stack, push_children(Q, L, c0, c0 + ARITY, i, stack, 0));
     }
     return;
   }
+  Q->levels = level_offsets(Q->s->n - 1, Q->s->d, Q->cnt, Q->off);
   stack[0].L = Q->levels - 1;
   stack[0].i = 0;
   stack[0].d2 = 0.0;
@@ -712,7 +868,7 @@ spl_code spl_closest (const spl_spline *s, const double *q,
       for (k = gg * GROUP; k < m && k < (gg + 1) * GROUP; k++) {
         const double *lo = boxes + 2 * d * k;
         if (box_d2(lo, lo + d, q, d) > Q.best2) continue;
-        visit_leaf(&Q, k, -1.0);
+        visit_leaf(&Q, k, 1);
       }
     }
   }

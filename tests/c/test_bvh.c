@@ -360,6 +360,64 @@ static void long_curves (void **state) {
 }
 
 
+/* Queries moving along a closed loop, each hinted with the answer before:
+** the hint's shortcut (its segment, its window, its clearance) gives the
+** unpruned answer, with and without ranges, across the closing point. */
+static void hinted_queries_on_a_loop (void **state) {
+  enum { N = 401 };
+  static double p[2 * N];
+  spl_fit_opts fo = spl_fit_opts_default();
+  spl_spline *s;
+  spl_near_opts o;
+  double *bvh, h = 0.0, t0, t1, range[2];
+  size_t i;
+  (void)state;
+  for (i = 0; i < N; i++) {
+    const double a = 2 * 3.141592653589793 * (double)i / (N - 1);
+    p[2 * i] = 3 * cos(a) + 0.3 * cos(5 * a);
+    p[2 * i + 1] = 2 * sin(a);
+  }
+  fo.first.kind = fo.last.kind = SPL_END_PERIODIC;
+  s = fit_ok(p, N, 2, &fo);
+  bvh = (double *)malloc(spl_bvh_size(N, 2) * sizeof(double));
+  assert_non_null(bvh);
+  assert_int_equal(spl_bvh_build(s, bvh, NULL), SPL_OK);
+  spl_domain(s, &t0, &t1);
+  memset(&o, 0, sizeof o);
+  for (i = 0; i < 3000; i++) {
+    const double t = t0 + (t1 - t0) * (0.97 + 0.0001 * (double)i);
+    double P[2], q[2], ta, da, tb, db;
+    int r;
+    eval_ok(s, t, 0, P);
+    q[0] = P[0] * (1.0 + 0.02 * sin(0.01 * (double)i));
+    q[1] = P[1] * (1.0 + 0.02 * cos(0.013 * (double)i));
+    for (r = 0; r < 3; r++) {
+      o.range = NULL;
+      if (r == 1) {  /* the last tenth, or the first */
+        range[0] = t1 - 0.1 * (t1 - t0);
+        range[1] = t1;
+        o.range = range;
+      }
+      else if (r == 2) {
+        range[0] = t0;
+        range[1] = t0 + 0.1 * (t1 - t0);
+        o.range = range;
+      }
+      o.hint = i > 0 ? &h : NULL;
+      assert_int_equal(spl_closest_opts(s, bvh, q, &o, &ta, &da, NULL, NULL),
+                       SPL_OK);
+      o.hint = NULL;
+      assert_int_equal(spl_closest_opts(s, NULL, q, &o, &tb, &db, NULL, NULL),
+                       SPL_OK);
+      assert_near(da, db, 1e-14);
+      if (r == 0) h = ta;
+    }
+  }
+  free(bvh);
+  spl_free(s);
+}
+
+
 static void many_at_once (void **state) {
   curve c = random_curve(3, 20, SPL_RULE_C2);
   enum { M = 50 };
@@ -575,6 +633,7 @@ int main (void) {
     cmocka_unit_test(figure_eight_with_a_range),
     cmocka_unit_test(the_hierarchy_follows_edits),
     cmocka_unit_test(long_curves),
+    cmocka_unit_test(hinted_queries_on_a_loop),
     cmocka_unit_test(many_at_once),
     cmocka_unit_test(closest_refuses_bad_input),
     cmocka_unit_test(crossings_against_sign_changes),
