@@ -109,17 +109,7 @@ static double chord_stray (const spl_spline *s, size_t k) {
                          / 3.0;
   }
   for (i = 0; i < 2; i++) {
-    double num = 0.0, den = 0.0, u, r = 0.0;
-    for (j = 0; j < d; j++) {
-      num += (P[d + j] - P[j]) * (c[i][j] - P[j]);
-      den += (P[d + j] - P[j]) * (P[d + j] - P[j]);
-    }
-    u = den > 0.0 ? fmax(0.0, fmin(1.0, num / den)) : 0.0;
-    for (j = 0; j < d; j++) {
-      const double g = P[j] + u * (P[d + j] - P[j]) - c[i][j];
-      r += g * g;
-    }
-    r = sqrt(r);
+    const double r = spl__to_chord(c[i], P, P + d, d, NULL);
     if (r > e) e = r;
   }
   /* rounding in the control points and in the query's chord distance */
@@ -287,21 +277,8 @@ static double box_d2 (const double *lo, const double *hi, const double *q,
 /* The distance from q to segment k's chord, and where along it (0..1). */
 static double chord_distance (const spl_spline *s, size_t k, const double *q,
                               double *u) {
-  const size_t d = s->d;
-  const double *P = SPL__POINTS(s) + k * d;
-  double num = 0.0, den = 0.0, r = 0.0;
-  size_t j;
-  for (j = 0; j < d; j++) {
-    const double c = P[d + j] - P[j];
-    num += c * (q[j] - P[j]);
-    den += c * c;
-  }
-  *u = den > 0.0 && num > 0.0 ? (num < den ? num / den : 1.0) : 0.0;
-  for (j = 0; j < d; j++) {
-    const double g = P[j] + *u * (P[d + j] - P[j]) - q[j];
-    r += g * g;
-  }
-  return sqrt(r);
+  const double *P = SPL__POINTS(s) + k * s->d;
+  return spl__to_chord(q, P, P + s->d, s->d, u);
 }
 
 

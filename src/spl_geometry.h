@@ -31,6 +31,27 @@ static inline spl_code spl__check_geometry (const spl_spline *s,
   return SPL_OK;
 }
 
+/* The distance from p to the line segment from a to b (d coordinates),
+** and (u not NULL) where along it the nearest point is, in [0, 1]. */
+static inline double spl__to_chord (const double *p, const double *a,
+                                    const double *b, size_t d, double *u) {
+  double num = 0.0, den = 0.0, r = 0.0, w;
+  size_t j;
+  for (j = 0; j < d; j++) {
+    const double c = b[j] - a[j];
+    num += c * (p[j] - a[j]);
+    den += c * c;
+  }
+  w = den > 0.0 && num > 0.0 ? (num < den ? num / den : 1.0) : 0.0;
+  for (j = 0; j < d; j++) {
+    const double g = a[j] + w * (b[j] - a[j]) - p[j];
+    r += g * g;
+  }
+  if (u != NULL) *u = w;
+  return sqrt(r);
+}
+
+
 /* Segment k's exact box merged into lo[d]/hi[d] (which the caller
 ** initialised, to +-INFINITY for the box alone): spl_bounds.c. */
 void spl__segment_box (const spl_spline *s, size_t k, double *lo,

@@ -72,24 +72,6 @@ typedef struct flat {
 } flat;
 
 
-/* The distance from p to the segment a-b. */
-static double to_chord (const double *p, const double *a, const double *b,
-                        size_t d) {
-  double ab = 0.0, ll = 0.0, u, r = 0.0;
-  size_t j;
-  for (j = 0; j < d; j++) {
-    ab += (b[j] - a[j]) * (p[j] - a[j]);
-    ll += (b[j] - a[j]) * (b[j] - a[j]);
-  }
-  u = ll > 0.0 ? fmax(0.0, fmin(1.0, ab / ll)) : 0.0;
-  for (j = 0; j < d; j++) {
-    const double e = a[j] + u * (b[j] - a[j]) - p[j];
-    r += e * e;
-  }
-  return sqrt(r);
-}
-
-
 /* The point and dP/du at u of the current segment (u = 1: its last point,
 ** exactly). */
 static void flat_at (const flat *F, double u, double *p, double *v) {
@@ -121,8 +103,8 @@ static void piece (flat *F, double a, double b, const double *pa,
     c1[j] = pa[j] + (b - a) / 3.0 * va[j];
     c2[j] = pb[j] - (b - a) / 3.0 * vb[j];
   }
-  if (depth == 0 || fmax(to_chord(c1, pa, pb, F->d),
-                         to_chord(c2, pa, pb, F->d)) <= F->tol) {
+  if (depth == 0 || fmax(spl__to_chord(c1, pa, pb, F->d, NULL),
+                         spl__to_chord(c2, pa, pb, F->d, NULL)) <= F->tol) {
     const double *T = SPL__KNOTS(F->s);
     emit(F, b == 1.0 ? T[F->k + 1] : T[F->k] + b * (T[F->k + 1] - T[F->k]),
          pb);

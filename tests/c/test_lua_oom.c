@@ -59,6 +59,17 @@ static const char *const cases[] = {
   "return a:get(3)",
   /* errors on the way */
   "return pcall(spline.fit, {{0,0},{0,0}})",
+  /* engine geometry: the hierarchy, frames and their table, ribbons, split */
+  "local s = spline.fit({{0,0,0},{4,0,1},{4,3,0},{0,3,-1},{0,0,0}}, "
+  "{ends = 'periodic'})\n"
+  "local t, d, p = s:closest({1, 1, 1}, {hint = 1, range = {0, 5}})\n"
+  "local ts = s:closest_many({{1, 1, 1}, {2, 2, 2}})\n"
+  "local c = s:crossings({0, 0, 1}, 0)\n"
+  "local f = s:frames(6, {roll = {0, 0.2, 0, -0.2, 0}})\n"
+  "local g = s:frames(4, {roll = function(x) return x end, by = 't'})\n"
+  "local h = s:frame(1.5) local l, r = s:ribbon(1, 0.1, {up = {0, 0, 1}})\n"
+  "local a, b = s:split(2) local fl = s:flatten(0.1)\n"
+  "return #f + #l + #fl + #s:sample(5, 'length') + #c + #ts",
 };
 #define CASES (sizeof cases / sizeof cases[0])
 
