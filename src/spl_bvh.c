@@ -292,17 +292,19 @@ static double chord_distance (const spl_spline *s, size_t k, const double *q,
   } while (0)
 
 
-/* g(u) = a(u) . a'(u) and, if dg is not NULL, g'(u). */
+/* g(u) = a(u) . a'(u) and, if dg is not NULL, g'(u) and g''(u) into
+** dg[0..1]. */
 static double g_at (const double *a, size_t d, double u, double *dg) {
-  double g = 0.0, h = 0.0;
+  double g = 0.0, h = 0.0, h2 = 0.0;
   size_t j;
   for (j = 0; j < d; j++) {
     double x, x1, x2;
     CUBIC3(a + j, d, u, x, x1, x2);
     g += x * x1;
     h += x1 * x1 + x * x2;
+    h2 += 3.0 * x1 * x2 + 6.0 * x * a[3 * d + j];
   }
-  if (dg) *dg = h;
+  if (dg) { dg[0] = h; dg[1] = h2; }
   return g;
 }
 
@@ -314,8 +316,9 @@ static double g_at (const double *a, size_t d, double u, double *dg) {
 ** squared distance is provably convex on [0, 1] (its second derivative
 ** |a'|^2 + a . a'' bounded below by S^2 - R M2 > 0, with S a lower bound of
 ** |a'|, M2 the largest |a''| and R the largest |a|), g is increasing and
-** its one root (or an end) is the minimum: safeguarded Newton from u0
-** finds it in a few steps. Otherwise every root of g in [ua, ub] and both
+** its one root (or an end) is the minimum: Halley's method (Newton's far
+** from the root) safeguarded by bisection, from u0, finds it in a few
+** steps. Otherwise every root of g in [ua, ub] and both
 ** ends are compared (spl__poly_roots misses none). Either way the result
 ** is the segment's global minimum over [ua, ub]. */
 static double segment_nearest (const spl_spline *s, size_t k,
@@ -355,7 +358,7 @@ static double segment_nearest (const spl_spline *s, size_t k,
   M2 = sqrt(fmax(m0, m1));
   S = sqrt(s2) - 0.5 * M2;
   if (S > 0.0 && S * S > (1.0 + 1e-8) * R * M2) {  /* convex: Newton */
-    double lo = ua, hi = ub, u, dg, g0 = 0.0, g1 = 0.0;
+    double lo = ua, hi = ub, u, dg[2], g0 = 0.0, g1 = 0.0;
     int it;
     if (ua == 0.0 && ub == 1.0)  /* g at the ends without Horner */
       for (j = 0; j < d; j++) {
@@ -373,14 +376,22 @@ static double segment_nearest (const spl_spline *s, size_t k,
     else {
       u = u0 > lo && u0 < hi ? u0 : 0.5 * (lo + hi);
       for (it = 0; it < 100; it++) {
-        const double g = g_at(a, d, u, &dg);
-        double nu;
+        const double g = g_at(a, d, u, dg);
+        double nu, den = 2.0 * dg[0] * dg[0] - g * dg[1];
+        int halley = den >= dg[0] * dg[0];  /* near the root */
         if (g == 0.0) break;
         if (g < 0.0) lo = u; else hi = u;
-        nu = dg > 0.0 ? u - g / dg : 0.5 * (lo + hi);
-        if (!(nu > lo && nu < hi)) nu = 0.5 * (lo + hi);  /* left the bracket */
-        /* a step of 1e-9 leaves an error of the order of its square */
-        if (fabs(nu - u) <= 1e-9 || hi - lo <= 4.0 * DBL_EPSILON) {
+        /* Halley's step (cubic convergence), or Newton's far from the root */
+        nu = halley ? u - 2.0 * g * dg[0] / den
+           : dg[0] > 0.0 ? u - g / dg[0] : 0.5 * (lo + hi);
+        if (!(nu > lo && nu < hi)) {  /* left the bracket */
+          nu = 0.5 * (lo + hi);
+          halley = 0;
+        }
+        /* a step of 1e-6 (Halley) or 1e-9 (Newton) leaves an error of the
+        ** order of its cube or square, below rounding */
+        if (fabs(nu - u) <= (halley ? 1e-6 : 1e-9)
+            || hi - lo <= 4.0 * DBL_EPSILON) {
           u = nu;
           break;
         }

@@ -582,7 +582,7 @@ typedef struct spl_near_opts {
 ** The global minimum, exact up to rounding: bvh (from spl_bvh_build, or
 ** NULL to solve every segment) prunes every node whose box is farther
 ** than the best so far, and each remaining segment is solved exactly
-** (Newton's method where its squared distance is provably convex, every
+** (Halley's method where its squared distance is provably convex, every
 ** root of the quintic otherwise). O(log n) on ordinary curves. Of
 ** equidistant points, the one of smallest t. o may be NULL.
 ** @return SPL_OK, SPL_EARG (bvh of another shape), SPL_ENONFINITE (q),
