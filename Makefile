@@ -47,7 +47,7 @@ CORE_SRC = $(wildcard src/spl_*.c)
 CORE_OBJ = $(CORE_SRC:src/%.c=$(B)/obj/%.o)
 CORE_HDR = src/spline.h $(wildcard src/spl_*.h)
 C_TESTS = scipy identities eval errors memory blend rules edit index numbers \
-          threads big geometry attach semantics null
+          threads big geometry attach semantics null paths
 C_TEST_BIN = $(C_TESTS:%=$(B)/test_%)
 
 .PHONY: all lib module test check env test-c test-lua test-rock demo run-demo \

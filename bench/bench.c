@@ -189,6 +189,116 @@ static double gsl_eval (const data *D, gsl_spline *g, double *out) {
 #endif
 
 
+/* ---------------------------------------------------------------- scalar */
+
+/* One scalar call per t, as a host calls spl_eval per object per frame: a
+** 3-D curve of 1000 points (the whole spline in cache), the t of one run
+** sorted (with a cursor) or random (without). Measured in short runs, the
+** best of many, so that the figure is the warm cost of a call. */
+#define SCALAR_N 1000
+
+static void report (const char *name, double ours, double gsl, size_t per);
+
+/* The thread's CPU time: a machine busy with other work stretches the
+** wall clock of a short run, not this. */
+static double cpu_now (void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+#define SCALAR_M 200000
+#define SCALAR_RUNS 25
+
+static double ours_scalar (const spl_spline *s, const double *ts, int cursor) {
+  spl_cursor cur = SPL_CURSOR_INIT;
+  double out[3], acc = 0.0, t = cpu_now();
+  size_t i;
+  for (i = 0; i < SCALAR_M; i++) {
+    spl_eval(s, ts[i], 0, out, cursor ? &cur : NULL, NULL);
+    acc += out[0] + out[1] + out[2];
+  }
+  t = cpu_now() - t;
+  sink = acc;
+  return t;
+}
+
+
+#ifdef HAVE_GSL
+/* GSL's way: one spline per coordinate on the same knots, each with its
+** accelerator (the cursor's counterpart). */
+static double gsl_scalar (gsl_spline *const *g, gsl_interp_accel *const *acc,
+                          const double *ts) {
+  double out[3], sum = 0.0, t = cpu_now();
+  size_t i;
+  int j;
+  for (i = 0; i < SCALAR_M; i++) {
+    for (j = 0; j < 3; j++) out[j] = gsl_spline_eval(g[j], ts[i], acc[j]);
+    sum += out[0] + out[1] + out[2];
+  }
+  t = cpu_now() - t;
+  sink = sum;
+  return t;
+}
+#endif
+
+
+static void bench_scalar (void) {
+  data D;
+  spl_spline *s;
+  double *sorted = malloc(SCALAR_M * sizeof(double)), *random, t0, t1;
+  double ours[2], gsl[2] = {0.0, 0.0};
+  unsigned long seed = 777;
+  size_t i;
+  int w, r;
+  make_data(&D, SCALAR_N, SCALAR_M, 0);
+  random = D.ts;
+  if (sorted == NULL
+      || spl_fit(D.p3, D.n, 3, NULL, NULL, NULL, &s, NULL) != SPL_OK)
+    exit(2);
+  spl_domain(s, &t0, &t1);
+  for (i = 0; i < SCALAR_M; i++) {
+    sorted[i] = t0 + (t1 - t0) * (double)i / (double)(SCALAR_M - 1);
+    random[i] = t0 + (t1 - t0) * rnd(&seed);
+  }
+#ifdef HAVE_GSL
+  {
+    gsl_spline *g[3];
+    gsl_interp_accel *acc[3];
+    int j;
+    for (j = 0; j < 3; j++) {
+      for (i = 0; i < D.n; i++) D.x[i] = D.p3[3 * i + (size_t)j];
+      g[j] = gsl_spline_alloc(gsl_interp_cspline, D.n);
+      gsl_spline_init(g[j], spl_knots(s), D.x, D.n);
+      acc[j] = gsl_interp_accel_alloc();
+    }
+    for (w = 0; w < 2; w++) {
+      gsl[w] = 1e30;
+      for (r = 0; r < SCALAR_RUNS; r++) {
+        const double tg = gsl_scalar(g, acc, w ? random : sorted);
+        if (tg < gsl[w]) gsl[w] = tg;
+      }
+    }
+    for (j = 0; j < 3; j++) {
+      gsl_spline_free(g[j]);
+      gsl_interp_accel_free(acc[j]);
+    }
+  }
+#endif
+  for (w = 0; w < 2; w++) {
+    ours[w] = 1e30;
+    for (r = 0; r < SCALAR_RUNS; r++) {
+      const double to = ours_scalar(s, w ? random : sorted, !w);
+      if (to < ours[w]) ours[w] = to;
+    }
+  }
+  report("eval_scalar_3d", ours[0], gsl[0], SCALAR_M);
+  report("eval_scalar_3d_nocursor", ours[1], gsl[1], SCALAR_M);
+  spl_free(s);
+  free(sorted);
+  free_data(&D);
+}
+
+
 /* ---------------------------------------------------------------- runs */
 
 static void report (const char *name, double ours, double gsl, size_t per) {
@@ -219,6 +329,8 @@ int main (void) {
 #else
   printf("bench: GSL not found (install libgsl-dev): GSL columns skipped\n");
 #endif
+
+  bench_scalar();
 
   make_data(&D, 1000000, 2, 1);
   {

@@ -9,12 +9,6 @@
 #include "spl_kinds.h"
 
 
-size_t spl__slack (size_t n, size_t d) {
-  const size_t need = SPL__SCRATCH_NEED(n);
-  return n * d >= need ? 0 : need - n * d;
-}
-
-
 size_t spl__index_doubles (size_t n) {
   if (n - 1 > SPL__U32_MAX) return 0;
   return ((n - 1) * sizeof(spl__u32) + sizeof(double) - 1) / sizeof(double);

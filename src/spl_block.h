@@ -73,7 +73,10 @@ typedef unsigned int spl__u32;
 ** the open system, 4(n-1) for the cyclic one), the slack that tan_in lacks
 ** of it, and the doubles the index takes (0 when there is none). */
 #define SPL__SCRATCH_NEED(n) (4 * (n) + (n) / 8 + 1)
-size_t spl__slack (size_t n, size_t d);
+static inline size_t spl__slack (size_t n, size_t d) {
+  const size_t need = SPL__SCRATCH_NEED(n);  /* inline: the index's offset */
+  return n * d >= need ? 0 : need - n * d;
+}
 size_t spl__index_doubles (size_t n);
 
 /* Offsets, in doubles from s->data. */

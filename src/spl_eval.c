@@ -2,12 +2,31 @@
 ** spl_eval.c -- evaluation: the segment lookup (spl_index.h), the u-form
 ** cubic of that segment (spl_segment.h), and the behaviour outside the
 ** domain. Reads the spline only; the cursor is the caller's.
+**
+** A scalar call is mostly overhead around a dozen flops per coordinate,
+** so its common case -- a solved spline, an order in range, an output, t
+** strictly inside the domain and not a knot -- runs straight through:
+** one test of the arguments, the cursor or the inline bucket lookup, one
+** division for 1/h, and each coordinate's coefficients and Horner. Every
+** other call (every bad argument among them) takes the checked path,
+** which gives the same values and reports what is wrong.
 */
+#include <float.h>
 #include <math.h>
 #include <string.h>
 
 #include "spl_index.h"
 #include "spl_segment.h"
+
+/* The paths off the straight one stay out of line, so that it saves no
+** registers for them. */
+#if defined(__GNUC__)
+#define OFF_PATH __attribute__((noinline))
+#define ON_PATH __attribute__((always_inline)) inline
+#else
+#define OFF_PATH
+#define ON_PATH inline
+#endif
 
 
 /* Derivative of the given order with respect to t at u of the cubic with
@@ -24,43 +43,78 @@ static void horner (const double *C, size_t d, double u, int order,
 }
 
 
-/* Derivative of the given order of segment k at tau: one coordinate at a
-** time when d is large, so no buffer of size d is needed. */
-static void cubic_at (const spl_spline *s, size_t k, double tau, int order,
-                      double *out) {
+/* The point of segment k at tau = t - T_k, coordinates j0..j1-1 into
+** out[0..j1-j0-1]: each coordinate's four coefficients, then Horner, so no
+** buffer is needed whatever d. Inline, and straight-line code for the
+** whole point of d = 2 and 3 (which the compiler vectorises): it is most
+** of a scalar call. */
+static ON_PATH void point_at (const spl_spline *s, size_t k, double tau,
+                              size_t j0, size_t j1, double *out) {
   const size_t d = s->d;
-  spl__span g;
+  const double *P = SPL__POINTS(s) + k * d;
+  const double *v0 = P + s->n * d, *v1 = P + 2 * s->n * d + d;
+  const double h = SPL__KNOTS(s)[k + 1] - SPL__KNOTS(s)[k], ih = 1.0 / h;
+  const double u = ih <= DBL_MAX ? tau * ih : tau / h;  /* as spl__u_of */
   size_t j;
-  if (d <= 8) {  /* the common case: all coefficients at once, on the stack */
-    double C[32];
-    spl__ucoeffs(s, k, C, &g);
-    horner(C, d, spl__u_of(&g, tau), order, &g, out);
+  if (j0 == 0 && j1 == d && (d == 2 || d == 3)) {
+    /* every coefficient, then the Horner chains, unrolled: the shape that
+    ** runs fastest here (the compiler vectorises it) */
+    double C0[4], C1[4], C2[4];
+    spl__ucoeffs1(P[0], P[d], v0[0], v1[0], h, C0, 1);
+    spl__ucoeffs1(P[1], P[d + 1], v0[1], v1[1], h, C1, 1);
+    if (d == 3) spl__ucoeffs1(P[2], P[d + 2], v0[2], v1[2], h, C2, 1);
+    out[0] = C0[0] + u * (C0[1] + u * (C0[2] + u * C0[3]));
+    out[1] = C1[0] + u * (C1[1] + u * (C1[2] + u * C1[3]));
+    if (d == 3) out[2] = C2[0] + u * (C2[1] + u * (C2[2] + u * C2[3]));
     return;
   }
-  g.lo = SPL__KNOTS(s)[k];
-  g.h = SPL__KNOTS(s)[k + 1] - g.lo;
-  g.ih = 0.0;
-  for (j = 0; j < d; j++) {  /* as spl__ucoeffs, coordinate j */
-    const double *P = SPL__POINTS(s) + k * d + j;
+  for (j = j0; j < j1; j++) {
     double C[4];
-    spl__ucoeffs1(P[0], P[d], SPL__TOUT(s)[k * d + j],
-                  SPL__TIN(s)[(k + 1) * d + j], g.h, C, 1);
-    horner(C, 1, tau / g.h, order, &g, out + j);
+    spl__ucoeffs1(P[j], P[d + j], v0[j], v1[j], h, C, 1);
+    out[j - j0] = C[0] + u * (C[1] + u * (C[2] + u * C[3]));
   }
 }
 
 
-/* The end point and its tangent line beyond the domain. */
+/* Derivative of the given order of segment k at tau, coordinates j0..j1-1
+** into out[0..j1-j0-1], as point_at. */
+static void segment_at (const spl_spline *s, size_t k, double tau,
+                        int order, size_t j0, size_t j1, double *out) {
+  const size_t d = s->d;
+  const double *P = SPL__POINTS(s) + k * d;
+  const double *v0 = SPL__TOUT(s) + k * d, *v1 = SPL__TIN(s) + (k + 1) * d;
+  spl__span g;
+  double u;
+  size_t j;
+  if (order == 0) {
+    point_at(s, k, tau, j0, j1, out);
+    return;
+  }
+  spl__span_of(s, k, &g);
+  u = spl__u_of(&g, tau);
+  for (j = j0; j < j1; j++) {
+    double C[4], v;
+    int r;
+    spl__ucoeffs1(P[j], P[d + j], v0[j], v1[j], g.h, C, 1);
+    v = spl__ucubic(C, 1, order, u);
+    for (r = 0; r < order; r++) v /= g.h;
+    out[j - j0] = v;
+  }
+}
+
+
+/* The end point and its tangent line beyond the domain, coordinates
+** j0..j1-1. */
 static void line_at (const spl_spline *s, int last, double dt, int order,
-                     int linear, double *out) {
+                     int linear, size_t j0, size_t j1, double *out) {
   const size_t d = s->d, i = last ? s->n - 1 : 0;
   const double *P = SPL__POINTS(s) + i * d;
   const double *v = (last ? SPL__TIN(s) : SPL__TOUT(s)) + i * d;
   size_t j;
-  for (j = 0; j < d; j++) {
-    if (order == 0) out[j] = P[j] + (linear ? v[j] * dt : 0.0);
-    else if (order == 1 && linear) out[j] = v[j];
-    else out[j] = 0.0;
+  for (j = j0; j < j1; j++) {
+    if (order == 0) out[j - j0] = P[j] + (linear ? v[j] * dt : 0.0);
+    else if (order == 1 && linear) out[j - j0] = v[j];
+    else out[j - j0] = 0.0;
   }
 }
 
@@ -111,9 +165,11 @@ spl_code spl_locate (const spl_spline *s, double t, size_t *seg, double *tau,
 }
 
 
-/* One evaluation, the arguments already checked. */
-static spl_code eval1 (const spl_spline *s, double t, int order, double *out,
-                       spl_cursor *cur, spl_status *st) {
+/* One evaluation, the arguments already checked: coordinates j0..j1-1
+** into out[0..j1-j0-1]. */
+static spl_code eval_part (const spl_spline *s, double t, int order,
+                           size_t j0, size_t j1, double *out,
+                           spl_cursor *cur, spl_status *st) {
   const double *T = SPL__KNOTS(s);
   const size_t n = s->n;
   size_t k;
@@ -122,13 +178,13 @@ static spl_code eval1 (const spl_spline *s, double t, int order, double *out,
     const int last = t > T[n - 1];
     const double dt = t - T[last ? n - 1 : 0];
     switch (s->extrap) {
-      case SPL_EXTRAP_LINEAR: line_at(s, last, dt, order, 1, out);
+      case SPL_EXTRAP_LINEAR: line_at(s, last, dt, order, 1, j0, j1, out);
                               return SPL_OK;
-      case SPL_EXTRAP_CLAMP: line_at(s, last, dt, order, 0, out);
+      case SPL_EXTRAP_CLAMP: line_at(s, last, dt, order, 0, j0, j1, out);
                              return SPL_OK;
       case SPL_EXTRAP_NAN: {
         size_t j;
-        for (j = 0; j < s->d; j++) out[j] = NAN;
+        for (j = j0; j < j1; j++) out[j - j0] = NAN;
         return SPL_OK;
       }
       case SPL_EXTRAP_ERROR:
@@ -139,7 +195,7 @@ static spl_code eval1 (const spl_spline *s, double t, int order, double *out,
                          T[n - 1]);
       default:  /* the end cubic continues */
         k = last ? n - 2 : 0;
-        cubic_at(s, k, t - T[k], order, out);
+        segment_at(s, k, t - T[k], order, j0, j1, out);
         return SPL_OK;
     }
   }
@@ -147,7 +203,7 @@ static spl_code eval1 (const spl_spline *s, double t, int order, double *out,
   else {
     k = spl__find_segment(s, t, cur);
     if (t != T[k]) {
-      cubic_at(s, k, t - T[k], order, out);
+      segment_at(s, k, t - T[k], order, j0, j1, out);
       return SPL_OK;
     }
   }
@@ -156,25 +212,44 @@ static spl_code eval1 (const spl_spline *s, double t, int order, double *out,
   ** to rounding (C_2 / h is not always P'_k) */
   if (order <= 1)
     memcpy(out, (order == 0 ? SPL__POINTS(s)
-                 : k == n - 1 ? SPL__TIN(s) : SPL__TOUT(s)) + k * s->d,
-           s->d * sizeof(double));
-  else if (k == n - 1) cubic_at(s, n - 2, t - T[n - 2], order, out);
-  else cubic_at(s, k, 0.0, order, out);
+                 : k == n - 1 ? SPL__TIN(s) : SPL__TOUT(s)) + k * s->d + j0,
+           (j1 - j0) * sizeof(double));
+  else if (k == n - 1) segment_at(s, n - 2, t - T[n - 2], order, j0, j1, out);
+  else segment_at(s, k, 0.0, order, j0, j1, out);
   return SPL_OK;
 }
 
 
-spl_code spl_eval (const spl_spline *s, double t, int order, double *out,
-                   spl_cursor *cur, spl_status *st) {
-  spl_code rc = check_call(s, t, order, st);
-  if (rc == SPL_OK) rc = spl__need(out, SPL_FIELD_OUTPUT, "out", st);
-  if (rc != SPL_OK) return rc;
-  return eval1(s, t, order, out, cur, st);
+static spl_code eval1 (const spl_spline *s, double t, int order, double *out,
+                       spl_cursor *cur, spl_status *st) {
+  return eval_part(s, t, order, 0, s->d, out, cur, st);
 }
 
 
-spl_code spl_eval_upto (const spl_spline *s, double t, int maxorder,
-                        double *out, spl_cursor *cur, spl_status *st) {
+/* 1 when a call can take the straight path: s solved, order 0..3, out
+** given, t strictly inside the domain (so finite, and no wrap or
+** extrapolation applies). */
+static inline int plain_call (const spl_spline *s, double t, int order,
+                              const double *out) {
+  return s != NULL && out != NULL && s->solved && (unsigned)order <= 3u
+         && t > SPL__KNOTS(s)[0] && t < SPL__KNOTS(s)[s->n - 1];
+}
+
+
+/* spl_eval the checked way: every argument, then wrap, extrapolation,
+** knots (a call of its own, so that the straight path saves no
+** registers). */
+OFF_PATH static spl_code eval_checked (const spl_spline *s, double t, int order,
+                              double *out, spl_cursor *cur, spl_status *st) {
+  spl_code rc = check_call(s, t, order, st);
+  if (rc == SPL_OK) rc = spl__need(out, SPL_FIELD_OUTPUT, "out", st);
+  if (rc == SPL_OK) rc = eval1(s, t, order, out, cur, st);
+  return rc;
+}
+
+
+static spl_code upto_checked (const spl_spline *s, double t, int maxorder,
+                              double *out, spl_cursor *cur, spl_status *st) {
   spl_code rc = check_call(s, t, maxorder, st);
   int r;
   if (rc == SPL_OK) rc = spl__need(out, SPL_FIELD_OUTPUT, "out", st);
@@ -184,10 +259,104 @@ spl_code spl_eval_upto (const spl_spline *s, double t, int maxorder,
 }
 
 
-/* The sorted-sweep kernel for points of a 1-D spline: the segment's ends
-** and coefficients live in registers, and a t outside them either moves
-** to the right segment or (outside the domain, not finite) goes the slow
-** way. Returns how many t it did before one it could not (m if all). */
+/* A plain call's derivative at tau of segment k (not a knot). */
+OFF_PATH static spl_code deriv_plain (const spl_spline *s, size_t k, double tau,
+                             int order, double *out) {
+  segment_at(s, k, tau, order, 0, s->d, out);
+  return SPL_OK;
+}
+
+
+/* A plain call at tau != 0 of segment k. */
+static ON_PATH spl_code eval_plain (const spl_spline *s, size_t k,
+                                    double tau, int order, double *out) {
+  if (order != 0) return deriv_plain(s, k, tau, order, out);
+  point_at(s, k, tau, 0, s->d, out);
+  return SPL_OK;
+}
+
+
+/* A plain call without a cursor: the inline index; a knot the checked
+** way. */
+OFF_PATH static spl_code eval_indexed (const spl_spline *s, double t,
+                                       int order, double *out,
+                                       spl_status *st) {
+  const size_t k = spl__lookup(s, t);
+  const double tau = t - SPL__KNOTS(s)[k];
+  if (tau == 0.0) return eval_checked(s, t, order, out, NULL, st);
+  return eval_plain(s, k, tau, order, out);
+}
+
+
+/* A plain call whose cursor missed: the search, then as spl_eval. */
+OFF_PATH static spl_code eval_sought (const spl_spline *s, double t,
+                                      int order, double *out,
+                                      spl_cursor *cur, spl_status *st) {
+  const size_t k = spl__find_segment(s, t, cur);
+  const double tau = t - SPL__KNOTS(s)[k];
+  if (tau == 0.0) return eval_checked(s, t, order, out, cur, st);
+  return eval_plain(s, k, tau, order, out);
+}
+
+
+/* The straight path is inline code that calls nothing but in tail
+** position, so it saves no registers. A cursor that holds t strictly
+** inside its segment (T_k < t < T_k+1: then t is finite, in the domain
+** and not a knot) needs no other test. */
+spl_code spl_eval (const spl_spline *s, double t, int order, double *out,
+                   spl_cursor *cur, spl_status *st) {
+  if (s != NULL && out != NULL && s->solved && (unsigned)order <= 3u) {
+    const double *T = SPL__KNOTS(s);
+    if (cur != NULL) {
+      const size_t k = cur->seg;
+      if (k < s->n - 1 && T[k] < t && t < T[k + 1])
+        return eval_plain(s, k, t - T[k], order, out);
+      if (t > T[0] && t < T[s->n - 1])
+        return eval_sought(s, t, order, out, cur, st);
+    }
+    else if (t > T[0] && t < T[s->n - 1])
+      return eval_indexed(s, t, order, out, st);
+  }
+  return eval_checked(s, t, order, out, cur, st);
+}
+
+
+spl_code spl_eval_upto (const spl_spline *s, double t, int maxorder,
+                        double *out, spl_cursor *cur, spl_status *st) {
+  if (plain_call(s, t, maxorder, out)) {
+    const size_t k = spl__find_segment(s, t, cur);
+    const double tau = t - SPL__KNOTS(s)[k];
+    if (tau != 0.0) {
+      int r;
+      point_at(s, k, tau, 0, s->d, out);
+      for (r = 1; r <= maxorder; r++)
+        segment_at(s, k, tau, r, 0, s->d, out + (size_t)r * s->d);
+      return SPL_OK;
+    }
+  }
+  return upto_checked(s, t, maxorder, out, cur, st);
+}
+
+
+/*
+** {======================================================
+** Batches
+** =======================================================
+*/
+
+/* Where a batch's values go: doubles, or floats with a stride. */
+typedef struct sink {
+  double *d;      /* out[i * stride + j], or NULL */
+  float *f;       /* the same in floats, or NULL */
+  size_t stride;  /* in elements, >= d */
+} sink;
+
+
+/* The sorted-sweep kernel for points of a 1-D spline into doubles: the
+** segment's ends and coefficients live in registers, and a t outside them
+** either moves to the right segment or (outside the domain, not finite, a
+** knot) goes the slow way. Returns how many t it did before one it could
+** not (m if all). */
 static size_t sweep_1d (const spl_spline *s, const double *ts, size_t m,
                         double *out, spl_cursor *cur) {
   const double *T = SPL__KNOTS(s);
@@ -199,12 +368,13 @@ static size_t sweep_1d (const spl_spline *s, const double *ts, size_t m,
   for (i = 0; i < m; i++) {
     const double t = ts[i];
     double u;
-    if (!(t >= g.lo && t < hi)) {
-      if (!(t >= t0 && t < t1)) break;
+    if (!(t > g.lo && t < hi)) {
+      if (!(t > t0 && t < t1)) break;
       if (t >= hi && t < T[k + 2]) k++;  /* the next segment: no search */
       else k = spl__find_segment(s, t, cur);
       spl__ucoeffs(s, k, C, &g);
       hi = T[k + 1];
+      if (t == g.lo) break;  /* a knot: its stored point */
     }
     u = spl__u_of(&g, t - g.lo);
     out[i] = C[0] + u * (C[1] + u * (C[2] + u * C[3]));
@@ -214,53 +384,143 @@ static size_t sweep_1d (const spl_spline *s, const double *ts, size_t m,
 }
 
 
-spl_code spl_eval_many (const spl_spline *s, const double *ts, size_t m,
-                        int order, double *out, spl_status *st) {
-  spl_cursor cur = SPL_CURSOR_INIT;
-  const double *T;
-  double t0, t1, C[32];  /* the current segment's coefficients, d <= 8 */
-  size_t i, d, k = 0, have = (size_t)-1;
+/* Coordinates j0.. of point i, computed in v[0..count-1], into floats. */
+static void put (const sink *o, size_t i, size_t j0, const double *v,
+                 size_t count) {
+  float *dst = o->f + i * o->stride + j0;
+  size_t j;
+  for (j = 0; j < count; j++) dst[j] = (float)v[j];
+}
+
+
+/* One t of a batch the slow way (outside the domain, at a knot, d > 8),
+** 8 coordinates at a time through v[8] when the sink takes floats. */
+static spl_code many_slow (const spl_spline *s, const double *ts, size_t i,
+                           int order, const sink *o, spl_cursor *cur,
+                           spl_status *st) {
+  const size_t d = s->d;
+  spl_code rc = SPL_OK;
+  size_t j0;
+  if (!isfinite(ts[i]))
+    return spl__fail(st, SPL_EDOMAIN,
+                     spl__at_value(SPL_FIELD_T, SPL_ITEM_ELEMENT, i,
+                                   SPL_NO_COORD, ts[i]), NULL,
+                     "t[%zu] is not finite (%g)", i + 1, ts[i]);
+  if (o->d != NULL)
+    rc = eval_part(s, ts[i], order, 0, d, o->d + i * o->stride, cur, st);
+  else
+    for (j0 = 0; rc == SPL_OK && j0 < d; j0 += 8) {
+      const size_t j1 = d - j0 < 8 ? d : j0 + 8;
+      double v[8];
+      rc = eval_part(s, ts[i], order, j0, j1, v, cur, st);
+      if (rc == SPL_OK) put(o, i, j0, v, j1 - j0);
+    }
+  if (rc != SPL_OK && st != NULL) st->item = SPL_ITEM_ELEMENT, st->index = i;
+  return rc;
+}
+
+
+/* The batch kernel: arguments checked, every t into the sink. */
+static spl_code many (const spl_spline *s, const double *ts, size_t m,
+                      int order, const sink *o, spl_cursor *cur,
+                      spl_status *st) {
+  const double *T = SPL__KNOTS(s);
+  const size_t d = s->d;
+  const double t0 = T[0], t1 = T[s->n - 1];
+  double C[32];  /* the current segment's coefficients, d <= 8 */
+  size_t i, k = cur->seg <= s->n - 2 ? cur->seg : 0, have = (size_t)-1;
   spl__span g;
-  spl_code rc = check_call(s, 0.0, order, st);
-  if (rc == SPL_OK && m > 0)
-    rc = spl__need(ts, SPL_FIELD_T, "ts", st);
-  if (rc == SPL_OK && m > 0)
-    rc = spl__need(out, SPL_FIELD_OUTPUT, "out", st);
-  if (rc != SPL_OK) return rc;
-  T = SPL__KNOTS(s);
-  d = s->d;
-  t0 = T[0];
-  t1 = T[s->n - 1];
+  spl_code rc;
   for (i = 0; i < m; i++) {
     const double t = ts[i];
-    if (order == 0 && d == 1) {
-      i += sweep_1d(s, ts + i, m - i, out + i, &cur);
+    if (order == 0 && d == 1 && o->d != NULL && o->stride == 1) {
+      cur->seg = k;
+      i += sweep_1d(s, ts + i, m - i, o->d + i, cur);
+      k = cur->seg;
       if (i == m) break;
     }
-    else if (order == 0 && d <= 8 && t >= t0 && t < t1) {
-      /* inside the domain, a point, the segment usually the previous one;
-      ** its coefficients are computed once per segment */
+    else if (d <= 8 && t > t0 && t < t1) {
+      /* inside the domain, the segment usually the previous one; its
+      ** coefficients are computed once per segment */
       if (!(T[k] <= t && t < T[k + 1])) {
-        cur.seg = k;
-        k = spl__find_segment(s, t, &cur);
+        cur->seg = k;
+        k = spl__find_segment(s, t, cur);
       }
-      if (k != have) {
-        spl__ucoeffs(s, k, C, &g);
-        have = k;
+      if (t != T[k]) {  /* (at a knot, the stored values) */
+        double v[8], *dst = o->d ? o->d + i * o->stride : v;
+        if (k != have) {
+          spl__ucoeffs(s, k, C, &g);
+          have = k;
+        }
+        horner(C, d, spl__u_of(&g, t - g.lo), order, &g, dst);
+        if (o->d == NULL) put(o, i, 0, v, d);
+        continue;
       }
-      horner(C, d, spl__u_of(&g, t - g.lo), 0, &g, out + i * d);
-      continue;
     }
-    if (!isfinite(ts[i]))
-      return spl__fail(st, SPL_EDOMAIN,
-                       spl__at_value(SPL_FIELD_T, SPL_ITEM_ELEMENT, i,
-                                     SPL_NO_COORD, ts[i]), NULL,
-                       "t[%zu] is not finite (%g)", i + 1, ts[i]);
-    if ((rc = eval1(s, ts[i], order, out + i * d, &cur, st)) != SPL_OK) {
-      if (st) st->item = SPL_ITEM_ELEMENT, st->index = i;
+    cur->seg = k;
+    if ((rc = many_slow(s, ts, i, order, o, cur, st)) != SPL_OK) {
+      cur->seg = k;
       return rc;
     }
-    k = cur.seg <= s->n - 2 ? cur.seg : 0;
+    k = cur->seg <= s->n - 2 ? cur->seg : 0;
   }
+  cur->seg = k;
   return SPL_OK;
 }
+
+
+/* The checks of a batch call; SPL_OK to go on. */
+static spl_code check_many (const spl_spline *s, const double *ts, size_t m,
+                            int order, const void *out, spl_status *st) {
+  spl_code rc = check_call(s, 0.0, order, st);
+  if (rc == SPL_OK && m > 0) rc = spl__need(ts, SPL_FIELD_T, "ts", st);
+  if (rc == SPL_OK && m > 0)
+    rc = spl__need(out, SPL_FIELD_OUTPUT, "out", st);
+  return rc;
+}
+
+
+spl_code spl_eval_many_cur (const spl_spline *s, const double *ts, size_t m,
+                            int order, double *out, spl_cursor *cur,
+                            spl_status *st) {
+  spl_cursor own = SPL_CURSOR_INIT;
+  sink o;
+  spl_code rc = check_many(s, ts, m, order, out, st);
+  if (rc != SPL_OK) return rc;
+  o.d = out;
+  o.f = NULL;
+  o.stride = s->d;
+  return many(s, ts, m, order, &o, cur ? cur : &own, st);
+}
+
+
+spl_code spl_eval_many (const spl_spline *s, const double *ts, size_t m,
+                        int order, double *out, spl_status *st) {
+  return spl_eval_many_cur(s, ts, m, order, out, NULL, st);
+}
+
+
+spl_code spl_eval_many_float (const spl_spline *s, const double *ts,
+                              size_t m, int order, float *out, size_t stride,
+                              spl_cursor *cur, spl_status *st) {
+  spl_cursor own = SPL_CURSOR_INIT;
+  sink o;
+  spl_code rc = check_many(s, ts, m, order, out, st);
+  if (rc != SPL_OK) return rc;
+  if (stride < s->d)
+    return spl__fail(st, SPL_EARG,
+                     spl__at_value(SPL_FIELD_OUTPUT, SPL_ITEM_NONE, 0,
+                                   SPL_NO_COORD, (double)stride), NULL,
+                     "stride %zu is less than the dimension %zu", stride,
+                     s->d);
+  if (m > 0 && (m - 1) > ((size_t)-1 - s->d) / stride)
+    return spl__fail(st, SPL_ESIZE, spl__at(SPL_FIELD_OUTPUT, SPL_ITEM_NONE,
+                                            0), NULL,
+                     "%zu points of stride %zu overflow size_t", m, stride);
+  o.d = NULL;
+  o.f = out;
+  o.stride = stride;
+  return many(s, ts, m, order, &o, cur ? cur : &own, st);
+}
+
+/* }====================================================== */

@@ -7,30 +7,15 @@
 #include "spl_segment.h"
 
 
-void spl__ucoeffs1 (double p0, double p1, double v0, double v1, double h,
-                    double *C, size_t stride) {
-  const double dP = p1 - p0, a = h * v0, b = h * v1;
-  C[0] = p0;
-  C[stride] = a;
-  C[2 * stride] = 3.0 * dP - 2.0 * a - b;
-  C[3 * stride] = a + b - 2.0 * dP;
-}
-
-
 void spl__ucoeffs (const spl_spline *s, size_t k, double *C, spl__span *g) {
   const size_t d = s->d;
   const double *P = SPL__POINTS(s) + k * d;
   const double *v0 = SPL__TOUT(s) + k * d, *v1 = SPL__TIN(s) + (k + 1) * d;
-  const double lo = SPL__KNOTS(s)[k], h = SPL__KNOTS(s)[k + 1] - lo;
+  const double h = SPL__KNOTS(s)[k + 1] - SPL__KNOTS(s)[k];
   size_t j;
   for (j = 0; j < d; j++)
     spl__ucoeffs1(P[j], P[d + j], v0[j], v1[j], h, C + j, d);
-  if (g != NULL) {
-    g->lo = lo;
-    g->h = h;
-    g->ih = 1.0 / h;
-    if (!isfinite(g->ih)) g->ih = 0.0;  /* a subnormal h: divide instead */
-  }
+  if (g != NULL) spl__span_of(s, k, g);
 }
 
 

@@ -24,13 +24,29 @@ typedef struct spl__span {
   double lo, h, ih;
 } spl__span;
 
+/* Segment k's span. */
+static inline void spl__span_of (const spl_spline *s, size_t k,
+                                 spl__span *g) {
+  g->lo = SPL__KNOTS(s)[k];
+  g->h = SPL__KNOTS(s)[k + 1] - g->lo;
+  g->ih = 1.0 / g->h;
+  if (!(g->ih <= DBL_MAX)) g->ih = 0.0;  /* a subnormal h: divide instead */
+}
+
 /* Segment k's u-form coefficients C_1[d] C_2[d] C_3[d] C_4[d] into C, and
 ** (if g is not NULL) its span. */
 void spl__ucoeffs (const spl_spline *s, size_t k, double *C, spl__span *g);
 
-/* One coordinate's four u-form coefficients, C[0], C[stride], ... */
-void spl__ucoeffs1 (double p0, double p1, double v0, double v1, double h,
-                    double *C, size_t stride);
+/* One coordinate's four u-form coefficients, C[0], C[stride], ...
+** (inline: evaluation computes them per call, for one segment) */
+static inline void spl__ucoeffs1 (double p0, double p1, double v0, double v1,
+                                  double h, double *C, size_t stride) {
+  const double dP = p1 - p0, a = h * v0, b = h * v1;
+  C[0] = p0;
+  C[stride] = a;
+  C[2 * stride] = 3.0 * dP - 2.0 * a - b;
+  C[3 * stride] = a + b - 2.0 * dP;
+}
 
 /* 1 if segment k's u-form coefficients are all within SPL__MAX_COORD: then
 ** its values stay finite over the segment. */

@@ -426,6 +426,25 @@ SPL_API spl_code spl_eval_many (const spl_spline *s, const double *ts,
                                 size_t m, int order, double *out,
                                 spl_status *st);
 
+/* spl_eval_many with the caller's cursor (may be NULL): a sweep that goes
+** on where the last one stopped, say the next frame's, starts at the
+** right segment. The values are spl_eval_many's. */
+SPL_API spl_code spl_eval_many_cur (const spl_spline *s, const double *ts,
+                                    size_t m, int order, double *out,
+                                    spl_cursor *cur, spl_status *st);
+
+/* spl_eval_many into floats, for the buffers engines upload: point i's d
+** values, each computed in double and rounded to float, go to
+** out[i*stride .. i*stride + d-1]; the other floats of each stride (an
+** interleaved vertex's colour, texture coordinates) are not touched.
+** stride counts floats, not bytes, and is at least d. cur may be NULL.
+** @return as spl_eval_many; SPL_EARG also for stride < d, SPL_ESIZE when
+**         m strides overflow size_t */
+SPL_API spl_code spl_eval_many_float (const spl_spline *s, const double *ts,
+                                      size_t m, int order, float *out,
+                                      size_t stride, spl_cursor *cur,
+                                      spl_status *st);
+
 /* The segment (0-based) that evaluation at t uses, and tau = t - T_k after
 ** wrapping or clamping into the domain. */
 SPL_API spl_code spl_locate (const spl_spline *s, double t, size_t *seg,
