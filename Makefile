@@ -27,6 +27,7 @@ LUA ?= lua$(LUA_VERSION)
 LUA_INCDIR ?= /usr/include/lua$(LUA_VERSION)
 LUA_CMODDIR ?= $(LIBDIR)/lua/$(LUA_VERSION)
 LUA_MODDIR ?= $(PREFIX)/share/lua/$(LUA_VERSION)
+LUALIB = spline-lua$(LUA_VERSION)
 BUSTED ?= busted
 LUAROCKS ?= luarocks
 
@@ -57,10 +58,11 @@ C_TEST_BIN = $(C_TESTS:%=$(B)/test_%)
         bench bench-lua install \
         uninstall clean
 
-all: lib module
+all: lib module hostlib
 
 lib: $(B)/libspline.a $(B)/libspline.so
 module: $(B)/spline/core.so
+hostlib: $(B)/lib$(LUALIB).a $(B)/lib$(LUALIB).so
 
 $(B)/obj/%.o: src/%.c $(CORE_HDR)
 	@mkdir -p $(@D)
@@ -71,7 +73,8 @@ LUA_SRC = $(wildcard src/lua_*.c)
 LUA_MODS = $(wildcard lua/spline/*.lua)
 LUA_OBJ = $(LUA_SRC:src/%.c=$(B)/obj/%.o)
 
-$(B)/obj/lua_%.o: src/lua_%.c src/lua_binding.h src/lua_compat.h src/spline.h
+$(B)/obj/lua_%.o: src/lua_%.c src/lua_binding.h src/lua_compat.h src/spline.h \
+                  src/spline_lua.h
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) -I$(LUA_INCDIR) -c $< -o $@
 
@@ -87,13 +90,32 @@ $(B)/spline/core.so: $(LUA_OBJ) $(CORE_OBJ)
 	@mkdir -p $(@D)
 	$(CC) $(LIBFLAG) $^ -lm -o $@
 
+# The binding as a library for C hosts (src/spline_lua.h, pkg-config
+# spline-lua5.4): the module's objects on the shared core; Lua is the
+# host's own.
+
+$(B)/lib$(LUALIB).a: $(LUA_OBJ)
+	@rm -f $@
+	$(AR) rcs $@ $(LUA_OBJ)
+
+$(B)/lib$(LUALIB).so: $(LUA_OBJ) $(B)/libspline.so
+	$(CC) $(LIBFLAG) -Wl,-soname,lib$(LUALIB).so.0 $(LUA_OBJ) -L$(B) \
+	  -l:libspline.so -lm -o $@
+
 $(B)/test_%: tests/c/test_%.c tests/c/helpers.h tests/c/scipy_ref.h tests/c/scipy_rules.h tests/c/scipy_geom.h $(B)/libspline.a
 	$(CC) $(ALL_CFLAGS) -Isrc $< $(B)/libspline.a -lcmocka -lm -lpthread -o $@
 
 # The module under a failing allocator, in a C host (tests/c/test_lua_oom.c).
-$(B)/test_lua_oom: tests/c/test_lua_oom.c tests/c/helpers.h $(LUA_OBJ) $(B)/libspline.a
+$(B)/test_lua_oom: tests/c/test_lua_oom.c tests/c/helpers.h src/spline_lua.h \
+                   $(LUA_OBJ) $(B)/libspline.a
 	$(CC) $(ALL_CFLAGS) -Isrc -I$(LUA_INCDIR) $< $(LUA_OBJ) $(B)/libspline.a \
 	  -llua$(LUA_VERSION) -lcmocka -lm -o $@
+
+# The host API (src/spline_lua.h), linked as a host links it.
+$(B)/test_lua_host: tests/c/test_lua_host.c tests/c/helpers.h src/spline_lua.h \
+                    $(B)/lib$(LUALIB).a $(B)/libspline.a
+	$(CC) $(ALL_CFLAGS) -Isrc -I$(LUA_INCDIR) $< $(B)/lib$(LUALIB).a \
+	  $(B)/libspline.a -llua$(LUA_VERSION) -lcmocka -lm -o $@
 
 # The layers (src/LAYERS): every object's dependencies run down them.
 layers-check: $(CORE_OBJ) $(LUA_OBJ)
@@ -121,11 +143,11 @@ test:
 	@sh tools/ensure-deps.sh $(TEST_PKGS)
 	@$(MAKE) --no-print-directory check
 
-check: all $(C_TEST_BIN) $(B)/test_lua_oom
+check: all $(C_TEST_BIN) $(B)/test_lua_oom $(B)/test_lua_host
 	@sh tools/run-tests.sh \
 	  "$(MAKE) --no-print-directory layers-check" \
 	  "$(MAKE) --no-print-directory eval-only-check" \
-	  $(C_TEST_BIN:%=./%) ./$(B)/test_lua_oom \
+	  $(C_TEST_BIN:%=./%) ./$(B)/test_lua_oom ./$(B)/test_lua_host \
 	  "$(BUSTED) --lua=$(LUA) tests/spec" \
 	  "sh tools/check-readme-c.sh '$(CC)' '$(ALL_CFLAGS)' $(B)/libspline.a" \
 	  "$(MAKE) --no-print-directory test-rock" \
@@ -189,10 +211,11 @@ sanitize:
 	@$(MAKE) --no-print-directory B=$(B)/asan CFLAGS="$(ASAN_FLAGS)" san-check
 	@$(MAKE) --no-print-directory B=$(B)/tsan CFLAGS="$(TSAN_FLAGS)" tsan-check
 
-san-check: all $(C_TEST_BIN) $(B)/test_lua_oom
+san-check: all $(C_TEST_BIN) $(B)/test_lua_oom $(B)/test_lua_host
 	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  sh tools/run-tests.sh $(C_TEST_BIN:%=./%) ./$(B)/test_lua_oom \
+	  ./$(B)/test_lua_host \
 	  "LD_PRELOAD=\"$(SAN_PRELOAD)\" ASAN_OPTIONS=detect_leaks=0 $(BUSTED) --lua=$(LUA) --cpath='./$(B)/?.so' tests/spec"
 
 tsan-check: $(B)/test_threads
@@ -203,7 +226,8 @@ tsan-check: $(B)/test_threads
 VALGRIND = valgrind -q --error-exitcode=9 --leak-check=full \
            --errors-for-leak-kinds=definite,indirect \
            --show-leak-kinds=definite,indirect
-MEMCHECK_TESTS = $(filter-out $(B)/test_big,$(C_TEST_BIN)) $(B)/test_lua_oom
+MEMCHECK_TESTS = $(filter-out $(B)/test_big,$(C_TEST_BIN)) $(B)/test_lua_oom \
+                 $(B)/test_lua_host
 
 memcheck: all $(MEMCHECK_TESTS)
 	@sh tools/ensure-deps.sh $(TEST_PKGS) valgrind
@@ -251,12 +275,15 @@ run-demo: all $(B)/quickstart_c
 $(B)/quickstart_c: examples/quickstart.c $(B)/libspline.a
 	$(CC) $(ALL_CFLAGS) -Isrc $< $(B)/libspline.a -lm -o $@
 
-# The embedding example: Lua and the module linked in statically.
+# The embedding example: Lua and the binding (the host library) linked in
+# statically; the host evaluates the script's spline in C and checks its
+# values against the script's.
 LUA_STATIC ?= /usr/lib/x86_64-linux-gnu/liblua$(LUA_VERSION).a
 
-$(B)/embed_host: examples/embed/host.c $(LUA_OBJ) $(B)/libspline.a
-	$(CC) $(ALL_CFLAGS) -I$(LUA_INCDIR) $< $(LUA_OBJ) $(B)/libspline.a \
-	  $(LUA_STATIC) -lm -ldl -o $@
+$(B)/embed_host: examples/embed/host.c src/spline_lua.h $(B)/lib$(LUALIB).a \
+                 $(B)/libspline.a
+	$(CC) $(ALL_CFLAGS) -Isrc -I$(LUA_INCDIR) $< $(B)/lib$(LUALIB).a \
+	  $(B)/libspline.a $(LUA_STATIC) -lm -ldl -o $@
 
 embed: $(B)/embed_host
 	@./$(B)/embed_host examples/embed/level.lua lua \
@@ -298,18 +325,25 @@ bench-lua: module
 
 # ---------------------------------------------------------------- install
 
+PC_SUBST = -e 's|@PREFIX@|$(PREFIX)|' -e 's|@LIBDIR@|$(LIBDIR)|' \
+  -e 's|@INCDIR@|$(INCDIR)|' -e 's|@LUA_VERSION@|$(LUA_VERSION)|g' \
+  -e "s|@VERSION@|$$(sed -n 's/^\#define SPL_VERSION \"\(.*\)\"/\1/p' src/spline.h)|"
+
 install: all
 	install -d $(DESTDIR)$(LIBDIR)/pkgconfig
-	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@LIBDIR@|$(LIBDIR)|' \
-	  -e 's|@INCDIR@|$(INCDIR)|' \
-	  -e "s|@VERSION@|$$(sed -n 's/^#define SPL_VERSION \"\(.*\)\"/\1/p' src/spline.h)|" \
-	  spline.pc.in > $(DESTDIR)$(LIBDIR)/pkgconfig/spline.pc
+	sed $(PC_SUBST) spline.pc.in > $(DESTDIR)$(LIBDIR)/pkgconfig/spline.pc
+	sed $(PC_SUBST) spline-lua.pc.in \
+	  > $(DESTDIR)$(LIBDIR)/pkgconfig/$(LUALIB).pc
 	install -d $(DESTDIR)$(LIBDIR) $(DESTDIR)$(INCDIR) \
 	  $(DESTDIR)$(LUA_CMODDIR)/spline $(DESTDIR)$(LUA_MODDIR)/spline
 	install -m 644 $(B)/libspline.a $(DESTDIR)$(LIBDIR)/libspline.a
 	install -m 755 $(B)/libspline.so $(DESTDIR)$(LIBDIR)/libspline.so.0
 	ln -sf libspline.so.0 $(DESTDIR)$(LIBDIR)/libspline.so
 	install -m 644 src/spline.h $(DESTDIR)$(INCDIR)/spline.h
+	install -m 644 src/spline_lua.h $(DESTDIR)$(INCDIR)/spline_lua.h
+	install -m 644 $(B)/lib$(LUALIB).a $(DESTDIR)$(LIBDIR)/lib$(LUALIB).a
+	install -m 755 $(B)/lib$(LUALIB).so $(DESTDIR)$(LIBDIR)/lib$(LUALIB).so.0
+	ln -sf lib$(LUALIB).so.0 $(DESTDIR)$(LIBDIR)/lib$(LUALIB).so
 	install -m 755 $(B)/spline/core.so $(DESTDIR)$(LUA_CMODDIR)/spline/core.so
 	install -m 644 $(LUA_MODS) $(DESTDIR)$(LUA_MODDIR)/spline/
 
@@ -317,6 +351,9 @@ uninstall:
 	rm -f $(DESTDIR)$(LIBDIR)/pkgconfig/spline.pc \
 	  $(DESTDIR)$(LIBDIR)/libspline.a $(DESTDIR)$(LIBDIR)/libspline.so \
 	  $(DESTDIR)$(LIBDIR)/libspline.so.0 $(DESTDIR)$(INCDIR)/spline.h \
+	  $(DESTDIR)$(LIBDIR)/pkgconfig/$(LUALIB).pc \
+	  $(DESTDIR)$(LIBDIR)/lib$(LUALIB).a $(DESTDIR)$(LIBDIR)/lib$(LUALIB).so \
+	  $(DESTDIR)$(LIBDIR)/lib$(LUALIB).so.0 $(DESTDIR)$(INCDIR)/spline_lua.h \
 	  $(DESTDIR)$(LUA_CMODDIR)/spline/core.so \
 	  $(LUA_MODS:lua/spline/%=$(DESTDIR)$(LUA_MODDIR)/spline/%)
 

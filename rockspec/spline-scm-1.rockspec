@@ -27,6 +27,7 @@ build = {
         "src/lua_array.c",
         "src/lua_edit.c",
         "src/lua_geom.c",
+        "src/lua_host.c",
         "src/lua_module.c",
         "src/lua_object.c",
         "src/lua_opts.c",

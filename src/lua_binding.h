@@ -10,6 +10,7 @@
 **   lua_recipe.c   s:recipe()
 **   lua_array.c    spline.array
 **   lua_util.c     argument errors, reading and pushing points
+**   lua_host.c     spline_lua.h: the API of C hosts that share splines
 */
 #ifndef LUA_BINDING_H
 #define LUA_BINDING_H
@@ -33,6 +34,8 @@
 ** are its geometry caches (lua_geom.c). */
 typedef struct lspline {
   spl_spline *s;
+  spl_cursor cur;  /* scalar evaluation's hint: the object's last segment
+                      (a stale one is safe, so edits need not reset it) */
 } lspline;
 
 enum { LSPL_UV_LABEL = 1, LSPL_UV_BLOCK, LSPL_NUV = 2 };
@@ -93,7 +96,10 @@ const char *lspl_status_text (lua_State *L, const spl_status *st,
                               const char *name);
 spl_rule lspl_rule_named (const char *name);  /* SPL_RULE_GIVEN: none */
 
-/* lua_object.c: the methods of a spline object that read it */
+/* lua_object.c: the methods of a spline object that read it, and a new
+** object with an empty block */
+spl_spline *lspl_new_spline (lua_State *L, const lspl_who *who, size_t n,
+                             size_t d);
 extern const luaL_Reg lspl_object_methods[];
 extern const luaL_Reg lspl_object_meta[];
 extern const luaL_Reg lspl_object_functions[];

@@ -21,9 +21,10 @@
 
 
 /* A new spline object with an empty block for n points of dimension d,
-** left on the stack; returns the block's spline. */
-static spl_spline *new_spline (lua_State *L, const lspl_who *who, size_t n,
-                               size_t d) {
+** left on the stack (no metatable yet); returns the block's spline, placed
+** at the start of the block. */
+spl_spline *lspl_new_spline (lua_State *L, const lspl_who *who, size_t n,
+                             size_t d) {
   const size_t bytes = spl_size(n, d);
   lspline *ls;
   spl_spline *s;
@@ -31,6 +32,7 @@ static spl_spline *new_spline (lua_State *L, const lspl_who *who, size_t n,
   if (bytes == 0) lspl_argfail(L, who->points, who->fname, "too many points");
   ls = (lspline *)lua_newuserdatauv(L, sizeof *ls, LSPL_NUV);  /* object first */
   ls->s = NULL;
+  ls->cur.seg = 0;
   mem = lua_newuserdatauv(L, bytes, LSPL_BLOCK_NUV);
   spl_place(mem, bytes, n, d, &s, NULL);  /* cannot fail: size and alignment */
   lua_setiuservalue(L, -2, LSPL_UV_BLOCK);
@@ -65,7 +67,7 @@ static int l_fit (lua_State *L) {
   size_t n, d;
   int obj;
   d = lspl_points_dim(L, &who, &n);
-  s = new_spline(L, &who, n, d);
+  s = lspl_new_spline(L, &who, n, d);
   obj = lua_gettop(L);
   lspl_read_points(L, &who, n, d, spl_points_buffer(s));
   lspl_read_opts(L, &who, n, d, &fo);  /* its temporaries stay on the stack */
@@ -214,15 +216,42 @@ static int eval_at (lua_State *L, int order, const char *fname, int oarg) {
 }
 
 
+/* s:eval(t) and s:deriv(t [, order]) for the call a game makes per
+** object per frame: a spline and a number, nothing else. The object's
+** cursor finds the segment (the values do not depend on how it is
+** found); anything unusual, an error included, goes the general way,
+** which evaluates again and raises the error. */
+static int scalar (lua_State *L, int order) {
+  lspline *ls;
+  if (lua_gettop(L) == 2 && lua_type(L, 2) == LUA_TNUMBER
+      && (ls = lspl_testspline(L, 1)) != NULL) {
+    const spl_spline *s = ls->s;
+    const size_t d = spl_dim(s);
+    double out[16];
+    size_t j;
+    if (d <= 16 && spl_eval(s, (double)lua_tonumber(L, 2), order, out,
+                            &ls->cur, NULL) == SPL_OK) {
+      for (j = 0; j < d; j++) lua_pushnumber(L, out[j]);  /* d <= LUA_MINSTACK */
+      return (int)d;
+    }
+  }
+  return 0;
+}
+
+
 /* s:eval(t) -> d numbers; s:eval(ts) -> array of points */
 static int m_eval (lua_State *L) {
-  return eval_at(L, 0, "eval", 3);
+  const int nres = scalar(L, 0);
+  return nres ? nres : eval_at(L, 0, "eval", 3);
 }
 
 
 /* s:deriv(t [, order]) -> d numbers (order 1..3, default 1) */
 static int m_deriv (lua_State *L) {
-  const lua_Integer order = lspl_optinteger(L, 3, 1, "deriv");
+  const int nres = scalar(L, 1);  /* s:deriv(t) */
+  lua_Integer order;
+  if (nres) return nres;
+  order = lspl_optinteger(L, 3, 1, "deriv");
   if (order < 1 || order > 3)
     return lspl_argfail(L, 2, "deriv", "order must be 1, 2 or 3, got %d",
                    (int)order);
@@ -321,7 +350,7 @@ static int m_tostring (lua_State *L) {
 
 /* s(t) is s:eval(t) */
 static int m_call (lua_State *L) {
-  return eval_at(L, 0, "eval", 3);
+  return m_eval(L);
 }
 
 /* }====================================================== */

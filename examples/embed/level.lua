@@ -1,6 +1,6 @@
 -- level.lua: a level script for examples/embed/host.c. It defines its own
--- parameterisation and end condition, fits the path, and gives the engine
--- a function from distance travelled to position and heading.
+-- parameterisation and end condition and fits the path; the engine takes
+-- the path and moves an object along it in C, with no Lua call per frame.
 local spline = require "spline"
 
 -- The designer's parameterisation: chord lengths, but never shorter than
@@ -22,14 +22,16 @@ local waypoints = { { 0, 0 }, { 8, 1 }, { 9, 1.5 }, { 9.5, 3 }, { 12, 6 },
 local path = spline.fit(waypoints, { param = padded_chord,
                                      ends = { leave_east, "natural" },
                                      tangents = "c2" })
-local view = path:by_length()
 
 return {
-  length = view:length(),
-  speed = 4.0,
-  position = function(distance)
-    local x, y = view:eval(distance)
-    local dx, dy = view:direction(distance)
-    return x, y, math.deg(math.atan(dy, dx))
+  path = path,     -- the engine evaluates it in C (spline_lua_tospline)
+  speed = 4.0,     -- units per second
+  -- what the script itself computes at a distance along the path: the
+  -- engine compares its own values with these
+  at = function(distance)
+    local t = path:at_length(distance)
+    local x, y = path:eval(t)
+    local dx, dy = path:deriv(t)
+    return t, x, y, dx, dy
   end,
 }

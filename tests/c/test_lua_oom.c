@@ -14,7 +14,7 @@
 #include "lauxlib.h"
 #include "lualib.h"
 
-int luaopen_spline_core (lua_State *L);
+#include "spline_lua.h"
 
 typedef struct budget {
   size_t live;
@@ -57,10 +57,21 @@ static const char *const cases[] = {
   "local s = spline.fit({{0,0,0},{1,1,0},{2,0,1}})\n"
   "local a = s:eval(spline.linspace(0, 1, 10)) local b = s:sample(7)\n"
   "return a:get(3)",
+  /* a host's copy of a script's spline (spline_lua.h), then edited */
+  "local s = spline.fit({{0,0},{1,2},{3,1}}, {tangents = 'kb', continuity = "
+  "0.3}) local c = host_copy(s) c:insert(2, {0.5, 1}) return tostring(c)",
   /* errors on the way */
   "return pcall(spline.fit, {{0,0},{0,0}})",
 };
 #define CASES (sizeof cases / sizeof cases[0])
+
+
+/* host_copy(s): the host API's round trip, a new object holding a copy
+** of s's block. */
+static int host_copy (lua_State *L) {
+  spline_lua_pushspline(L, spline_lua_tospline(L, 1));
+  return 1;
+}
 
 
 /* A state with the module loaded; the case's allocations come after. */
@@ -70,6 +81,7 @@ static lua_State *new_state (budget *b) {
   luaL_openlibs(L);
   luaL_requiref(L, "spline.core", luaopen_spline_core, 0);
   lua_pop(L, 1);
+  lua_register(L, "host_copy", host_copy);
   if (luaL_dostring(L, "package.path = './lua/?.lua;./lua/?/init.lua;' .. "
                        "package.path; spline = require 'spline'") != LUA_OK) {
     fprintf(stderr, "setup: %s\n", lua_tostring(L, -1));
