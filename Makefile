@@ -1,10 +1,14 @@
 # Makefile -- libspline (the C core, no Lua needed) and the Lua 5.4 module
 # "spline" (spline.core in C, lua/spline/*.lua on top).
 #
-#   make            the static and shared core, and the Lua module
+#   make            the static and shared core, the Lua module, and the
+#                   binding as a library for C hosts (spline-lua5.4)
 #   make test       installs what is missing, then every test: the cmocka
-#                   suites, the busted specs under Lua 5.4, the rockspec in
-#                   a scratch tree, an install check, the embedding host
+#                   suites, the busted specs under Lua 5.4 and under LuaJIT
+#                   (through the FFI path), the LÖVE example's self-test
+#                   headless, the rockspec in a scratch tree, an install
+#                   check, the embedding host
+#   make love       the LÖVE example (examples/love), on the LuaJIT module
 #   make demo       installs what is missing, then runs the examples
 #   make test-compat  the specs under Lua 5.3, 5.1 and LuaJIT 2.1
 #   make sanitize   the tests under ASan + UBSan, the threads test under TSan
@@ -40,7 +44,7 @@ CWARNS = -Wall -Wextra -pedantic -Wmissing-prototypes -Wstrict-prototypes \
 ALL_CFLAGS = -std=c99 $(CWARNS) $(CFLAGS) -fPIC
 
 TEST_PKGS = gcc g++ make pkg-config lua5.4 liblua5.4-dev libcmocka-dev \
-            lua-busted luarocks
+            lua-busted luarocks luajit libluajit-5.1-dev love xvfb xauth
 DEMO_PKGS = gcc make lua5.4 liblua5.4-dev
 
 B = build
@@ -143,12 +147,15 @@ test:
 	@sh tools/ensure-deps.sh $(TEST_PKGS)
 	@$(MAKE) --no-print-directory check
 
-check: all $(C_TEST_BIN) $(B)/test_lua_oom $(B)/test_lua_host
+check: all $(C_TEST_BIN) $(B)/test_lua_oom $(B)/test_lua_host \
+       $(B)/jit/spline/core.so
 	@sh tools/run-tests.sh \
 	  "$(MAKE) --no-print-directory layers-check" \
 	  "$(MAKE) --no-print-directory eval-only-check" \
 	  $(C_TEST_BIN:%=./%) ./$(B)/test_lua_oom ./$(B)/test_lua_host \
 	  "$(BUSTED) --lua=$(LUA) tests/spec" \
+	  "$(BUSTED) --lua=$(LUAJIT) --cpath='./$(B)/jit/?.so' tests/spec" \
+	  "$(MAKE) --no-print-directory test-love" \
 	  "sh tools/check-readme-c.sh '$(CC)' '$(ALL_CFLAGS)' $(B)/libspline.a" \
 	  "$(MAKE) --no-print-directory test-rock" \
 	  "sh tests/install_check.sh '$(MAKE)' $(LUA)" \
@@ -177,6 +184,19 @@ test-rock:
 	  LUA_PATH="$(CURDIR)/$(B)/rocktree/share/lua/$(LUA_VERSION)/?.lua;$(CURDIR)/$(B)/rocktree/share/lua/$(LUA_VERSION)/?/init.lua" \
 	  LUA_CPATH="$(CURDIR)/$(B)/rocktree/lib/lua/$(LUA_VERSION)/?.so" \
 	  $(LUA) $(CURDIR)/tests/rock_check.lua
+
+# The module for LuaJIT (2.1, as LÖVE and Defold have it), in build/jit:
+# the specs run under it through the FFI path, and the LÖVE example and
+# bench-lua load it.
+LUAJIT ?= luajit
+LUAJIT_INCDIR ?= /usr/include/luajit-2.1
+JIT_PKGS = luajit libluajit-5.1-dev
+
+$(B)/jit/spline/core.so: $(LUA_SRC) $(CORE_SRC) $(CORE_HDR) src/lua_binding.h \
+                         src/lua_compat.h src/spline_lua.h
+	@mkdir -p $(@D)
+	$(CC) -std=c99 $(CWARNS) $(CFLAGS) -fPIC $(LIBFLAG) -Isrc \
+	  -I$(LUAJIT_INCDIR) $(LUA_SRC) $(CORE_SRC) -lm -o $@
 
 # make test-compat: the module built against Lua 5.3, 5.1 and LuaJIT 2.1
 # (src/lua_compat.h), and the busted specs under each.
@@ -320,8 +340,16 @@ bench: lib
 	fi
 	@./$(B)/bench
 
-bench-lua: module
+# bench-lua: the module against plain Lua under Lua 5.4, then the three
+# ratio lines: Lua 5.4's scalar call against a do-nothing C method and its
+# batch against the C call (both references in bench/floor.c, built here),
+# and LuaJIT's FFI path against plain Lua compiled by the same LuaJIT.
+bench-lua: module $(B)/jit/spline/core.so
+	@mkdir -p $(B)/benchlua
+	@$(CC) -std=c99 $(CWARNS) -O2 -fPIC $(LIBFLAG) -Isrc -I$(LUA_INCDIR) \
+	  bench/floor.c -ldl -o $(B)/benchlua/floor.so
 	@$(LUA) bench/bench.lua
+	@$(LUAJIT) bench/jit.lua
 
 # ---------------------------------------------------------------- install
 

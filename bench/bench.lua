@@ -2,8 +2,9 @@
 -- the same data in one process; ns per point, best of 3. Run by
 -- `make bench-lua`. Not a test: the speedups are what to read.
 package.path = "./lua/?.lua;./lua/?/init.lua;./bench/?.lua;" .. package.path
-package.cpath = "./build/?.so;" .. package.cpath
+package.cpath = "./build/?.so;./build/benchlua/?.so;" .. package.cpath
 local spline, pure = require "spline", require "pure"
+local common = require "common"
 
 local N = 1000000
 local RUNS = 3
@@ -87,3 +88,41 @@ report("eval_table_1d", best(function() local r = y1:eval(ts1) end),
 report("eval_array_1d", best(function()
   y1:eval(spline.array(ts1), spline.array(N))
 end))
+
+-- The ratio lines, each measured in this one run (`bench: <workload>
+-- ours_ns= ref_ns= ratio=`), on the 3-D curve of 1000 points: scalar
+-- s:eval(t) against a do-nothing C method that checks its userdata and a
+-- number and returns three numbers (bench/floor.c), and s:eval(array, out)
+-- per point against the C call spl_eval_many on the same spline and
+-- arrays (bench/floor.c: the module's own spl_eval_many, through
+-- spline_lua.h's spline_lua_tospline).
+local floor = require "floor"
+local M = 2000000
+local c = spline.fit(common.curve(1000))
+local ct0, ct1 = c:domain()
+local cts = common.sweep(ct0, ct1, M)
+local f = floor.new()
+local sink = 0
+local ours = common.best(M, 5, function()
+  local acc = 0
+  for i = 1, M do
+    local x, y, z = c:eval(cts[i])
+    acc = acc + x + y + z
+  end
+  sink = sink + acc
+end)
+local ref = common.best(M, 5, function()
+  local acc = 0
+  for i = 1, M do
+    local x, y, z = f:eval(cts[i])
+    acc = acc + x + y + z
+  end
+  sink = sink + acc
+end)
+common.ratio("lua54_eval_scalar_3d_vs_c_method_floor", ours, ref)
+
+local cta, cout = spline.linspace(ct0, ct1, N), spline.array(N, 3)
+ours = common.best(N, 5, function() c:eval(cta, cout) end)
+ref = floor.eval_many_ns(package.searchpath("spline.core", package.cpath), c,
+                         cta, cout, 5)
+common.ratio("lua54_eval_array_3d_vs_c_eval_many", ours, ref)

@@ -59,6 +59,7 @@ build = {
     ["spline.blame"] = "lua/spline/blame.lua",
     ["spline.cut"] = "lua/spline/cut.lua",
     ["spline.edit"] = "lua/spline/edit.lua",
+    ["spline.ffi"] = "lua/spline/ffi.lua",
     ["spline.frames"] = "lua/spline/frames.lua",
     ["spline.presets"] = "lua/spline/presets.lua",
     ["spline.recipe"] = "lua/spline/recipe.lua",

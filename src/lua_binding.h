@@ -36,6 +36,9 @@ typedef struct lspline {
   spl_spline *s;
   spl_cursor cur;  /* scalar evaluation's hint: the object's last segment
                       (a stale one is safe, so edits need not reset it) */
+  size_t edits;    /* counts the edits that changed s or its block, so that
+                      the LuaJIT FFI path (lua/spline/ffi.lua) knows when
+                      its caches are stale; core.ffi_layout describes this */
 } lspline;
 
 enum { LSPL_UV_LABEL = 1, LSPL_UV_BLOCK, LSPL_NUV = 2 };

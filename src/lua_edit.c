@@ -131,6 +131,7 @@ static void adopt_block (lua_State *L, int blk, spl_spline *s) {
   lua_pushvalue(L, blk);
   lua_setiuservalue(L, 1, LSPL_UV_BLOCK);
   tolspline(L, 1)->s = s;
+  tolspline(L, 1)->edits++;
   lspl_forget_geometry(L, 1);
 }
 
@@ -182,6 +183,7 @@ static int apply_edit (lua_State *L, const edit_args *a) {
   void *mem;
   if (a->op == SPL_EDIT_SET && !in_collection(L)) {
     s = tospline(L, 1);
+    tolspline(L, 1)->edits++;
     lspl_forget_geometry(L, 1);  /* (a failed set leaves s as it was) */
     if (spl_set_point(s, k, a->p, &st) != SPL_OK) return edit_error(L, a, &st);
     lua_settop(L, 1);
@@ -240,6 +242,7 @@ static int l_adopt (lua_State *L) {
   lua_getiuservalue(L, 2, LSPL_UV_BLOCK);
   lua_setiuservalue(L, 1, LSPL_UV_BLOCK);
   dst->s = src->s;
+  dst->edits++;
   lspl_forget_geometry(L, 1);
   return 0;
 }

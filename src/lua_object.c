@@ -33,6 +33,7 @@ spl_spline *lspl_new_spline (lua_State *L, const lspl_who *who, size_t n,
   ls = (lspline *)lua_newuserdatauv(L, sizeof *ls, LSPL_NUV);  /* object first */
   ls->s = NULL;
   ls->cur.seg = 0;
+  ls->edits = 0;
   mem = lua_newuserdatauv(L, bytes, LSPL_BLOCK_NUV);
   spl_place(mem, bytes, n, d, &s, NULL);  /* cannot fail: size and alignment */
   lua_setiuservalue(L, -2, LSPL_UV_BLOCK);
@@ -107,6 +108,19 @@ static int l_check_options (lua_State *L) {
   if (lua_istable(L, 1))
     lspl_check_keys(L, 1, lspl_fit_keys, arg, fname, "unknown option");
   return 0;
+}
+
+
+/* core.ffi_layout() -> the address of spl_eval in this module, and the
+** layout of a spline object: what lua/spline/ffi.lua checks before it
+** reads objects through the FFI, so that it only ever calls into the
+** very module that made them. */
+static int l_ffi_layout (lua_State *L) {
+  lua_pushlightuserdata(L, (void *)(size_t)&spl_eval);
+  lua_pushfstring(L, "size=%d s=%d cur=%d edits=%d", (int)sizeof(lspline),
+                  (int)offsetof(lspline, s), (int)offsetof(lspline, cur),
+                  (int)offsetof(lspline, edits));
+  return 2;
 }
 
 
@@ -389,5 +403,6 @@ const luaL_Reg lspl_object_functions[] = {
   {"knots", l_knots_for},
   {"check_options", l_check_options},
   {"blend", l_blend},
+  {"ffi_layout", l_ffi_layout},
   {NULL, NULL}
 };

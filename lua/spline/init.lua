@@ -276,6 +276,8 @@ methods.frames = frames.frames
 methods.flatten = cut.flatten
 methods.split = function(s, t) return cut.split(s, t, fit) end
 spline.methods = methods
+-- under LuaJIT, the per-frame methods through the FFI (lua/spline/ffi.lua)
+spline.ffi = require("spline.ffi").install(core, methods)
 -- splines with scripted pieces: the same methods, but edits that refit
 local scripted = setmetatable({}, { __index = methods })
 for _, name in ipairs { "set", "insert", "remove", "append" } do

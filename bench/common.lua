@@ -1,0 +1,68 @@
+--- common.lua: what bench/bench.lua (Lua 5.4) and bench/jit.lua (LuaJIT)
+-- share: the timing, the ratio lines, the 3-D curve of the scalar
+-- workloads, and the plain-Lua Hermite evaluation a careful Lua programmer
+-- would write (binary search over the knots, nested tables of points and
+-- tangents), which the LuaJIT line measures against.
+local common = {}
+
+--- ns per call of f's m calls (f runs them all), the best of runs, CPU
+-- time (a machine busy with other work stretches wall time, not this).
+function common.best(m, runs, f)
+  local b = math.huge
+  for _ = 1, runs do
+    collectgarbage()
+    local t = os.clock()
+    f()
+    b = math.min(b, os.clock() - t)
+  end
+  return b * 1e9 / m
+end
+
+--- bench: <workload> ours_ns=<x> ref_ns=<y> ratio=<x/y>
+function common.ratio(name, ours, ref)
+  print(("bench: %s ours_ns=%.2f ref_ns=%.2f ratio=%.3f"):format(
+    name, ours, ref, ours / ref))
+  io.stdout:flush()
+end
+
+--- n points of a 3-D helix-like curve.
+function common.curve(n)
+  local pts = {}
+  for i = 1, n do
+    local a = 0.01 * i
+    pts[i] = { math.cos(a) * (1 + 0.05 * math.sin(7 * a)), math.sin(a), a }
+  end
+  return pts
+end
+
+--- m parameters evenly over [t0, t1], sorted, as a game's clock makes them.
+function common.sweep(t0, t1, m)
+  local ts = {}
+  for i = 1, m do ts[i] = t0 + (t1 - t0) * (i - 1) / (m - 1) end
+  return ts
+end
+
+--- The plain-Lua evaluation of s's curve (its knots, points and tangents):
+-- a function of t returning x, y, z.
+function common.hermite(s)
+  local T, P, V = s:knots(), s:points(), s:tangents()
+  local n, floor = #T, math.floor
+  return function(t)
+    local lo, hi = 1, n
+    while hi - lo > 1 do
+      local mid = floor((lo + hi) / 2)
+      if T[mid] <= t then lo = mid else hi = mid end
+    end
+    local h = T[lo + 1] - T[lo]
+    local u = (t - T[lo]) / h
+    local u2, u3 = u * u, u * u * u
+    local f1, f2 = 2 * u3 - 3 * u2 + 1, (u3 - 2 * u2 + u) * h
+    local f3, f4 = -2 * u3 + 3 * u2, (u3 - u2) * h
+    local p0, p1, v0, v1 = P[lo], P[lo + 1], V[lo], V[lo + 1]
+    return f1 * p0[1] + f2 * v0[1] + f3 * p1[1] + f4 * v1[1],
+           f1 * p0[2] + f2 * v0[2] + f3 * p1[2] + f4 * v1[2],
+           f1 * p0[3] + f2 * v0[3] + f3 * p1[3] + f4 * v1[3]
+  end
+end
+
+return common
