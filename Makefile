@@ -59,7 +59,7 @@ C_TEST_BIN = $(C_TESTS:%=$(B)/test_%)
         layers-check eval-only-check \
         test-compat sanitize san-check tsan-check memcheck fuzz embed \
         plots-check pictures \
-        bench bench-lua install \
+        bench bench-lua install hostlib love test-love \
         uninstall clean
 
 all: lib module hostlib
@@ -197,6 +197,23 @@ $(B)/jit/spline/core.so: $(LUA_SRC) $(CORE_SRC) $(CORE_HDR) src/lua_binding.h \
 	@mkdir -p $(@D)
 	$(CC) -std=c99 $(CWARNS) $(CFLAGS) -fPIC $(LIBFLAG) -Isrc \
 	  -I$(LUAJIT_INCDIR) $(LUA_SRC) $(CORE_SRC) -lm -o $@
+
+# The LÖVE example (examples/love) on the LuaJIT module: `make love` runs
+# it; `make test-love` runs its scripted self-test headless (edits and
+# option changes, the curve's pixels checked against s:eval, a screenshot
+# in build/love/selftest.png, the mean frame time).
+LOVE ?= love
+LOVE_PKGS = love xvfb xauth
+
+love: $(B)/jit/spline/core.so
+	@sh tools/ensure-deps.sh $(LOVE_PKGS)
+	$(LOVE) examples/love
+
+test-love: $(B)/jit/spline/core.so
+	@sh tools/ensure-deps.sh $(LOVE_PKGS)
+	@mkdir -p $(B)/love
+	@timeout 300 xvfb-run -a -s "-screen 0 800x600x24" $(LOVE) examples/love \
+	  --selftest $(CURDIR)/$(B)/love/selftest.png
 
 # make test-compat: the module built against Lua 5.3, 5.1 and LuaJIT 2.1
 # (src/lua_compat.h), and the busted specs under each.

@@ -14,6 +14,11 @@
 ** is no malloc in the binding, so an error raised anywhere leaks nothing,
 ** and there is no __gc.
 */
+#if defined(__linux__) || defined(__APPLE__)
+#define _GNU_SOURCE  /* dladdr: where this module was loaded from */
+#include <dlfcn.h>
+#define LSPL_DLADDR 1
+#endif
 #include <math.h>
 #include <string.h>
 
@@ -111,16 +116,27 @@ static int l_check_options (lua_State *L) {
 }
 
 
-/* core.ffi_layout() -> the address of spl_eval in this module, and the
-** layout of a spline object: what lua/spline/ffi.lua checks before it
-** reads objects through the FFI, so that it only ever calls into the
-** very module that made them. */
+/* core.ffi_layout() -> the address of spl_eval in this module, the
+** layout of a spline object, and the file the module was loaded from
+** (nil where that cannot be known): what lua/spline/ffi.lua checks before
+** it reads objects through the FFI, so that it only ever calls into the
+** very module that made them, however it was loaded (a host's own
+** loader, LÖVE's among them, leaves no trace on package.cpath). */
 static int l_ffi_layout (lua_State *L) {
+#ifdef LSPL_DLADDR
+  Dl_info info;
+#endif
   lua_pushlightuserdata(L, (void *)(size_t)&spl_eval);
   lua_pushfstring(L, "size=%d s=%d cur=%d edits=%d", (int)sizeof(lspline),
                   (int)offsetof(lspline, s), (int)offsetof(lspline, cur),
                   (int)offsetof(lspline, edits));
-  return 2;
+#ifdef LSPL_DLADDR
+  if (dladdr((void *)(size_t)&spl_eval, &info) != 0 && info.dli_fname != NULL)
+    lua_pushstring(L, info.dli_fname);
+  else
+#endif
+    lua_pushnil(L);
+  return 3;
 }
 
 

@@ -56,22 +56,27 @@ int spl_closest (const void *s, const double *q, const double *boxes,
 ]]
 
 -- The module's C functions: from its own shared object (LuaJIT opens C
--- modules RTLD_LOCAL, so ffi.C does not see them), or from the executable
--- that links it in. Only the very module that made the objects will do:
--- its spl_eval must be the one core.ffi_layout names.
+-- modules RTLD_LOCAL, so ffi.C does not see them) -- the file the module
+-- says it was loaded from, or the one package.cpath finds -- or from the
+-- executable that links it in. Only the very module that made the objects
+-- will do: its spl_eval must be the one core.ffi_layout names.
 local function core_library(ffi, core)
-  local anchor = core.ffi_layout()
+  local anchor, _, loaded = core.ffi_layout()
   local function same(lib)
     local ok, yes = pcall(function()
       return ffi.cast("void *", lib.spl_eval) == ffi.cast("void *", anchor)
     end)
     return ok and yes and lib or nil
   end
-  local path = package.searchpath
-               and package.searchpath("spline.core", package.cpath)
-  local ok, lib = false, nil
-  if path then ok, lib = pcall(ffi.load, path) end
-  return ok and same(lib) or same(ffi.C)
+  local function from(path)
+    if type(path) ~= "string" then return nil end
+    local ok, lib = pcall(ffi.load, path)
+    return ok and same(lib) or nil
+  end
+  return from(loaded)
+         or from(package.searchpath
+                 and package.searchpath("spline.core", package.cpath))
+         or same(ffi.C)
 end
 
 --- Install the FFI methods into methods (the table every spline's methods
