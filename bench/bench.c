@@ -246,10 +246,15 @@ static void bench_scalar (void) {
   data D;
   spl_spline *s;
   double *sorted = malloc(SCALAR_M * sizeof(double)), *random, t0, t1;
-  double ours[2], gsl[2] = {0.0, 0.0};
+  double ours[2] = {1e30, 1e30}, gsl[2] = {0.0, 0.0};
   unsigned long seed = 777;
   size_t i;
   int w, r;
+#ifdef HAVE_GSL
+  gsl_spline *g[3];
+  gsl_interp_accel *acc[3];
+  int j;
+#endif
   make_data(&D, SCALAR_N, SCALAR_M, 0);
   random = D.ts;
   if (sorted == NULL
@@ -261,36 +266,33 @@ static void bench_scalar (void) {
     random[i] = t0 + (t1 - t0) * rnd(&seed);
   }
 #ifdef HAVE_GSL
-  {
-    gsl_spline *g[3];
-    gsl_interp_accel *acc[3];
-    int j;
-    for (j = 0; j < 3; j++) {
-      for (i = 0; i < D.n; i++) D.x[i] = D.p3[3 * i + (size_t)j];
-      g[j] = gsl_spline_alloc(gsl_interp_cspline, D.n);
-      gsl_spline_init(g[j], spl_knots(s), D.x, D.n);
-      acc[j] = gsl_interp_accel_alloc();
-    }
+  for (j = 0; j < 3; j++) {
+    for (i = 0; i < D.n; i++) D.x[i] = D.p3[3 * i + (size_t)j];
+    g[j] = gsl_spline_alloc(gsl_interp_cspline, D.n);
+    gsl_spline_init(g[j], spl_knots(s), D.x, D.n);
+    acc[j] = gsl_interp_accel_alloc();
+  }
+  gsl[0] = gsl[1] = 1e30;
+#endif
+  /* each run times both, one after the other, so that a machine busy with
+  ** other work weighs on both alike */
+  for (r = 0; r < SCALAR_RUNS; r++)
     for (w = 0; w < 2; w++) {
-      gsl[w] = 1e30;
-      for (r = 0; r < SCALAR_RUNS; r++) {
+      const double to = ours_scalar(s, w ? random : sorted, !w);
+      if (to < ours[w]) ours[w] = to;
+#ifdef HAVE_GSL
+      {
         const double tg = gsl_scalar(g, acc, w ? random : sorted);
         if (tg < gsl[w]) gsl[w] = tg;
       }
+#endif
     }
-    for (j = 0; j < 3; j++) {
-      gsl_spline_free(g[j]);
-      gsl_interp_accel_free(acc[j]);
-    }
+#ifdef HAVE_GSL
+  for (j = 0; j < 3; j++) {
+    gsl_spline_free(g[j]);
+    gsl_interp_accel_free(acc[j]);
   }
 #endif
-  for (w = 0; w < 2; w++) {
-    ours[w] = 1e30;
-    for (r = 0; r < SCALAR_RUNS; r++) {
-      const double to = ours_scalar(s, w ? random : sorted, !w);
-      if (to < ours[w]) ours[w] = to;
-    }
-  }
   report("eval_scalar_3d", ours[0], gsl[0], SCALAR_M);
   report("eval_scalar_3d_nocursor", ours[1], gsl[1], SCALAR_M);
   spl_free(s);
