@@ -10,7 +10,7 @@ local M, RUNS = 2000000, 5
 local s = spline.fit(common.curve(1000))
 local plain = common.hermite(s)
 local ts = common.sweep(s:domain(), select(2, s:domain()), M)
-for _, t in ipairs { ts[1], ts[math.floor(M / 3)], ts[M] } do  -- the same curve
+for _, t in ipairs { ts[1], ts[math.floor(M / 3)], ts[M] } do  -- one curve
   local x, y, z = s:eval(t)
   local px, py, pz = plain(t)
   assert(math.abs(x - px) + math.abs(y - py) + math.abs(z - pz) < 1e-9)

@@ -22,7 +22,8 @@ static int push_copy (lua_State *L) {
   spl_spline *s, *c;
   spl_status st;
   lua_settop(L, 0);
-  if (src == NULL) return luaL_error(L, "spline_lua_pushspline: spline is NULL");
+  if (src == NULL)
+    return luaL_error(L, "spline_lua_pushspline: spline is NULL");
   if (!spl_is_solved(src))
     return luaL_error(L, "spline_lua_pushspline: the spline has not been "
                       "solved");

@@ -261,7 +261,8 @@ static int scalar (lua_State *L, int order) {
     size_t j;
     if (d <= 16 && spl_eval(s, (double)lua_tonumber(L, 2), order, out,
                             &ls->cur, NULL) == SPL_OK) {
-      for (j = 0; j < d; j++) lua_pushnumber(L, out[j]);  /* d <= LUA_MINSTACK */
+      for (j = 0; j < d; j++)  /* d <= 16 < LUA_MINSTACK: room enough */
+        lua_pushnumber(L, out[j]);
       return (int)d;
     }
   }

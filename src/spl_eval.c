@@ -239,8 +239,9 @@ static inline int plain_call (const spl_spline *s, double t, int order,
 /* spl_eval the checked way: every argument, then wrap, extrapolation,
 ** knots (a call of its own, so that the straight path saves no
 ** registers). */
-OFF_PATH static spl_code eval_checked (const spl_spline *s, double t, int order,
-                              double *out, spl_cursor *cur, spl_status *st) {
+OFF_PATH static spl_code eval_checked (const spl_spline *s, double t,
+                                       int order, double *out,
+                                       spl_cursor *cur, spl_status *st) {
   spl_code rc = check_call(s, t, order, st);
   if (rc == SPL_OK) rc = spl__need(out, SPL_FIELD_OUTPUT, "out", st);
   if (rc == SPL_OK) rc = eval1(s, t, order, out, cur, st);
@@ -260,8 +261,8 @@ static spl_code upto_checked (const spl_spline *s, double t, int maxorder,
 
 
 /* A plain call's derivative at tau of segment k (not a knot). */
-OFF_PATH static spl_code deriv_plain (const spl_spline *s, size_t k, double tau,
-                             int order, double *out) {
+OFF_PATH static spl_code deriv_plain (const spl_spline *s, size_t k,
+                                      double tau, int order, double *out) {
   segment_at(s, k, tau, order, 0, s->d, out);
   return SPL_OK;
 }

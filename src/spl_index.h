@@ -59,9 +59,13 @@ static inline size_t spl__lookup (const spl_spline *s, double t) {
   /* the usual bucket of 1 to 4 segments: k = lo plus the knots T_lo+1..
   ** T_hi at or below t, counted without a branch to mispredict (the
   ** indices stay within the knots, and a knot past hi does not count) */
-  return lo + ((size_t)(lo + 1 <= hi) & (size_t)(T[lo + 1] <= t))
-            + ((size_t)(lo + 2 <= hi) & (size_t)(T[lo + 2 <= last + 1 ? lo + 2 : lo] <= t))
-            + ((size_t)(lo + 3 <= hi) & (size_t)(T[lo + 3 <= last + 1 ? lo + 3 : lo] <= t));
+  {
+    const size_t k2 = lo + 2 <= last + 1 ? lo + 2 : lo;
+    const size_t k3 = lo + 3 <= last + 1 ? lo + 3 : lo;
+    return lo + ((size_t)(lo + 1 <= hi) & (size_t)(T[lo + 1] <= t))
+              + ((size_t)(lo + 2 <= hi) & (size_t)(T[k2] <= t))
+              + ((size_t)(lo + 3 <= hi) & (size_t)(T[k3] <= t));
+  }
 }
 
 #endif

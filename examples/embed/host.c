@@ -74,13 +74,19 @@ int main (int argc, char **argv) {
     return fail(L, "setup");
   /* the level script returns {path = spline, speed = , at = f(distance)} */
   if (luaL_dofile(L, script) != LUA_OK) return fail(L, script);
-  if (!lua_istable(L, -1)) { lua_pushliteral(L, "no table"); return fail(L, script); }
+  if (!lua_istable(L, -1)) {
+    lua_pushliteral(L, "no table");
+    return fail(L, script);
+  }
   level = lua_gettop(L);  /* kept on the stack: it keeps the path alive */
   lua_getfield(L, level, "speed");
   speed = lua_tonumber(L, -1);
   lua_getfield(L, level, "path");
   path = spline_lua_tospline(L, -1);  /* the script's own block, no copy */
-  if (path == NULL) { lua_pushliteral(L, "path is not a spline"); return fail(L, script); }
+  if (path == NULL) {
+    lua_pushliteral(L, "path is not a spline");
+    return fail(L, script);
+  }
   lua_pop(L, 2);
   /* no Lua code runs from here to the check, so path stays valid */
   cum = (double *)malloc(spl_count(path) * sizeof(double));

@@ -137,7 +137,9 @@ local function update(dt)
     s:eval(ts, xy, SAMPLES, 2)
     for i = 1, 2 * SAMPLES do line[i] = xy[i - 1] end
   else  -- (the module's symbols out of the FFI's reach: a call per vertex)
-    for i = 0, SAMPLES - 1 do line[2 * i + 1], line[2 * i + 2] = s:eval(ts[i]) end
+    for i = 0, SAMPLES - 1 do
+      line[2 * i + 1], line[2 * i + 2] = s:eval(ts[i])
+    end
   end
   local total = s:length()
   if ed.moving then ed.distance = (ed.distance + SPEED * dt) % total end
@@ -228,13 +230,21 @@ end
 -- deletions and every option, each checked a few frames later.
 local SCRIPT = {}
 for f = 10, 40 do  -- drag point 2 along a line
-  SCRIPT[f] = function() move_point(2, 220 + 4 * (f - 10), 190 + 3 * (f - 10)) end
+  SCRIPT[f] = function()
+    move_point(2, 220 + 4 * (f - 10), 190 + 3 * (f - 10))
+  end
 end
 SCRIPT[50] = function() add_point(450, 250) end
 SCRIPT[70] = function() delete_point(4) end
-for i = 1, #PARAMS do SCRIPT[80 + 10 * i] = function() cycle("param", PARAMS) end end
-for i = 1, #ENDS do SCRIPT[130 + 10 * i] = function() cycle("ends", ENDS) end end
-for i = 1, #RULES do SCRIPT[180 + 10 * i] = function() cycle("rule", RULES) end end
+for i = 1, #PARAMS do
+  SCRIPT[80 + 10 * i] = function() cycle("param", PARAMS) end
+end
+for i = 1, #ENDS do
+  SCRIPT[130 + 10 * i] = function() cycle("ends", ENDS) end
+end
+for i = 1, #RULES do
+  SCRIPT[180 + 10 * i] = function() cycle("rule", RULES) end
+end
 SCRIPT[245] = function() cycle("rule", RULES) end  -- catmullrom
 SCRIPT[250] = function()  -- the game's own function
   for _ = 1, 3 do cycle("param", PARAMS) end
@@ -314,8 +324,11 @@ local function check_spline()
   check(#s == #ed.points + (closed() and 1 or 0), "the spline's points")
   local text = tostring(s)
   local param = PARAMS[ed.param][2]
-  local want = { "param=" .. (type(param) == "string" and param or "function") }
-  if RULES[ed.rule] ~= "c2" then want[#want + 1] = "tangents=" .. RULES[ed.rule] end
+  local want = { "param=" .. (type(param) == "string" and param
+                              or "function") }
+  if RULES[ed.rule] ~= "c2" then
+    want[#want + 1] = "tangents=" .. RULES[ed.rule]
+  end
   if closed() then want[#want + 1] = "ends=periodic" end
   for _, w in ipairs(want) do
     check(text:find(w, 1, true) ~= nil, ("%s shows %s"):format(text, w))

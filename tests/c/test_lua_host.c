@@ -36,7 +36,8 @@ static lua_State *with_module (void) {
 
 
 static void run (lua_State *L, const char *code, int nres) {
-  if (luaL_loadstring(L, code) != LUA_OK || lua_pcall(L, 0, nres, 0) != LUA_OK) {
+  if (luaL_loadstring(L, code) != LUA_OK
+      || lua_pcall(L, 0, nres, 0) != LUA_OK) {
     print_error("%s\n", lua_tostring(L, -1));
     fail();
   }
@@ -52,7 +53,8 @@ static void tospline_is_the_objects_block (void **state) {
   int i;
   (void)state;
   run(L, "path = spline.fit({{0,0},{3,1},{4,4},{1,5}}, {param = "
-         "function(p, q) return 1 + math.abs(q[1] - p[1]) end}) return path", 1);
+         "function(p, q) return 1 + math.abs(q[1] - p[1]) end}) "
+         "return path", 1);
   s = spline_lua_tospline(L, -1);
   assert_non_null(s);
   assert_int_equal(spl_count(s), 4);

@@ -259,7 +259,8 @@ static void floats_with_a_stride (void **state) {
         for (i = 0; i < M; i++) {
           for (j = 0; j < d; j++)
             assert_true(got[i * stride + j] == (float)want[i * d + j]);
-          for (j = d; j < stride; j++) assert_true(got[i * stride + j] == -7.0f);
+          for (j = d; j < stride; j++)  /* not touched */
+            assert_true(got[i * stride + j] == -7.0f);
         }
       }
     }
