@@ -1,10 +1,14 @@
 # Makefile -- libspline (the C core, no Lua needed) and the Lua 5.4 module
 # "spline" (spline.core in C, lua/spline/*.lua on top).
 #
-#   make            the static and shared core, and the Lua module
+#   make            the static and shared core, the Lua module, and the
+#                   binding as a library for C hosts (spline-lua5.4)
 #   make test       installs what is missing, then every test: the cmocka
-#                   suites, the busted specs under Lua 5.4, the rockspec in
-#                   a scratch tree, an install check, the embedding host
+#                   suites, the busted specs under Lua 5.4 and under LuaJIT
+#                   (through the FFI path), the LÖVE example's self-test
+#                   headless, the rockspec in a scratch tree, an install
+#                   check, the embedding host
+#   make love       the LÖVE example (examples/love), on the LuaJIT module
 #   make demo       installs what is missing, then runs the examples
 #   make test-compat  the specs under Lua 5.3, 5.1 and LuaJIT 2.1
 #   make sanitize   the tests under ASan + UBSan, the threads test under TSan
@@ -29,6 +33,7 @@ LUA ?= lua$(LUA_VERSION)
 LUA_INCDIR ?= /usr/include/lua$(LUA_VERSION)
 LUA_CMODDIR ?= $(LIBDIR)/lua/$(LUA_VERSION)
 LUA_MODDIR ?= $(PREFIX)/share/lua/$(LUA_VERSION)
+LUALIB = spline-lua$(LUA_VERSION)
 BUSTED ?= busted
 LUAROCKS ?= luarocks
 
@@ -41,7 +46,8 @@ CWARNS = -Wall -Wextra -pedantic -Wmissing-prototypes -Wstrict-prototypes \
 ALL_CFLAGS = -std=c99 $(CWARNS) $(CFLAGS) -fPIC
 
 TEST_PKGS = gcc g++ make pkg-config lua5.4 liblua5.4-dev libcmocka-dev \
-            lua-busted luarocks librsvg2-bin
+            lua-busted luarocks librsvg2-bin luajit libluajit-5.1-dev love xvfb \
+            xauth
 DEMO_PKGS = gcc make lua5.4 liblua5.4-dev
 
 B = build
@@ -50,20 +56,21 @@ CORE_OBJ = $(CORE_SRC:src/%.c=$(B)/obj/%.o)
 CORE_HDR = src/spline.h $(wildcard src/spl_*.h)
 C_TESTS = scipy identities eval errors memory blend rules edit index numbers \
           threads big geometry attach semantics null energy length bvh frames \
-          tess
+          tess paths
 C_TEST_BIN = $(C_TESTS:%=$(B)/test_%)
 
 .PHONY: all lib module test check env test-c test-lua test-rock demo run-demo \
         layers-check eval-only-check \
         test-compat sanitize san-check tsan-check memcheck fuzz embed \
         plots-check pictures \
-        bench bench-lua install \
+        bench bench-lua install hostlib love test-love \
         uninstall clean
 
-all: lib module
+all: lib module hostlib
 
 lib: $(B)/libspline.a $(B)/libspline.so
 module: $(B)/spline/core.so
+hostlib: $(B)/lib$(LUALIB).a $(B)/lib$(LUALIB).so
 
 $(B)/obj/%.o: src/%.c $(CORE_HDR)
 	@mkdir -p $(@D)
@@ -75,7 +82,8 @@ LUA_MODS = $(wildcard lua/spline/*.lua)
 CLI_MODS = $(wildcard lua/spline/cli/*.lua)
 LUA_OBJ = $(LUA_SRC:src/%.c=$(B)/obj/%.o)
 
-$(B)/obj/lua_%.o: src/lua_%.c src/lua_binding.h src/lua_compat.h src/spline.h
+$(B)/obj/lua_%.o: src/lua_%.c src/lua_binding.h src/lua_compat.h src/spline.h \
+                  src/spline_lua.h
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) -I$(LUA_INCDIR) -c $< -o $@
 
@@ -91,13 +99,32 @@ $(B)/spline/core.so: $(LUA_OBJ) $(CORE_OBJ)
 	@mkdir -p $(@D)
 	$(CC) $(LIBFLAG) $^ -lm -o $@
 
+# The binding as a library for C hosts (src/spline_lua.h, pkg-config
+# spline-lua5.4): the module's objects on the shared core; Lua is the
+# host's own.
+
+$(B)/lib$(LUALIB).a: $(LUA_OBJ)
+	@rm -f $@
+	$(AR) rcs $@ $(LUA_OBJ)
+
+$(B)/lib$(LUALIB).so: $(LUA_OBJ) $(B)/libspline.so
+	$(CC) $(LIBFLAG) -Wl,-soname,lib$(LUALIB).so.0 $(LUA_OBJ) -L$(B) \
+	  -l:libspline.so -lm -o $@
+
 $(B)/test_%: tests/c/test_%.c tests/c/helpers.h tests/c/scipy_ref.h tests/c/scipy_rules.h tests/c/scipy_geom.h $(B)/libspline.a
 	$(CC) $(ALL_CFLAGS) -Isrc $< $(B)/libspline.a -lcmocka -lm -lpthread -o $@
 
 # The module under a failing allocator, in a C host (tests/c/test_lua_oom.c).
-$(B)/test_lua_oom: tests/c/test_lua_oom.c tests/c/helpers.h $(LUA_OBJ) $(B)/libspline.a
+$(B)/test_lua_oom: tests/c/test_lua_oom.c tests/c/helpers.h src/spline_lua.h \
+                   $(LUA_OBJ) $(B)/libspline.a
 	$(CC) $(ALL_CFLAGS) -Isrc -I$(LUA_INCDIR) $< $(LUA_OBJ) $(B)/libspline.a \
 	  -llua$(LUA_VERSION) -lcmocka -lm -o $@
+
+# The host API (src/spline_lua.h), linked as a host links it.
+$(B)/test_lua_host: tests/c/test_lua_host.c tests/c/helpers.h src/spline_lua.h \
+                    $(B)/lib$(LUALIB).a $(B)/libspline.a
+	$(CC) $(ALL_CFLAGS) -Isrc -I$(LUA_INCDIR) $< $(B)/lib$(LUALIB).a \
+	  $(B)/libspline.a -llua$(LUA_VERSION) -lcmocka -lm -o $@
 
 # The layers (src/LAYERS): every object's dependencies run down them.
 layers-check: $(CORE_OBJ) $(LUA_OBJ)
@@ -125,12 +152,15 @@ test:
 	@sh tools/ensure-deps.sh $(TEST_PKGS)
 	@$(MAKE) --no-print-directory check
 
-check: all $(C_TEST_BIN) $(B)/test_lua_oom
+check: all $(C_TEST_BIN) $(B)/test_lua_oom $(B)/test_lua_host \
+       $(B)/jit/spline/core.so
 	@sh tools/run-tests.sh \
 	  "$(MAKE) --no-print-directory layers-check" \
 	  "$(MAKE) --no-print-directory eval-only-check" \
-	  $(C_TEST_BIN:%=./%) ./$(B)/test_lua_oom \
+	  $(C_TEST_BIN:%=./%) ./$(B)/test_lua_oom ./$(B)/test_lua_host \
 	  "$(BUSTED) --lua=$(LUA) tests/spec" \
+	  "$(BUSTED) --lua=$(LUAJIT) --cpath='./$(B)/jit/?.so' tests/spec" \
+	  "$(MAKE) --no-print-directory test-love" \
 	  "sh tools/check-readme-c.sh '$(CC)' '$(ALL_CFLAGS)' $(B)/libspline.a" \
 	  "$(MAKE) --no-print-directory test-rock" \
 	  "sh tests/install_check.sh '$(MAKE)' $(LUA)" \
@@ -161,6 +191,36 @@ test-rock:
 	  $(LUA) $(CURDIR)/tests/rock_check.lua
 	@$(B)/rocktree/bin/spline metrics $(CURDIR)/tests/data/points.csv \
 	  | grep -q "^energy " && echo "rock: the spline command runs"
+
+# The module for LuaJIT (2.1, as LÖVE and Defold have it), in build/jit:
+# the specs run under it through the FFI path, and the LÖVE example and
+# bench-lua load it.
+LUAJIT ?= luajit
+LUAJIT_INCDIR ?= /usr/include/luajit-2.1
+JIT_PKGS = luajit libluajit-5.1-dev
+
+$(B)/jit/spline/core.so: $(LUA_SRC) $(CORE_SRC) $(CORE_HDR) src/lua_binding.h \
+                         src/lua_compat.h src/spline_lua.h
+	@mkdir -p $(@D)
+	$(CC) -std=c99 $(CWARNS) $(CFLAGS) -fPIC $(LIBFLAG) -Isrc \
+	  -I$(LUAJIT_INCDIR) $(LUA_SRC) $(CORE_SRC) -lm -o $@
+
+# The LÖVE example (examples/love) on the LuaJIT module: `make love` runs
+# it; `make test-love` runs its scripted self-test headless (edits and
+# option changes, the curve's pixels checked against s:eval, a screenshot
+# in build/love/selftest.png, the mean frame time).
+LOVE ?= love
+LOVE_PKGS = love xvfb xauth
+
+love: $(B)/jit/spline/core.so
+	@sh tools/ensure-deps.sh $(LOVE_PKGS)
+	$(LOVE) examples/love
+
+test-love: $(B)/jit/spline/core.so
+	@sh tools/ensure-deps.sh $(LOVE_PKGS)
+	@mkdir -p $(B)/love
+	@timeout 300 xvfb-run -a -s "-screen 0 800x600x24" $(LOVE) examples/love \
+	  --selftest $(CURDIR)/$(B)/love/selftest.png
 
 # make test-compat: the module built against Lua 5.3, 5.1 and LuaJIT 2.1
 # (src/lua_compat.h), and the busted specs under each.
@@ -195,10 +255,11 @@ sanitize:
 	@$(MAKE) --no-print-directory B=$(B)/asan CFLAGS="$(ASAN_FLAGS)" san-check
 	@$(MAKE) --no-print-directory B=$(B)/tsan CFLAGS="$(TSAN_FLAGS)" tsan-check
 
-san-check: all $(C_TEST_BIN) $(B)/test_lua_oom
+san-check: all $(C_TEST_BIN) $(B)/test_lua_oom $(B)/test_lua_host
 	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  sh tools/run-tests.sh $(C_TEST_BIN:%=./%) ./$(B)/test_lua_oom \
+	  ./$(B)/test_lua_host \
 	  "LD_PRELOAD=\"$(SAN_PRELOAD)\" ASAN_OPTIONS=detect_leaks=0 $(BUSTED) --lua=$(LUA) --cpath='./$(B)/?.so' tests/spec"
 
 tsan-check: $(B)/test_threads
@@ -209,7 +270,8 @@ tsan-check: $(B)/test_threads
 VALGRIND = valgrind -q --error-exitcode=9 --leak-check=full \
            --errors-for-leak-kinds=definite,indirect \
            --show-leak-kinds=definite,indirect
-MEMCHECK_TESTS = $(filter-out $(B)/test_big,$(C_TEST_BIN)) $(B)/test_lua_oom
+MEMCHECK_TESTS = $(filter-out $(B)/test_big,$(C_TEST_BIN)) $(B)/test_lua_oom \
+                 $(B)/test_lua_host
 # The spline command's specs run programs that are not ours: PNG rendering
 # (librsvg, whose own allocations valgrind reports) and the shell's tools.
 VALGRIND_SKIP = --trace-children-skip='*/rsvg-convert,*/stat,*/sleep,*/date'
@@ -267,12 +329,15 @@ run-demo: all $(B)/quickstart_c
 $(B)/quickstart_c: examples/quickstart.c $(B)/libspline.a
 	$(CC) $(ALL_CFLAGS) -Isrc $< $(B)/libspline.a -lm -o $@
 
-# The embedding example: Lua and the module linked in statically.
+# The embedding example: Lua and the binding (the host library) linked in
+# statically; the host evaluates the script's spline in C and checks its
+# values against the script's.
 LUA_STATIC ?= /usr/lib/x86_64-linux-gnu/liblua$(LUA_VERSION).a
 
-$(B)/embed_host: examples/embed/host.c $(LUA_OBJ) $(B)/libspline.a
-	$(CC) $(ALL_CFLAGS) -I$(LUA_INCDIR) $< $(LUA_OBJ) $(B)/libspline.a \
-	  $(LUA_STATIC) -lm -ldl -o $@
+$(B)/embed_host: examples/embed/host.c src/spline_lua.h $(B)/lib$(LUALIB).a \
+                 $(B)/libspline.a
+	$(CC) $(ALL_CFLAGS) -Isrc -I$(LUA_INCDIR) $< $(B)/lib$(LUALIB).a \
+	  $(B)/libspline.a $(LUA_STATIC) -lm -ldl -o $@
 
 embed: $(B)/embed_host
 	@./$(B)/embed_host examples/embed/level.lua lua \
@@ -315,23 +380,38 @@ bench: lib
 	fi
 	@./$(B)/bench
 
-bench-lua: module
+# bench-lua: the module against plain Lua under Lua 5.4, then the three
+# ratio lines: Lua 5.4's scalar call against a do-nothing C method and its
+# batch against the C call (both references in bench/floor.c, built here),
+# and LuaJIT's FFI path against plain Lua compiled by the same LuaJIT.
+bench-lua: module $(B)/jit/spline/core.so
+	@mkdir -p $(B)/benchlua
+	@$(CC) -std=c99 $(CWARNS) -O2 -fPIC $(LIBFLAG) -Isrc -I$(LUA_INCDIR) \
+	  bench/floor.c -ldl -o $(B)/benchlua/floor.so
 	@$(LUA) bench/bench.lua
+	@$(LUAJIT) bench/jit.lua
 
 # ---------------------------------------------------------------- install
 
+PC_SUBST = -e 's|@PREFIX@|$(PREFIX)|' -e 's|@LIBDIR@|$(LIBDIR)|' \
+  -e 's|@INCDIR@|$(INCDIR)|' -e 's|@LUA_VERSION@|$(LUA_VERSION)|g' \
+  -e "s|@VERSION@|$$(sed -n 's/^\#define SPL_VERSION \"\(.*\)\"/\1/p' src/spline.h)|"
+
 install: all
 	install -d $(DESTDIR)$(LIBDIR)/pkgconfig
-	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@LIBDIR@|$(LIBDIR)|' \
-	  -e 's|@INCDIR@|$(INCDIR)|' \
-	  -e "s|@VERSION@|$$(sed -n 's/^#define SPL_VERSION \"\(.*\)\"/\1/p' src/spline.h)|" \
-	  spline.pc.in > $(DESTDIR)$(LIBDIR)/pkgconfig/spline.pc
+	sed $(PC_SUBST) spline.pc.in > $(DESTDIR)$(LIBDIR)/pkgconfig/spline.pc
+	sed $(PC_SUBST) spline-lua.pc.in \
+	  > $(DESTDIR)$(LIBDIR)/pkgconfig/$(LUALIB).pc
 	install -d $(DESTDIR)$(LIBDIR) $(DESTDIR)$(INCDIR) \
 	  $(DESTDIR)$(LUA_CMODDIR)/spline $(DESTDIR)$(LUA_MODDIR)/spline
 	install -m 644 $(B)/libspline.a $(DESTDIR)$(LIBDIR)/libspline.a
 	install -m 755 $(B)/libspline.so $(DESTDIR)$(LIBDIR)/libspline.so.0
 	ln -sf libspline.so.0 $(DESTDIR)$(LIBDIR)/libspline.so
 	install -m 644 src/spline.h $(DESTDIR)$(INCDIR)/spline.h
+	install -m 644 src/spline_lua.h $(DESTDIR)$(INCDIR)/spline_lua.h
+	install -m 644 $(B)/lib$(LUALIB).a $(DESTDIR)$(LIBDIR)/lib$(LUALIB).a
+	install -m 755 $(B)/lib$(LUALIB).so $(DESTDIR)$(LIBDIR)/lib$(LUALIB).so.0
+	ln -sf lib$(LUALIB).so.0 $(DESTDIR)$(LIBDIR)/lib$(LUALIB).so
 	install -m 755 $(B)/spline/core.so $(DESTDIR)$(LUA_CMODDIR)/spline/core.so
 	install -m 644 $(LUA_MODS) $(DESTDIR)$(LUA_MODDIR)/spline/
 	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(LUA_MODDIR)/spline/cli
@@ -342,6 +422,9 @@ uninstall:
 	rm -f $(DESTDIR)$(LIBDIR)/pkgconfig/spline.pc \
 	  $(DESTDIR)$(LIBDIR)/libspline.a $(DESTDIR)$(LIBDIR)/libspline.so \
 	  $(DESTDIR)$(LIBDIR)/libspline.so.0 $(DESTDIR)$(INCDIR)/spline.h \
+	  $(DESTDIR)$(LIBDIR)/pkgconfig/$(LUALIB).pc \
+	  $(DESTDIR)$(LIBDIR)/lib$(LUALIB).a $(DESTDIR)$(LIBDIR)/lib$(LUALIB).so \
+	  $(DESTDIR)$(LIBDIR)/lib$(LUALIB).so.0 $(DESTDIR)$(INCDIR)/spline_lua.h \
 	  $(DESTDIR)$(LUA_CMODDIR)/spline/core.so \
 	  $(LUA_MODS:lua/spline/%=$(DESTDIR)$(LUA_MODDIR)/spline/%) \
 	  $(CLI_MODS:lua/spline/cli/%=$(DESTDIR)$(LUA_MODDIR)/spline/cli/%) \

@@ -14,6 +14,11 @@
 ** is no malloc in the binding, so an error raised anywhere leaks nothing,
 ** and there is no __gc.
 */
+#if defined(__linux__) || defined(__APPLE__)
+#define _GNU_SOURCE  /* dladdr: where this module was loaded from */
+#include <dlfcn.h>
+#define LSPL_DLADDR 1
+#endif
 #include <math.h>
 #include <string.h>
 
@@ -21,9 +26,10 @@
 
 
 /* A new spline object with an empty block for n points of dimension d,
-** left on the stack; returns the block's spline. */
-static spl_spline *new_spline (lua_State *L, const lspl_who *who, size_t n,
-                               size_t d) {
+** left on the stack (no metatable yet); returns the block's spline, placed
+** at the start of the block. */
+spl_spline *lspl_new_spline (lua_State *L, const lspl_who *who, size_t n,
+                             size_t d) {
   const size_t bytes = spl_size(n, d);
   lspline *ls;
   spl_spline *s;
@@ -31,6 +37,8 @@ static spl_spline *new_spline (lua_State *L, const lspl_who *who, size_t n,
   if (bytes == 0) lspl_argfail(L, who->points, who->fname, "too many points");
   ls = (lspline *)lua_newuserdatauv(L, sizeof *ls, LSPL_NUV);  /* object first */
   ls->s = NULL;
+  ls->cur.seg = 0;
+  ls->edits = 0;
   mem = lua_newuserdatauv(L, bytes, LSPL_BLOCK_NUV);
   spl_place(mem, bytes, n, d, &s, NULL);  /* cannot fail: size and alignment */
   lua_setiuservalue(L, -2, LSPL_UV_BLOCK);
@@ -65,7 +73,7 @@ static int l_fit (lua_State *L) {
   size_t n, d;
   int obj;
   d = lspl_points_dim(L, &who, &n);
-  s = new_spline(L, &who, n, d);
+  s = lspl_new_spline(L, &who, n, d);
   obj = lua_gettop(L);
   lspl_read_points(L, &who, n, d, spl_points_buffer(s));
   lspl_read_opts(L, &who, n, d, &fo);  /* its temporaries stay on the stack */
@@ -105,6 +113,30 @@ static int l_check_options (lua_State *L) {
   if (lua_istable(L, 1))
     lspl_check_keys(L, 1, lspl_fit_keys, arg, fname, "unknown option");
   return 0;
+}
+
+
+/* core.ffi_layout() -> the address of spl_eval in this module, the
+** layout of a spline object, and the file the module was loaded from
+** (nil where that cannot be known): what lua/spline/ffi.lua checks before
+** it reads objects through the FFI, so that it only ever calls into the
+** very module that made them, however it was loaded (a host's own
+** loader, LÖVE's among them, leaves no trace on package.cpath). */
+static int l_ffi_layout (lua_State *L) {
+#ifdef LSPL_DLADDR
+  Dl_info info;
+#endif
+  lua_pushlightuserdata(L, (void *)(size_t)&spl_eval);
+  lua_pushfstring(L, "size=%d s=%d cur=%d edits=%d", (int)sizeof(lspline),
+                  (int)offsetof(lspline, s), (int)offsetof(lspline, cur),
+                  (int)offsetof(lspline, edits));
+#ifdef LSPL_DLADDR
+  if (dladdr((void *)(size_t)&spl_eval, &info) != 0 && info.dli_fname != NULL)
+    lua_pushstring(L, info.dli_fname);
+  else
+#endif
+    lua_pushnil(L);
+  return 3;
 }
 
 
@@ -214,15 +246,43 @@ static int eval_at (lua_State *L, int order, const char *fname, int oarg) {
 }
 
 
+/* s:eval(t) and s:deriv(t [, order]) for the call a game makes per
+** object per frame: a spline and a number, nothing else. The object's
+** cursor finds the segment (the values do not depend on how it is
+** found); anything unusual, an error included, goes the general way,
+** which evaluates again and raises the error. */
+static int scalar (lua_State *L, int order) {
+  lspline *ls;
+  if (lua_gettop(L) == 2 && lua_type(L, 2) == LUA_TNUMBER
+      && (ls = lspl_testspline(L, 1)) != NULL) {
+    const spl_spline *s = ls->s;
+    const size_t d = spl_dim(s);
+    double out[16];
+    size_t j;
+    if (d <= 16 && spl_eval(s, (double)lua_tonumber(L, 2), order, out,
+                            &ls->cur, NULL) == SPL_OK) {
+      for (j = 0; j < d; j++)  /* d <= 16 < LUA_MINSTACK: room enough */
+        lua_pushnumber(L, out[j]);
+      return (int)d;
+    }
+  }
+  return 0;
+}
+
+
 /* s:eval(t) -> d numbers; s:eval(ts) -> array of points */
 static int m_eval (lua_State *L) {
-  return eval_at(L, 0, "eval", 3);
+  const int nres = scalar(L, 0);
+  return nres ? nres : eval_at(L, 0, "eval", 3);
 }
 
 
 /* s:deriv(t [, order]) -> d numbers (order 1..3, default 1) */
 static int m_deriv (lua_State *L) {
-  const lua_Integer order = lspl_optinteger(L, 3, 1, "deriv");
+  const int nres = scalar(L, 1);  /* s:deriv(t) */
+  lua_Integer order;
+  if (nres) return nres;
+  order = lspl_optinteger(L, 3, 1, "deriv");
   if (order < 1 || order > 3)
     return lspl_argfail(L, 2, "deriv", "order must be 1, 2 or 3, got %d",
                    (int)order);
@@ -321,7 +381,7 @@ static int m_tostring (lua_State *L) {
 
 /* s(t) is s:eval(t) */
 static int m_call (lua_State *L) {
-  return eval_at(L, 0, "eval", 3);
+  return m_eval(L);
 }
 
 /* }====================================================== */
@@ -360,5 +420,6 @@ const luaL_Reg lspl_object_functions[] = {
   {"knots", l_knots_for},
   {"check_options", l_check_options},
   {"blend", l_blend},
+  {"ffi_layout", l_ffi_layout},
   {NULL, NULL}
 };

@@ -272,6 +272,8 @@ local methods = copy(core.methods)
 methods.by_length = by_length
 methods.frenet = frames.frenet
 spline.methods = methods
+-- under LuaJIT, the per-frame methods through the FFI (lua/spline/ffi.lua)
+spline.ffi = require("spline.ffi").install(core, methods)
 -- splines with scripted pieces: the same methods, but edits that refit
 local scripted = setmetatable({}, { __index = methods })
 for _, name in ipairs { "set", "insert", "remove", "append" } do
