@@ -102,6 +102,7 @@ spl_rule lspl_rule_named (const char *name);  /* SPL_RULE_GIVEN: none */
 
 /* lua_object.c: the methods of a spline object that read it, and a new
 ** object with an empty block */
+void *lspl_new_object (lua_State *L, size_t bytes);
 spl_spline *lspl_new_spline (lua_State *L, const lspl_who *who, size_t n,
                              size_t d);
 extern const luaL_Reg lspl_object_methods[];

@@ -25,24 +25,33 @@
 #include "lua_binding.h"
 
 
+/* A new spline object (no spline yet, a zeroed cursor, no edits) and its
+** block of bytes in its first user value, the object left on the stack
+** (no metatable yet); returns the block's memory. */
+void *lspl_new_object (lua_State *L, size_t bytes) {
+  lspline *ls = (lspline *)lua_newuserdatauv(L, sizeof *ls, LSPL_NUV);
+  void *mem;
+  ls->s = NULL;
+  ls->cur.seg = 0;
+  ls->edits = 0;
+  mem = lua_newuserdatauv(L, bytes, LSPL_BLOCK_NUV);
+  lua_setiuservalue(L, -2, LSPL_UV_BLOCK);
+  return mem;
+}
+
+
 /* A new spline object with an empty block for n points of dimension d,
 ** left on the stack (no metatable yet); returns the block's spline, placed
 ** at the start of the block. */
 spl_spline *lspl_new_spline (lua_State *L, const lspl_who *who, size_t n,
                              size_t d) {
   const size_t bytes = spl_size(n, d);
-  lspline *ls;
   spl_spline *s;
   void *mem;
   if (bytes == 0) lspl_argfail(L, who->points, who->fname, "too many points");
-  ls = (lspline *)lua_newuserdatauv(L, sizeof *ls, LSPL_NUV);  /* object first */
-  ls->s = NULL;
-  ls->cur.seg = 0;
-  ls->edits = 0;
-  mem = lua_newuserdatauv(L, bytes, LSPL_BLOCK_NUV);
+  mem = lspl_new_object(L, bytes);
   spl_place(mem, bytes, n, d, &s, NULL);  /* cannot fail: size and alignment */
-  lua_setiuservalue(L, -2, LSPL_UV_BLOCK);
-  ls->s = s;
+  ((lspline *)lua_touserdata(L, -1))->s = s;
   return s;
 }
 

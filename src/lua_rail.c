@@ -430,18 +430,6 @@ static int m_ribbon (lua_State *L) {
 }
 
 
-/* A new spline object for a block of bytes, both pushed (the object on
-** top); returns the block's memory. */
-static void *new_object (lua_State *L, size_t bytes) {
-  lspline *ls = (lspline *)lua_newuserdatauv(L, sizeof *ls, LSPL_NUV);
-  void *mem;
-  ls->s = NULL;
-  mem = lua_newuserdatauv(L, bytes, LSPL_BLOCK_NUV);
-  lua_setiuservalue(L, -2, LSPL_UV_BLOCK);
-  return mem;
-}
-
-
 /* The object at idx adopts s (in its block), its label from the recipe. */
 static void finish_object (lua_State *L, int idx, spl_spline *s) {
   spl_fit_opts fo;
@@ -480,9 +468,9 @@ static int m_split (lua_State *L) {
   s = lspl_hold(L);  /* index 3 */
   if (spl_split_size(s, t, &bl, &br, &st) != SPL_OK)
     return lspl_argfail(L, 1, "split", "%s", st.message);
-  ml = new_object(L, bl);
+  ml = lspl_new_object(L, bl);
   lo = lua_gettop(L);
-  mr = new_object(L, br);
+  mr = lspl_new_object(L, br);
   if (spl_split(s, t, ml, bl, mr, br, &l, &r, &st) != SPL_OK)
     return lspl_argfail(L, 1, "split", "%s", st.message);
   finish_object(L, lo, l);
