@@ -145,7 +145,7 @@ static spl_code check_opts (const spl_fit_opts *o, size_t n, size_t d,
 /* Periodic: the last point must equal the first. Equal within rounding
 ** (64 ulps of the largest coordinate, so that points computed as cos 2pi,
 ** sin 2pi close the curve) is snapped to exactly equal. */
-static spl_code close_curve (double *P, size_t n, size_t d, spl_status *st) {
+spl_code spl__close_curve (double *P, size_t n, size_t d, spl_status *st) {
   double scale = 0.0, tol;
   size_t i, j;
   for (i = 0; i < n * d; i++)
@@ -229,7 +229,8 @@ spl_code spl_solve (spl_spline *s, const spl_fit_opts *opts,
     return rc;
   spl__store_recipe(s, opts);
   if (opts->first.kind == SPL_END_PERIODIC) {  /* snap, then lengths again */
-    if ((rc = close_curve(SPL__POINTS(s), n, d, st)) != SPL_OK) return rc;
+    if ((rc = spl__close_curve(SPL__POINTS(s), n, d, st)) != SPL_OK)
+      return rc;
     if (!SPL__FIXED_KNOTS(s) && (rc = spl__knots_again(s, st)) != SPL_OK)
       return rc;
   }
@@ -252,9 +253,9 @@ static void *default_alloc (void *ud, void *ptr, size_t osize, size_t nsize) {
 }
 
 
-spl_code spl_fit (const double *points, size_t n, size_t d,
-                  const spl_fit_opts *opts, spl_alloc_fn alloc, void *ud,
-                  spl_spline **out, spl_status *st) {
+spl_code spl__new_block (const double *points, size_t n, size_t d,
+                         spl_alloc_fn alloc, void *ud, spl_spline **out,
+                         spl_status *st) {
   size_t bytes;
   void *mem;
   spl_spline *s;
@@ -279,12 +280,22 @@ spl_code spl_fit (const double *points, size_t n, size_t d,
   s->alloc = alloc;
   s->ud = ud;
   memcpy(SPL__POINTS(s), points, n * d * sizeof(double));
-  if ((rc = spl_solve(s, opts, st)) != SPL_OK) {
-    alloc(ud, mem, bytes, 0);
-    return rc;
-  }
   *out = s;
   return SPL_OK;
+}
+
+
+spl_code spl_fit (const double *points, size_t n, size_t d,
+                  const spl_fit_opts *opts, spl_alloc_fn alloc, void *ud,
+                  spl_spline **out, spl_status *st) {
+  spl_code rc;
+  if ((rc = spl__new_block(points, n, d, alloc, ud, out, st)) != SPL_OK)
+    return rc;
+  if ((rc = spl_solve(*out, opts, st)) != SPL_OK) {
+    spl_free(*out);
+    *out = NULL;
+  }
+  return rc;
 }
 
 

@@ -22,4 +22,16 @@ typedef enum spl__change {
 spl_code spl__refresh (spl_spline *s, size_t lo, size_t hi,
                        spl__change change, spl_status *st);
 
+/* Periodic ends: the last point must equal the first (within 64 ulps of
+** the largest coordinate; then it is made exactly equal). */
+spl_code spl__close_curve (double *P, size_t n, size_t d, spl_status *st);
+
+/* A new block from alloc(ud, ...) (a NULL hook: realloc and free) for n
+** points of dimension d, placed, owning itself, the points copied in; not
+** solved. The checks and the allocation of spl_fit: *out NULL on
+** failure. */
+spl_code spl__new_block (const double *points, size_t n, size_t d,
+                         spl_alloc_fn alloc, void *ud, spl_spline **out,
+                         spl_status *st);
+
 #endif

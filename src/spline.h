@@ -91,8 +91,11 @@ typedef enum spl_field {
   SPL_FIELD_DISTANCE,     /* an arc length asked for                          */
   SPL_FIELD_QUERY,        /* a query point or value (closest, roots)          */
   SPL_FIELD_OUTPUT,       /* an output pointer                                */
-  SPL_FIELD_MEMORY        /* a caller's block: NULL, too small, misaligned,
+  SPL_FIELD_MEMORY,       /* a caller's block: NULL, too small, misaligned,
                              or not a spline                                  */
+  SPL_FIELD_WEIGHTS,      /* smoothing: the weights (item: a point)           */
+  SPL_FIELD_LAMBDA,       /* smoothing: lambda, or the mode choosing it       */
+  SPL_FIELD_RESIDUAL      /* smoothing: the residual target                   */
 } spl_field;
 
 /* What spl_status.index counts. */
@@ -520,6 +523,100 @@ SPL_API spl_extrap spl_extrap_of (const spl_spline *s);
 ** values, given tangents) point into s. Scripted pieces appear as the data
 ** they produced: explicit knots, end rows, given tangents. */
 SPL_API void spl_recipe (const spl_spline *s, spl_fit_opts *opts);
+
+/* ------------------------------------------------------------------------
+** Smoothing (docs/math-smoothing.md)
+**
+** For measured points (a mouse or touch trail, a sensor log): the cubic
+** smoothing spline S with knots T_i (from opts.param or opts.knots, as a
+** fit makes them) minimising
+**
+**     sum_i w_i |P_i - S(T_i)|^2 + lambda * integral |S''(t)|^2 dt
+**
+** over the cubic splines with those knots, natural on an open curve and
+** periodic on a closed one, for all d coordinates at once with one lambda.
+** lambda means what it means to SciPy's make_smoothing_spline.
+**
+** The result is an ordinary spline: its points are S(T_i), its tangents
+** S'(T_i), and it is exactly the natural (periodic) C2 spline through those
+** points at those knots. Its recipe is that fit (the knots fixed, the C2
+** rule), so every method, spl_copy, spl_recipe and every edit work on it:
+** an edit afterwards edits the interpolating spline of the smoothed
+** points, it does not smooth again.
+**
+** Of spl_fit_opts, smoothing reads param, alpha, lengths, knots, t0 and
+** extrapolate; the ends must be natural at both ends (the default) or
+** periodic at both (the last point equal to the first, as a fit needs;
+** weights then has n entries too, the last equal to the first), and the
+** rule C2 (the default): anything else is SPL_EARG.
+** ---------------------------------------------------------------------- */
+
+typedef enum spl_smooth_mode {
+  SPL_SMOOTH_GCV = 0,   /* lambda minimising generalised cross-validation,
+                           n RSS / (n - tr A)^2 with the unweighted RSS, as
+                           SciPy (default) */
+  SPL_SMOOTH_LAMBDA,    /* opts.lambda: a finite number >= 0 */
+  SPL_SMOOTH_RESIDUAL   /* the lambda whose weighted residual sum of squares
+                           is opts.residual (Reinsch's form): between 0 and
+                           that of the weighted least-squares straight line
+                           (periodic: the weighted mean) */
+} spl_smooth_mode;
+
+typedef struct spl_smooth_opts {
+  spl_smooth_mode mode;
+  double lambda;           /* SPL_SMOOTH_LAMBDA */
+  double residual;         /* SPL_SMOOTH_RESIDUAL */
+  const double *weights;   /* n finite weights >= 0, at least 3 of them not
+                              0 (borrowed), or NULL: all 1. A point of
+                              weight 0 is only a knot. */
+} spl_smooth_opts;
+
+/* What a smoothing chose and what it gives. n below counts the points of
+** nonzero weight (on a closed curve the closing point is point 1). */
+typedef struct spl_smooth_info {
+  double lambda;    /* the lambda used; HUGE_VAL for the straight-line
+                       (periodic: weighted-mean) limit */
+  double gcv;       /* n RSS / (n - dof)^2, RSS = sum_i |P_i - S(T_i)|^2
+                       unweighted; NaN for lambda = 0 (0 / 0) */
+  double dof;       /* the effective degrees of freedom, tr A: n at
+                       lambda = 0, 2 (periodic 1) in the limit */
+  double residual;  /* sum_i w_i |P_i - S(T_i)|^2 */
+} spl_smooth_info;
+
+/* GCV, lambda 0, residual 0, weights NULL. */
+SPL_API spl_smooth_opts spl_smooth_opts_default (void);
+
+/* Bytes of caller memory spl_smooth_solve needs beside a block of
+** spl_size(n, d) bytes for smoothing n points of dimension d with these
+** fit options (NULL: the defaults); 0 when the block suffices (open curves
+** of dimension 6 or more). 0 also when the size overflows: then
+** spl_size(n, d) is 0 too. */
+SPL_API size_t spl_smooth_scratch_size (size_t n, size_t d,
+                                        const spl_fit_opts *opts);
+
+/* Smooth n points of dimension d (row-major, copied) into a new spline in
+** *out, allocated with alloc(ud, ...) (the block, and the scratch when
+** spl_smooth_scratch_size asks for some, freed before returning). info
+** may be NULL. On failure *out is NULL, nothing stays allocated and st
+** says why.
+** @return SPL_OK, SPL_ENOMEM, SPL_EARG, SPL_ENONFINITE, SPL_EZEROLEN,
+**         SPL_EKNOTS, SPL_EPERIODIC, SPL_ESINGULAR, SPL_ESIZE */
+SPL_API spl_code spl_smooth (const double *points, size_t n, size_t d,
+                             const spl_fit_opts *opts,
+                             const spl_smooth_opts *sopts,
+                             spl_alloc_fn alloc, void *ud, spl_spline **out,
+                             spl_smooth_info *info, spl_status *st);
+
+/* spl_solve's counterpart: smooth the points written into a placed
+** spline's spl_points_buffer, replacing them with the smoothed ones.
+** scratch: spl_smooth_scratch_size(n, d, opts) bytes aligned for double
+** (may be NULL when that is 0). No allocation. On failure the spline is
+** left unsolved.
+** @return as spl_smooth, without SPL_ENOMEM */
+SPL_API spl_code spl_smooth_solve (spl_spline *s, const spl_fit_opts *opts,
+                                   const spl_smooth_opts *sopts,
+                                   void *scratch, size_t scratch_size,
+                                   spl_smooth_info *info, spl_status *st);
 
 /* ------------------------------------------------------------------------
 ** Blending functions (MATH.md, "Blending functions")

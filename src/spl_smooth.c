@@ -1,0 +1,1024 @@
+/*
+** spl_smooth.c -- smoothing splines (docs/math-smoothing.md): the cubic
+** spline S with knots T_i minimising
+**     sum_i w_i |P_i - S(T_i)|^2 + lambda integral |S''|^2,
+** natural on an open curve, periodic on a closed one, with lambda given,
+** chosen by generalised cross-validation, or chosen to meet a residual.
+**
+** S is found as the coefficients c of the weighted least-squares problem
+**     weight a w_i:    B(T_i)^T c = P_i                  (one row per point)
+**     weight b h_k/3:  S''(T_k) + S''(T_k+1) / 2 = 0     (two rows per
+**     weight b h_k/4:  S''(T_k+1) = 0                     segment)
+** with a = 1/(1+lambda), b = lambda/(1+lambda) (the two penalty rows are
+** h_k/3 (x^2 + x y + y^2), the integral of S''^2 over the segment),
+** solved by square-root-free Givens rotations (spl_band.c): O(n d) per
+** lambda, row-wise backward stable, so that neither widely varying knot
+** spacing nor a large lambda costs accuracy (Reinsch's second-derivative
+** system loses digits as (h_max / h_min)^2 and as lambda grows; the math
+** file has the numbers). The basis is the cubic B-splines on the knots
+** but two (one on a closed curve), plus the penalty's null space given
+** explicitly: the straight line a + b u (the constant), whose columns no
+** penalty row touches. Left implicit, that null space would be found from
+** the difference of penalty rows, and for large lambda the data rows,
+** lighter by a / b, drown in its rounding. The degrees of freedom,
+** tr A, are the sum of the data rows' leverages, from the band of
+** (R^T R)^{-1}.
+**
+** The block then becomes the natural (periodic) C2 spline through S(T_i):
+** that is S, and an ordinary spline in every other respect.
+**
+** Everything is scaled first by powers of two (exact): the knots to a
+** domain of length in [1/2, 1), the weights to at most 1, the coordinates
+** (less the middle of their range) to at most 1; lambda scales with them
+** as lambda / (W L^3).
+*/
+#include <float.h>
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "spl_band.h"
+#include "spl_knots.h"
+#include "spl_solve.h"
+
+
+#define LN10 2.302585092994046
+
+/* lambda (scaled) beyond which the fit is the straight line to working
+** precision. (Below S->lam0, 1e-12 w h^3 for the smallest weight and
+** segment, it interpolates to working precision.) */
+#define LAMBDA_INF 1e200
+
+
+spl_smooth_opts spl_smooth_opts_default (void) {
+  spl_smooth_opts o;
+  memset(&o, 0, sizeof o);
+  o.mode = SPL_SMOOTH_GCV;
+  return o;
+}
+
+
+/*
+** {======================================================
+** Memory: the block's tangents, slack and index, then the caller's
+** =======================================================
+*/
+
+/* The unknowns: open, the n + 2 B-splines but the first and the last,
+** then the line; closed, the n - 1 periodic B-splines but one, then the
+** constant. */
+static size_t columns (size_t n, int per) { return per ? n - 1 : n + 2; }
+static size_t border (int per) { return per ? 3 : 2; }
+
+/* The doubles of a block that a smoothing may use before the final
+** solve writes them: both tangent arrays, the slack and the index. */
+static size_t block_spare (size_t n, size_t d) {
+  return 2 * n * d + spl__slack(n, d) + spl__index_doubles(n);
+}
+
+/* Each of the arrays (right-hand sides d N, band 4 N, border nb N) goes in
+** the block's spare doubles if it still fits there, else in the caller's
+** scratch. off[k] is its offset in the one or the other, inblock[k] which.
+** Returns the caller's doubles needed. */
+static size_t lay_out (size_t n, size_t d, int per, size_t off[3],
+                       int inblock[3]) {
+  const size_t N = columns(n, per);
+  const size_t len[3] = {d * N, 4 * N, border(per) * N};
+  const size_t room = block_spare(n, d);
+  size_t used = 0, outside = 0, k;
+  for (k = 0; k < 3; k++) {
+    inblock[k] = len[k] <= room - used;
+    if (inblock[k]) { off[k] = used; used += len[k]; }
+    else { off[k] = outside; outside += len[k]; }
+  }
+  return outside;
+}
+
+
+static int closes (const spl_fit_opts *o) {
+  return o != NULL && o->first.kind == SPL_END_PERIODIC;
+}
+
+
+size_t spl_smooth_scratch_size (size_t n, size_t d,
+                                const spl_fit_opts *opts) {
+  size_t off[3];
+  int inblock[3];
+  if (spl_size(n, d) == 0) return 0;
+  return lay_out(n, d, closes(opts), off, inblock) * sizeof(double);
+}
+
+/* }====================================================== */
+
+
+/*
+** {======================================================
+** The problem
+** =======================================================
+*/
+
+typedef struct smoother {
+  spl_spline *s;
+  size_t n, d;
+  size_t m;              /* distinct points: n, or n - 1 closed */
+  size_t neff;           /* those of nonzero weight */
+  int per;
+  const double *w;       /* the user's weights, or NULL */
+  double wscale;         /* 1 / W, W the power of 2 just above the weights */
+  double tscale;         /* 1 / L, L the power of 2 just above the domain */
+  double yscale;         /* the power of 2 that takes coordinates to <= 1 */
+  int ew, et;            /* W = 2^ew, L = 2^et */
+  double *off;           /* d offsets: the middle of each coordinate */
+  double *row;           /* d doubles: a row's right-hand side */
+  double lam0;           /* below it the spline interpolates: 1e-12 w h^3 */
+  spl__lsq A;
+} smoother;
+
+/* What one lambda gives, in the caller's units. */
+typedef struct outcome {
+  double rss_w, rss_u;   /* weighted and unweighted residual sums */
+  double dof, rdof;      /* tr A, and n - tr A summed from each 1 - A_ii */
+} outcome;
+
+
+/* The scaled length of segment j (from T_j), cyclic when closed, 0 past
+** the ends of an open curve. */
+static double seg (const smoother *S, ptrdiff_t j) {
+  const double *T = SPL__KNOTS(S->s);
+  const ptrdiff_t m = (ptrdiff_t)S->m;
+  if (S->per) j = ((j % m) + m) % m;
+  else if (j < 0 || j >= m - 1) return 0.0;
+  return (T[j + 1] - T[j]) * S->tscale;
+}
+
+static double weight (const smoother *S, size_t j) {
+  return S->w ? S->w[j] : 1.0;
+}
+
+
+/* The lengths around knot j: h[0..4] = h_{j-2} .. h_{j+2}. */
+typedef struct window {
+  double h[5];
+} window;
+
+static void window_at (const smoother *S, size_t j, window *W) {
+  int i;
+  for (i = 0; i < 5; i++) W->h[i] = seg(S, (ptrdiff_t)j + i - 2);
+}
+
+static void window_next (const smoother *S, size_t j, window *W) {
+  memmove(W->h, W->h + 1, 4 * sizeof(double));
+  W->h[4] = seg(S, (ptrdiff_t)j + 3);  /* the window of knot j + 1 */
+}
+
+
+/* What knot T_j gives the rows: the three B-splines that do not vanish
+** there, B_j, B_{j+1}, B_{j+2} (their values sum to 1), and S''(T_j) as a
+** combination of the same three coefficients; h = h_{j-2} .. h_{j+1}.
+** Three divisions, shared. */
+typedef struct knot {
+  double v[3], d2[3];
+} knot;
+
+static void knot_at (const double h[4], knot *k) {
+  const double r2 = 1.0 / (h[1] + h[2]);
+  const double rA = 1.0 / (h[1] + h[2] + h[3]), rB = 1.0 / (h[0] + h[1] + h[2]);
+  k->v[0] = h[2] * h[2] * rB * r2;
+  k->v[2] = h[1] * h[1] * rA * r2;
+  k->v[1] = 1.0 - k->v[0] - k->v[2];
+  k->d2[0] = 6.0 * r2 * rB;
+  k->d2[1] = -6.0 * r2 * (rA + rB);
+  k->d2[2] = 6.0 * r2 * rA;
+}
+
+
+#define DROPPED ((size_t)-1)
+
+/* The column of B-spline o (B_o is the first of the four that are not 0
+** on segment o). Open: o - 1, the first and the last being dropped.
+** Closed (o mod m): B_0 is dropped, B_3 .. B_{m-1} are the band, and B_1,
+** B_2, which wrap, are the first two border columns. */
+static size_t column (const smoother *S, size_t o) {
+  if (!S->per) return o == 0 || o == S->m + 1 ? DROPPED : o - 1;
+  o %= S->m;
+  if (o == 0) return DROPPED;
+  return o < 3 ? S->A.p + o - 1 : o - 3;
+}
+
+/* Add the row of weight delta with values v[0..k-1] on B-splines
+** o..o+k-1, border values bv (NULL: none) and right-hand sides r (all
+** zero when r is NULL). */
+static void add_row (smoother *S, size_t o, double delta, const double *v,
+                     size_t k, const double *bv, double *r) {
+  double w[4] = {0.0, 0.0, 0.0, 0.0}, b[3] = {0.0, 0.0, 0.0};
+  size_t cols[4], q = S->A.N, i;
+  if (r == NULL) {
+    r = S->row;
+    for (i = 0; i < S->d; i++) r[i] = 0.0;
+  }
+  if (bv != NULL) memcpy(b, bv, S->A.nb * sizeof(double));
+  for (i = 0; i < k; i++) {
+    cols[i] = column(S, o + i);
+    if (cols[i] < S->A.p && cols[i] < q) q = cols[i];
+  }
+  for (i = 0; i < k; i++) {
+    if (cols[i] == DROPPED) continue;
+    if (cols[i] >= S->A.p) b[cols[i] - S->A.p] += v[i];
+    else w[cols[i] - q] += v[i];
+  }
+  spl__lsq_add(&S->A, q < S->A.p ? q : S->A.p, delta, w, b, r);
+}
+
+
+/* The border values of the point at knot j (without its weight): the
+** line's 1 and u (open), the constant's 1 (closed). */
+static void border_at (const smoother *S, size_t j, double b[3]) {
+  b[0] = b[1] = b[2] = 0.0;
+  if (S->per) b[2] = 1.0;
+  else {
+    b[0] = 1.0;
+    b[1] = (SPL__KNOTS(S->s)[j] - SPL__KNOTS(S->s)[0]) * S->tscale;
+  }
+}
+
+
+/* The row of the point at knot j. */
+static void data_row (smoother *S, size_t j, const knot *k, double a) {
+  const double *P = SPL__POINTS(S->s) + j * S->d;
+  double b[3];
+  size_t c;
+  border_at(S, j, b);
+  for (c = 0; c < S->d; c++) S->row[c] = (P[c] - S->off[c]) * S->yscale;
+  add_row(S, j, a * weight(S, j) * S->wscale, k->v, 3, b, S->row);
+}
+
+
+/* The penalty's rows, each handed to row(S, o, delta, v, k, ctx) (k
+** values on B-splines o..o+k-1), interleaved with the points' rows when
+** a > 0, in the order of their first column. The penalty, integral S''^2
+** = sum_k h_k/3 (g_k^2 + g_k g_k+1 + g_k+1^2) over the second derivatives
+** g_k = S''(T_k), is g^T R g with R tridiagonal (R_kk = (h_k-1 + h_k)/3,
+** R_k,k+1 = h_k/6): on an open curve one row per knot from R = L D L^T,
+** D_k (g_k + L_k+1,k g_k+1)^2 (R is diagonally dominant, so this is exact
+** to rounding); on a closed one, whose R is cyclic, two rows per segment
+** (x = g_k, y = g_k+1): h_k/3 (x + y/2)^2 + h_k/4 y^2. */
+typedef void (*row_fn) (smoother *S, size_t o, double delta,
+                        const double *v, size_t k, void *ctx);
+
+static void each_row (smoother *S, double a, double b, row_fn row,
+                      void *ctx) {
+  const double zero[3] = {0.0, 0.0, 0.0};
+  double v[4], D = 0.0, off = 0.0;
+  const double *right;
+  knot k[2];
+  window W;
+  size_t j;
+  window_at(S, 0, &W);
+  knot_at(W.h, &k[0]);
+  for (j = 0; j < S->m; j++) {
+    const knot *kj = &k[j & 1];
+    const double *left = kj->d2;
+    if (a > 0.0 && weight(S, j) > 0.0 && !(S->per && j == 0))
+      data_row(S, j, kj, a);
+    if (S->per || j + 1 < S->m) {
+      knot_at(W.h + 1, &k[(j + 1) & 1]);
+      right = k[(j + 1) & 1].d2;
+    }
+    else right = zero;  /* past the last knot */
+    if (!S->per) {  /* D_k = R_kk - R_k-1,k^2 / D_k-1; L = R_k,k+1 / D_k */
+      D = (W.h[1] + W.h[2]) / 3.0 - (j > 0 ? off * off / D : 0.0);
+      off = W.h[2] / 6.0;
+      {
+        const double L = off / D;
+        v[0] = left[0];
+        v[1] = left[1] + L * right[0];
+        v[2] = left[2] + L * right[1];
+        v[3] = L * right[2];
+        row(S, j, b * D, v, j + 1 < S->m ? 4 : 3, ctx);
+      }
+    }
+    else {
+      v[0] = left[0];
+      v[1] = left[1] + 0.5 * right[0];
+      v[2] = left[2] + 0.5 * right[1];
+      v[3] = 0.5 * right[2];
+      row(S, j, b * W.h[2] / 3.0, v, 4, ctx);
+      row(S, j + 1, b * W.h[2] / 4.0, right, 3, ctx);
+    }
+    window_next(S, j, &W);
+  }
+  if (a > 0.0 && S->per && weight(S, 0) > 0.0) {  /* all in the border */
+    window_at(S, 0, &W);
+    knot_at(W.h, &k[0]);
+    data_row(S, 0, &k[0], a);
+  }
+}
+
+
+static void penalty_row (smoother *S, size_t o, double delta,
+                         const double *v, size_t k, void *ctx) {
+  (void)ctx;
+  add_row(S, o, delta, v, k, NULL, NULL);
+}
+
+
+/* The leverages of the penalty's rows, summed into ctx[0], and the sum of
+** the absolute values of their terms, a bound on their rounding, into
+** ctx[1]. */
+static void penalty_leverage (smoother *S, size_t o, double delta,
+                              const double *v, size_t k, void *ctx) {
+  double *sums = (double *)ctx, x[4], mag;
+  size_t col[4], i, m = 0;
+  for (i = 0; i < k; i++)
+    if ((col[m] = column(S, o + i)) != DROPPED) x[m++] = v[i];
+  sums[0] += delta * spl__lsq_quad(&S->A, col, x, m, &mag);
+  sums[1] += delta * mag;
+}
+
+
+/* The smoothing at scaled lambda (0 < lam < LAMBDA_INF): the outcome,
+** with the degrees of freedom if want_dof, the smoothed points written
+** over the data if write. */
+static spl_code solve_at (smoother *S, double lam, int want_dof, int write,
+                          outcome *o, spl_status *st) {
+  const size_t d = S->d;
+  double a, b, bv[3], g, err = 0.0;
+  knot kn;
+  window W;
+  size_t j, c, i;
+  if (lam <= 1.0) { a = 1.0 / (1.0 + lam); b = lam * a; }
+  else { b = 1.0 / (1.0 + 1.0 / lam); a = b / lam; }
+  spl__lsq_clear(&S->A);
+  each_row(S, a, b, penalty_row, NULL);
+  if (spl__lsq_rank(&S->A) < S->A.N)
+    return spl__fail(st, SPL_ESINGULAR,
+                     spl__at(SPL_FIELD_WEIGHTS, SPL_ITEM_NONE, 0), NULL,
+                     "the smoothing problem is singular to working "
+                     "precision");
+  spl__lsq_solve(&S->A);
+  if (want_dof) spl__lsq_inverse(&S->A);
+  memset(o, 0, sizeof *o);
+  window_at(S, 0, &W);
+  for (j = 0; j < S->m; j++) {
+    double *P = SPL__POINTS(S->s) + j * d, e2 = 0.0, x[5];
+    const double w = weight(S, j);
+    size_t col[5], k = 0;
+    knot_at(W.h, &kn);
+    border_at(S, j, bv);
+    for (i = 0; i < 3; i++)  /* the point's row: (col[i], x[i]) */
+      if ((col[k] = column(S, j + i)) != DROPPED) x[k++] = kn.v[i];
+    for (i = 0; i < S->A.nb; i++)
+      if (bv[i] != 0.0) { col[k] = S->A.p + i; x[k++] = bv[i]; }
+    for (c = 0; c < d; c++) {
+      g = 0.0;
+      for (i = 0; i < k; i++) g += x[i] * S->A.rhs[col[i] * d + c];
+      g = S->off[c] + g / S->yscale;
+      if (w > 0.0) e2 += (P[c] - g) * (P[c] - g);
+      if (write) P[c] = g;
+    }
+    if (w > 0.0) {
+      o->rss_u += e2;
+      o->rss_w += w * e2;
+      if (want_dof) {
+        double mag;
+        const double f = a * w * S->wscale;
+        const double lev = f * spl__lsq_quad(&S->A, col, x, k, &mag);
+        o->dof += lev;
+        o->rdof += 1.0 - lev;
+        err += f * mag;
+      }
+    }
+    window_next(S, j, &W);
+  }
+  /* The leverages of all rows sum to N. When lambda is small the points'
+  ** leverages are near 1 and their terms large (the directions only the
+  ** penalty fixes have variances ~1/lambda): then N less the penalty's
+  ** leverages is the better sum, and n - dof the penalty's less N - n. */
+  if (want_dof && err * DBL_EPSILON > 1e-14 * (double)S->neff) {
+    double pen[2] = {0.0, 0.0};
+    each_row(S, 0.0, b, penalty_leverage, pen);
+    if (pen[1] < err) {
+      o->dof = (double)S->A.N - pen[0];
+      o->rdof = pen[0] - ((double)S->A.N - (double)S->neff);
+    }
+  }
+  return SPL_OK;
+}
+
+
+/* lambda = infinity: the weighted least-squares line per coordinate in
+** t (closed: the weighted mean). Uses the right-hand sides as scratch. */
+static void line_at (smoother *S, int write, outcome *o) {
+  const double *T = SPL__KNOTS(S->s);
+  const size_t d = S->d;
+  double *mean = S->A.rhs, *slope = S->A.rhs + d;
+  double sw = 0.0, su = 0.0, suu = 0.0, ubar;
+  size_t j, c;
+  memset(mean, 0, 2 * d * sizeof(double));
+  for (j = 0; j < S->m; j++) {
+    const double w = weight(S, j) * S->wscale;
+    const double *P = SPL__POINTS(S->s) + j * d;
+    sw += w;
+    su += w * (T[j] - T[0]) * S->tscale;
+    for (c = 0; c < d; c++) mean[c] += w * (P[c] - S->off[c]);
+  }
+  ubar = su / sw;
+  for (c = 0; c < d; c++) mean[c] /= sw;
+  if (!S->per) {
+    for (j = 0; j < S->m; j++) {
+      const double w = weight(S, j) * S->wscale;
+      const double u = (T[j] - T[0]) * S->tscale - ubar;
+      const double *P = SPL__POINTS(S->s) + j * d;
+      suu += w * u * u;
+      for (c = 0; c < d; c++) slope[c] += w * u * (P[c] - S->off[c] - mean[c]);
+    }
+    for (c = 0; c < d; c++) slope[c] /= suu;
+  }
+  memset(o, 0, sizeof *o);
+  for (j = 0; j < S->m; j++) {
+    const double w = weight(S, j);
+    const double u = (T[j] - T[0]) * S->tscale - ubar;
+    double *P = SPL__POINTS(S->s) + j * d, e2 = 0.0;
+    for (c = 0; c < d; c++) {
+      const double g = S->off[c] + mean[c] + (S->per ? 0.0 : slope[c] * u);
+      e2 += (P[c] - g) * (P[c] - g);
+      if (write) P[c] = g;
+    }
+    if (w > 0.0) {
+      o->rss_u += e2;
+      o->rss_w += w * e2;
+    }
+  }
+  o->dof = S->per ? 1.0 : 2.0;
+  o->rdof = (double)S->neff - o->dof;
+}
+
+
+/* The outcome at scaled lambda lam in [0, infinity]. Below S->lam0 the
+** spline interpolates to working precision (the residual would be
+** rounding, the degrees of freedom n): the data are left as they are when
+** every weight is positive; with points of weight 0 the limit is computed
+** at lam0. */
+static spl_code outcome_at (smoother *S, double lam, int want_dof, int write,
+                            outcome *o, spl_status *st) {
+  if (lam >= LAMBDA_INF) {
+    line_at(S, write, o);
+    return SPL_OK;
+  }
+  if (lam < S->lam0) {
+    spl_code rc = SPL_OK;
+    if (S->neff < S->m) rc = solve_at(S, S->lam0, 0, write, o, st);
+    memset(o, 0, sizeof *o);
+    o->dof = (double)S->neff;
+    return rc;
+  }
+  return solve_at(S, lam, want_dof, write, o, st);
+}
+
+/* }====================================================== */
+
+
+/*
+** {======================================================
+** Choosing lambda: GCV, or the residual target, over x = log(lambda)
+** =======================================================
+*/
+
+static double gcv_of (const smoother *S, const outcome *o) {
+  return (double)S->neff * o->rss_u / (o->rdof * o->rdof);
+}
+
+
+/* GCV at lambda e^x: not defined (HUGE_VAL) where the spline interpolates
+** to working precision. */
+static spl_code gcv_at (smoother *S, double x, double *f, spl_status *st) {
+  outcome o;
+  spl_code rc;
+  *f = HUGE_VAL;
+  if (exp(x) < S->lam0) return SPL_OK;
+  rc = solve_at(S, exp(x), 1, 0, &o, st);
+  *f = gcv_of(S, &o);
+  if (!(*f == *f)) *f = HUGE_VAL;
+  return rc;
+}
+
+
+/* The grid's ends: from far below the scale at which a typical point is
+** smoothed at all (w h^3 for the mean spacing h) to far above that at
+** which the curve is straight (the sum of the weights). */
+static void grid_ends (const smoother *S, double *lo, double *hi) {
+  const double *T = SPL__KNOTS(S->s);
+  const size_t nseg = S->per ? S->m : S->m - 1;
+  const double h = (T[S->n - 1] - T[0]) * S->tscale / (double)nseg;
+  double sw = 0.0;
+  size_t j;
+  for (j = 0; j < S->m; j++) sw += weight(S, j) * S->wscale;
+  *lo = log(sw / (double)S->neff * h * h * h) - 2.0 * LN10;
+  *hi = log(sw) + LN10;
+}
+
+
+/* Brent's minimisation (golden section with parabolic steps, Brent 1973,
+** "localmin") of GCV over [a, b] = [x - h, x + h], from the grid's best
+** point x (value fx) and its neighbours' values fa, fb (HUGE_VAL: not
+** known), which make the first step a parabola's. */
+static spl_code brent_min (smoother *S, double x, double h, double fx,
+                           double fa, double fb, double *xmin, double *fmin,
+                           spl_status *st) {
+  const double c = 0.3819660112501051, tol = 1e-5;
+  double a = x - h, b = x + h, v = x, w = x, fv = fx, fw = fx, d = 0.0;
+  double e = 0.0;
+  int it;
+  spl_code rc;
+  if (fa < HUGE_VAL && fb < HUGE_VAL) {
+    w = fa <= fb ? a : b;
+    fw = fa <= fb ? fa : fb;
+    v = fa <= fb ? b : a;
+    fv = fa <= fb ? fb : fa;
+    d = e = h;
+  }
+  for (it = 0; it < 100; it++) {
+    const double xm = 0.5 * (a + b);
+    const double tol1 = 1e-10 * fabs(x) + tol / 3.0, tol2 = 2.0 * tol1;
+    double u, fu;
+    if (fabs(x - xm) <= tol2 - 0.5 * (b - a)) break;
+    if (fabs(e) > tol1) {  /* a parabola through x, v, w */
+      double r = (x - w) * (fx - fv), q = (x - v) * (fx - fw), p;
+      p = (x - v) * q - (x - w) * r;
+      q = 2.0 * (q - r);
+      if (q > 0.0) p = -p;
+      else q = -q;
+      r = e;
+      e = d;
+      if (fabs(p) < fabs(0.5 * q * r) && p > q * (a - x) && p < q * (b - x)) {
+        d = p / q;
+        u = x + d;
+        if (u - a < tol2 || b - u < tol2) d = x < xm ? tol1 : -tol1;
+      }
+      else {
+        e = (x < xm ? b : a) - x;
+        d = c * e;
+      }
+    }
+    else {
+      e = (x < xm ? b : a) - x;
+      d = c * e;
+    }
+    u = x + (fabs(d) >= tol1 ? d : (d > 0.0 ? tol1 : -tol1));
+    if ((rc = gcv_at(S, u, &fu, st)) != SPL_OK) return rc;
+    if (fu <= fx) {
+      if (u < x) b = x; else a = x;
+      v = w; fv = fw;
+      w = x; fw = fx;
+      x = u; fx = fu;
+    }
+    else {
+      if (u < x) a = u; else b = u;
+      if (fu <= fw || w == x) {
+        v = w; fv = fw;
+        w = u; fw = fu;
+      }
+      else if (fu <= fv || v == x || v == w) {
+        v = u; fv = fu;
+      }
+    }
+  }
+  *xmin = x;
+  *fmin = fx;
+  return SPL_OK;
+}
+
+
+/* The scaled lambda minimising GCV: a grid of one point per two decades
+** over the range where it can lie (extended while GCV keeps falling at an
+** end), then Brent's method between the best point's neighbours; the
+** straight line (HUGE_VAL) when its GCV, the limit, is no larger. Towards
+** interpolation the grid stops four decades below its start: GCV is at its
+** limit there, and n - tr A, a difference of numbers near n, would soon be
+** rounding. */
+static spl_code choose_gcv (smoother *S, double *lam, spl_status *st) {
+  const double step = 2.0 * LN10;
+  double lo, hi, x, f, best = HUGE_VAL, xbest, fprev = HUGE_VAL, xmin, xmax;
+  double fl = HUGE_VAL, fr = HUGE_VAL;
+  long i, ibest = 0, last;
+  outcome o;
+  spl_code rc;
+  grid_ends(S, &lo, &hi);
+  xmin = fmax(log(S->lam0), lo - 2.0 * step);
+  xmax = log(LAMBDA_INF);
+  last = (long)ceil((hi - lo) / step);
+  for (i = 0; i <= last; i++) {
+    if ((rc = gcv_at(S, lo + (double)i * step, &f, st)) != SPL_OK) return rc;
+    if (f < best) { best = f; ibest = i; fl = fprev; fr = HUGE_VAL; }
+    else if (i == ibest + 1) fr = f;
+    fprev = f;
+  }
+  if (ibest == 0 || ibest == last) {  /* still falling at an end: go on */
+    const long di = ibest == 0 ? -1 : 1;
+    for (i = ibest + di;; i += di) {
+      x = lo + (double)i * step;
+      if (x < xmin || x > xmax) break;
+      if ((rc = gcv_at(S, x, &f, st)) != SPL_OK) return rc;
+      if (!(f < best)) {
+        if (di < 0) fl = f; else fr = f;
+        break;
+      }
+      if (di < 0) { fr = best; fl = HUGE_VAL; }
+      else { fl = best; fr = HUGE_VAL; }
+      best = f;
+      ibest = i;
+    }
+  }
+  xbest = lo + (double)ibest * step;
+  if ((rc = brent_min(S, xbest, step, best, fl, fr, &x, &best, st))
+      != SPL_OK)
+    return rc;
+  line_at(S, 0, &o);
+  *lam = gcv_of(S, &o) <= best ? HUGE_VAL : exp(x);
+  return SPL_OK;
+}
+
+
+static spl_code residual_at (smoother *S, double x, double target, double *f,
+                             spl_status *st) {
+  outcome o;
+  const spl_code rc = outcome_at(S, exp(x), 0, 0, &o, st);
+  *f = o.rss_w / target - 1.0;
+  return rc;
+}
+
+
+/* The scaled lambda at which the weighted residual is target (0 < target
+** < that of the line): bracket it over x = log(lambda) in steps of two
+** decades, then Brent's root finder ("zeroin"). The residual grows with
+** lambda, from 0 to the line's. */
+static spl_code choose_residual (smoother *S, double target, double *lam,
+                                 spl_status *st) {
+  const double xmax = log(LAMBDA_INF), xmin = log(S->lam0);
+  double lo, hi, a, b, c, fa, fb, fc, d, e;
+  int it;
+  spl_code rc;
+  grid_ends(S, &lo, &hi);
+  b = 0.5 * (lo + hi);
+  if ((rc = residual_at(S, b, target, &fb, st)) != SPL_OK) return rc;
+  a = b;
+  fa = fb;
+  while (fb < 0.0 && b < xmax) {  /* too close to the data: smooth more */
+    a = b;
+    fa = fb;
+    b = fmin(b + 2.0 * LN10, xmax);
+    if ((rc = residual_at(S, b, target, &fb, st)) != SPL_OK) return rc;
+  }
+  while (fb > 0.0 && b > xmin) {  /* too smooth: less */
+    a = b;
+    fa = fb;
+    b = fmax(b - 2.0 * LN10, xmin);
+    if ((rc = residual_at(S, b, target, &fb, st)) != SPL_OK) return rc;
+  }
+  if (fb == 0.0 || a == b) {  /* met, or out of range at an end */
+    *lam = fb < 0.0 && b >= xmax ? HUGE_VAL : exp(b);
+    return SPL_OK;
+  }
+  if ((fa > 0.0) == (fb > 0.0)) {  /* the range ran out before the target */
+    *lam = fb < 0.0 ? HUGE_VAL : exp(xmin);
+    return SPL_OK;
+  }
+  c = a; fc = fa;
+  d = e = b - a;
+  for (it = 0; it < 200; it++) {
+    double tol1, xm;
+    if ((fb > 0.0) == (fc > 0.0)) { c = a; fc = fa; d = e = b - a; }
+    if (fabs(fc) < fabs(fb)) {
+      a = b; b = c; c = a;
+      fa = fb; fb = fc; fc = fa;
+    }
+    tol1 = 4.0 * DBL_EPSILON * fabs(b) + 1e-15;
+    xm = 0.5 * (c - b);
+    if (fabs(xm) <= tol1 || fabs(fb) <= 1e-14) break;
+    if (fabs(e) >= tol1 && fabs(fa) > fabs(fb)) {  /* interpolate */
+      double s = fb / fa, p, q, r;
+      if (a == c) { p = 2.0 * xm * s; q = 1.0 - s; }
+      else {
+        q = fa / fc;
+        r = fb / fc;
+        p = s * (2.0 * xm * q * (q - r) - (b - a) * (r - 1.0));
+        q = (q - 1.0) * (r - 1.0) * (s - 1.0);
+      }
+      if (p > 0.0) q = -q;
+      else p = -p;
+      if (2.0 * p < fmin(3.0 * xm * q - fabs(tol1 * q), fabs(e * q))) {
+        e = d;
+        d = p / q;
+      }
+      else { d = xm; e = d; }
+    }
+    else { d = xm; e = d; }
+    a = b;
+    fa = fb;
+    b += fabs(d) > tol1 ? d : (xm > 0.0 ? tol1 : -tol1);
+    if ((rc = residual_at(S, b, target, &fb, st)) != SPL_OK) return rc;
+  }
+  *lam = exp(b);
+  return SPL_OK;
+}
+
+/* }====================================================== */
+
+
+/*
+** {======================================================
+** Checks, and the call
+** =======================================================
+*/
+
+static spl_code check_fit_opts (const spl_fit_opts *o, spl_status *st) {
+  const spl_end_kind k[2] = {o->first.kind, o->last.kind};
+  int i;
+  for (i = 0; i < 2; i++)
+    if (k[i] != SPL_END_NATURAL && k[i] != SPL_END_PERIODIC) {
+      const spl_end_info *e = spl_end_info_of(k[i]);
+      return spl__fail(st, SPL_EARG,
+                       spl__at(SPL_FIELD_ENDS, SPL_ITEM_END, (size_t)i),
+                       spl__end_subject(i), ": smoothing takes natural or "
+                       "periodic ends only (got %s)", e ? e->name : "an "
+                       "unknown end condition");
+    }
+  if (k[0] != k[1])
+    return spl__fail(st, SPL_EARG, spl__at(SPL_FIELD_ENDS, SPL_ITEM_NONE, 0),
+                     NULL, "periodic ends must be set at both ends");
+  if (o->rule != SPL_RULE_C2) {
+    const spl_rule_info *r = spl_rule_info_of(o->rule);
+    return spl__fail(st, SPL_EARG, spl__at(SPL_FIELD_RULE, SPL_ITEM_NONE, 0),
+                     NULL, "smoothing makes the c2 spline (got the %s "
+                     "rule)", r ? r->name : "unknown");
+  }
+  if (spl_extrap_name(o->extrapolate) == NULL)
+    return spl__fail(st, SPL_EARG,
+                     spl__at(SPL_FIELD_EXTRAPOLATE, SPL_ITEM_NONE, 0), NULL,
+                     "unknown extrapolation %d", (int)o->extrapolate);
+  return SPL_OK;
+}
+
+
+/* lambda or the residual target: a finite number >= 0. */
+static spl_code check_number (double v, spl_field field, const char *name,
+                              spl_status *st) {
+  const spl__where at = spl__at_value(field, SPL_ITEM_NONE, 0, SPL_NO_COORD,
+                                      v);
+  if (isfinite(v) && v >= 0.0) return SPL_OK;
+  return spl__fail(st, isfinite(v) ? SPL_EARG : SPL_ENONFINITE, at, name,
+                   " must be a finite number >= 0 (got %g)", v);
+}
+
+
+static spl_code check_smooth_opts (const spl_smooth_opts *o,
+                                   spl_status *st) {
+  switch (o->mode) {
+    case SPL_SMOOTH_GCV: return SPL_OK;
+    case SPL_SMOOTH_LAMBDA:
+      return check_number(o->lambda, SPL_FIELD_LAMBDA, "lambda", st);
+    case SPL_SMOOTH_RESIDUAL:
+      return check_number(o->residual, SPL_FIELD_RESIDUAL, "residual", st);
+  }
+  return spl__fail(st, SPL_EARG, spl__at(SPL_FIELD_LAMBDA, SPL_ITEM_NONE, 0),
+                   NULL, "unknown smoothing mode %d", (int)o->mode);
+}
+
+
+/* Finite, >= 0, at least 3 distinct points not 0; the closing point of a
+** closed curve weighs what point 1 weighs. Counts them into S->neff. */
+static spl_code check_weights (smoother *S, spl_status *st) {
+  const double *w = S->w;
+  size_t i;
+  char name[48];
+  S->neff = S->m;
+  if (w != NULL) {
+    S->neff = 0;
+    for (i = 0; i < S->n; i++) {
+      const spl__where at = spl__at_value(SPL_FIELD_WEIGHTS, SPL_ITEM_POINT,
+                                          i, SPL_NO_COORD, w[i]);
+      snprintf(name, sizeof name, "weight %zu", i + 1);
+      if (!isfinite(w[i]))
+        return spl__fail(st, SPL_ENONFINITE, at, name, " is not finite (%g)",
+                         w[i]);
+      if (w[i] < 0.0)
+        return spl__fail(st, SPL_EARG, at, name, " is negative (%g)", w[i]);
+      if (i < S->m && w[i] > 0.0) S->neff++;
+    }
+    if (S->per && w[S->n - 1] != w[0])
+      return spl__fail(st, SPL_EPERIODIC,
+                       spl__at_value(SPL_FIELD_WEIGHTS, SPL_ITEM_POINT,
+                                     S->n - 1, SPL_NO_COORD, w[S->n - 1]),
+                       NULL, "periodic ends need the last weight equal to "
+                       "the first: weight %zu is %g, weight 1 is %g", S->n,
+                       w[S->n - 1], w[0]);
+    if (S->neff == 0)
+      return spl__fail(st, SPL_EARG,
+                       spl__at(SPL_FIELD_WEIGHTS, SPL_ITEM_NONE, 0), NULL,
+                       "all weights are 0");
+  }
+  if (S->neff < 3)
+    return spl__fail(st, SPL_EARG,
+                     spl__at(w ? SPL_FIELD_WEIGHTS : SPL_FIELD_SHAPE,
+                             SPL_ITEM_NONE, 0), NULL,
+                     "smoothing needs at least 3 %spoints with a nonzero "
+                     "weight (got %zu)", S->per ? "distinct " : "", S->neff);
+  return SPL_OK;
+}
+
+
+/* The powers of 2 that scale weights, knots and coordinates, and the
+** coordinates' offsets. */
+static void set_scales (smoother *S) {
+  const double *T = SPL__KNOTS(S->s), *P = SPL__POINTS(S->s);
+  const size_t d = S->d;
+  double wmax = 0.0, ymax = 0.0, *lo = S->off, *hi = S->row;
+  size_t j, c;
+  int e;
+  for (j = 0; j < S->m; j++)
+    if (weight(S, j) > wmax) wmax = weight(S, j);
+  (void)frexp(wmax, &S->ew);
+  S->wscale = ldexp(1.0, -S->ew);
+  (void)frexp(T[S->n - 1] - T[0], &S->et);
+  S->tscale = ldexp(1.0, -S->et);
+  for (c = 0; c < d; c++) lo[c] = hi[c] = P[c];
+  for (j = 0; j < S->m; j++)
+    for (c = 0; c < d; c++) {
+      if (P[j * d + c] < lo[c]) lo[c] = P[j * d + c];
+      if (P[j * d + c] > hi[c]) hi[c] = P[j * d + c];
+    }
+  for (c = 0; c < d; c++) {
+    const double half = 0.5 * hi[c] - 0.5 * lo[c];
+    S->off[c] = 0.5 * lo[c] + 0.5 * hi[c];
+    if (half > ymax) ymax = half;
+  }
+  (void)frexp(ymax, &e);
+  S->yscale = ymax > 0.0 ? ldexp(1.0, -e) : 1.0;
+  {
+    double hmin = HUGE_VAL, wmin = HUGE_VAL;
+    for (j = 0; j < S->m; j++) {
+      const double w = weight(S, j) * S->wscale;
+      if (w > 0.0 && w < wmin) wmin = w;
+      if ((S->per || j + 1 < S->m) && seg(S, (ptrdiff_t)j) < hmin)
+        hmin = seg(S, (ptrdiff_t)j);
+    }
+    S->lam0 = fmax(1e-12 * wmin * hmin * hmin * hmin, 1e-280);
+  }
+}
+
+
+/* The scratch arrays: in the block's spare doubles or the caller's. */
+static spl_code set_memory (smoother *S, void *scratch, size_t bytes,
+                            spl_status *st) {
+  double *base[2], *arr[3];
+  size_t off[3], need;
+  int inblock[3], k;
+  need = lay_out(S->n, S->d, S->per, off, inblock);
+  if (need > 0 && (scratch == NULL || bytes / sizeof(double) < need))
+    return spl__fail(st, SPL_ESIZE,
+                     spl__at(SPL_FIELD_MEMORY, SPL_ITEM_NONE, 0), NULL,
+                     "smoothing %zu points of dimension %zu needs %zu bytes "
+                     "of scratch (spl_smooth_scratch_size), got %zu", S->n,
+                     S->d, need * sizeof(double), scratch ? bytes : 0);
+  if (need > 0 && (uintptr_t)scratch % sizeof(double) != 0)
+    return spl__fail(st, SPL_ESIZE,
+                     spl__at(SPL_FIELD_MEMORY, SPL_ITEM_NONE, 0), NULL,
+                     "the scratch is not aligned for double");
+  base[0] = (double *)scratch;
+  base[1] = SPL__TOUT(S->s);
+  for (k = 0; k < 3; k++) arr[k] = base[inblock[k]] + off[k];
+  S->A.N = columns(S->n, S->per);
+  S->A.nb = border(S->per);
+  S->A.p = S->A.N - S->A.nb;
+  S->A.d = S->d;
+  S->A.rhs = arr[0];
+  S->A.band = arr[1];
+  S->A.bor = arr[2];
+  return SPL_OK;
+}
+
+
+static spl_code smooth (smoother *S, const spl_smooth_opts *so,
+                        spl_smooth_info *info, spl_status *st) {
+  double lam;
+  outcome o;
+  spl_code rc;
+  switch (so->mode) {
+    case SPL_SMOOTH_LAMBDA:
+      lam = ldexp(so->lambda, -(S->ew + 3 * S->et));
+      break;
+    case SPL_SMOOTH_RESIDUAL:
+      line_at(S, 0, &o);
+      if (so->residual > o.rss_w * (1.0 + 64.0 * DBL_EPSILON))
+        return spl__fail(st, SPL_EARG,
+                         spl__at_value(SPL_FIELD_RESIDUAL, SPL_ITEM_NONE, 0,
+                                       SPL_NO_COORD, so->residual),
+                         "residual", " %g is above %g, that of the weighted "
+                         "%s (the most any lambda leaves)", so->residual,
+                         o.rss_w, S->per ? "mean" : "straight line");
+      if (so->residual == 0.0) lam = 0.0;
+      else if (so->residual >= o.rss_w * (1.0 - 64.0 * DBL_EPSILON))
+        lam = HUGE_VAL;  /* the line, to rounding */
+      else if ((rc = choose_residual(S, so->residual, &lam, st)) != SPL_OK)
+        return rc;
+      break;
+    default:
+      if ((rc = choose_gcv(S, &lam, st)) != SPL_OK) return rc;
+      break;
+  }
+  if ((rc = outcome_at(S, lam, 1, 1, &o, st)) != SPL_OK) return rc;
+  if (info != NULL) {
+    info->lambda = so->mode == SPL_SMOOTH_LAMBDA ? so->lambda
+                 : lam >= LAMBDA_INF ? HUGE_VAL
+                 : lam < S->lam0 ? 0.0 : ldexp(lam, S->ew + 3 * S->et);
+    info->dof = o.dof;
+    info->residual = o.rss_w;
+    info->gcv = lam < S->lam0 ? NAN : gcv_of(S, &o);
+  }
+  return SPL_OK;
+}
+
+
+spl_code spl_smooth_solve (spl_spline *s, const spl_fit_opts *opts,
+                           const spl_smooth_opts *sopts, void *scratch,
+                           size_t scratch_size, spl_smooth_info *info,
+                           spl_status *st) {
+  spl_fit_opts fo;
+  spl_smooth_opts so;
+  smoother S;
+  spl_code rc;
+  if (s == NULL)
+    return spl__fail(st, SPL_EARG, spl__at(SPL_FIELD_SPLINE, SPL_ITEM_NONE, 0),
+                     NULL, "spline is NULL");
+  s->solved = 0;
+  fo = opts ? *opts : spl_fit_opts_default();
+  so = sopts ? *sopts : spl_smooth_opts_default();
+  if ((rc = check_fit_opts(&fo, st)) != SPL_OK) return rc;
+  if ((rc = check_smooth_opts(&so, st)) != SPL_OK) return rc;
+  memset(&S, 0, sizeof S);
+  S.s = s;
+  S.n = s->n;
+  S.d = s->d;
+  S.per = closes(&fo);
+  S.m = S.per ? s->n - 1 : s->n;
+  S.w = so.weights;
+  if ((rc = spl__make_knots(SPL__POINTS(s), S.n, S.d, &fo, SPL__KNOTS(s), st))
+      != SPL_OK)
+    return rc;
+  spl__store_recipe(s, &fo);
+  if (S.per) {
+    if (S.n < 4)  /* fewer than 3 distinct points: said as for weights */
+      return check_weights(&S, st);
+    if ((rc = spl__close_curve(SPL__POINTS(s), S.n, S.d, st)) != SPL_OK)
+      return rc;
+    if (!SPL__FIXED_KNOTS(s) && (rc = spl__knots_again(s, st)) != SPL_OK)
+      return rc;
+  }
+  if ((rc = check_weights(&S, st)) != SPL_OK) return rc;
+  if ((rc = set_memory(&S, scratch, scratch_size, st)) != SPL_OK) return rc;
+  S.off = SPL__ENDVAL(s);
+  S.row = SPL__ENDVAL(s) + S.d;
+  set_scales(&S);
+  if ((rc = smooth(&S, &so, info, st)) != SPL_OK) return rc;
+  if (S.per)
+    memcpy(SPL__POINTS(s) + (S.n - 1) * S.d, SPL__POINTS(s),
+           S.d * sizeof(double));
+  /* what it is now: the C2 spline through the smoothed points at the
+  ** data's knots */
+  fo.param = SPL_PARAM_KNOTS;
+  fo.knots = SPL__KNOTS(s);
+  spl__store_recipe(s, &fo);
+  if ((rc = spl__refresh(s, 0, S.n - 1, SPL__FITTED, st)) != SPL_OK)
+    return rc;
+  s->solved = 1;
+  return SPL_OK;
+}
+
+
+spl_code spl_smooth (const double *points, size_t n, size_t d,
+                     const spl_fit_opts *opts, const spl_smooth_opts *sopts,
+                     spl_alloc_fn alloc, void *ud, spl_spline **out,
+                     spl_smooth_info *info, spl_status *st) {
+  const size_t extra = spl_smooth_scratch_size(n, d, opts);
+  void *scratch = NULL;
+  spl_spline *s;
+  spl_code rc;
+  if ((rc = spl__new_block(points, n, d, alloc, ud, out, st)) != SPL_OK)
+    return rc;
+  s = *out;
+  if (extra > 0 && (scratch = s->alloc(s->ud, NULL, 0, extra)) == NULL)
+    rc = spl__fail(st, SPL_ENOMEM, spl__at(SPL_FIELD_NONE, SPL_ITEM_NONE, 0),
+                   NULL, "out of memory: %zu bytes of scratch for smoothing "
+                   "%zu points", extra, n);
+  else
+    rc = spl_smooth_solve(s, opts, sopts, scratch, extra, info, st);
+  if (scratch != NULL) s->alloc(s->ud, scratch, extra, 0);
+  if (rc != SPL_OK) {
+    spl_free(s);
+    *out = NULL;
+  }
+  return rc;
+}
+
+/* }====================================================== */

@@ -1,0 +1,264 @@
+#!/usr/bin/python3
+"""Write tests/c/scipy_smooth.h and tests/spec/scipy_smooth.lua: reference
+values for smoothing splines.
+
+  /usr/bin/python3 tests/tools/scipy_smoothing.py
+
+(Debian's python3-scipy, SciPy 1.10: make_smoothing_spline is new in 1.10.)
+Provenance only: the tests include the generated numbers, so SciPy is not a
+test dependency.
+
+For each open data set and lambda: SciPy's make_smoothing_spline values and
+first derivatives at the knots and between them. SciPy's own numbers are
+checked here against the exact smoothing spline, computed in rational
+arithmetic (fractions.Fraction) from Reinsch's equations, and a case is
+only written if SciPy agrees with it to 1e-11 of the data's scale, so the
+C tests can hold us to SciPy at 1e-9 and to the exact values at 1e-12.
+With lam=None, SciPy's chosen lambda and its GCV score there (read from the
+function SciPy minimises).
+
+Closed curves (SciPy has no periodic smoothing): the exact values from the
+same rational arithmetic on the cyclic system, and the derivatives of the
+periodic cubic through them (CubicSpline, bc_type='periodic').
+"""
+from fractions import Fraction as F
+
+import numpy as np
+import scipy
+import scipy.interpolate._bsplines as bsplines
+from scipy.interpolate import CubicSpline, make_smoothing_spline
+
+
+def solve(A, b):
+    """Gaussian elimination in exact arithmetic."""
+    n = len(A)
+    M = [list(row) + [bb] for row, bb in zip(A, b)]
+    for c in range(n):
+        p = next(r for r in range(c, n) if M[r][c] != 0)
+        M[c], M[p] = M[p], M[c]
+        for r in range(c + 1, n):
+            if M[r][c] != 0:
+                f = M[r][c] / M[c][c]
+                M[r] = [x - f * y for x, y in zip(M[r], M[c])]
+    x = [F(0)] * n
+    for r in range(n - 1, -1, -1):
+        x[r] = (M[r][n] - sum(M[r][k] * x[k] for k in range(r + 1, n))) \
+            / M[r][r]
+    return x
+
+
+def exact(x, y, w, lam, period=None):
+    """The smoothing spline's values at the knots, exactly: Reinsch,
+    (R + lam Q^T W^-1 Q) gamma = Q^T y, g = y - lam W^-1 Q gamma; cyclic
+    (every knot interior, segment m-1 wrapping) when period is given."""
+    X = [F(v) for v in x]
+    Y = [F(v) for v in y]
+    W = [F(v) for v in w]
+    L = F(lam)
+    m = len(X)
+    if period is None:
+        h = [X[i + 1] - X[i] for i in range(m - 1)]
+        inner = list(range(1, m - 1))
+    else:
+        h = [X[i + 1] - X[i] for i in range(m - 1)] + [X[0] + F(period)
+                                                       - X[-1]]
+        inner = list(range(m))
+
+    def q(i, k):  # Q[i][k]: column k (a knot), row i
+        v = F(0)
+        if period is not None:
+            km, kp = (k - 1) % m, (k + 1) % m
+        else:
+            km, kp = k - 1, k + 1
+        if i == km:
+            v += 1 / h[km]
+        if i == k:
+            v -= 1 / h[km] + 1 / h[k]
+        if i == kp:
+            v += 1 / h[k]
+        return v
+
+    S = len(inner)
+    A = [[F(0)] * S for _ in range(S)]
+    for a, k in enumerate(inner):
+        for b, l in enumerate(inner):
+            if k == l:
+                A[a][b] += (h[(k - 1) % len(h)] + h[k]) / 3
+            elif period is not None and (l - k) % m == 1 or l == k + 1:
+                A[a][b] += h[k] / 6
+            elif period is not None and (k - l) % m == 1 or k == l + 1:
+                A[a][b] += h[l] / 6
+            A[a][b] += L * sum(q(i, k) * q(i, l) / W[i] for i in range(m))
+    r = [sum(q(i, k) * Y[i] for i in range(m)) for k in inner]
+    gam = solve(A, r)
+    return [float(Y[i] - L / W[i] * sum(q(i, k) * g for k, g in zip(inner,
+                                                                   gam)))
+            for i in range(m)]
+
+
+captured = {}
+_minimize = bsplines.minimize_scalar
+
+
+def spy(fun, **kw):
+    res = _minimize(fun, **kw)
+    captured["gcv"] = float(fun(res.x))
+    captured["lam"] = float(res.x)
+    return res
+
+
+bsplines.minimize_scalar = spy
+
+rng = np.random.default_rng(20230115)
+
+
+def data(n, f, lo, hi, noise, weighted):
+    x = np.sort(rng.uniform(lo, hi, n))
+    y = f(x) + noise * rng.normal(size=n)
+    w = rng.uniform(0.5, 2.0, n) if weighted else None
+    return x, y, w
+
+
+SETS = [
+    ("sin12", data(12, np.sin, 0.0, 3.0, 0.1, False), [1e-3, 0.1, 1.0]),
+    ("sin12w", data(12, np.sin, 0.0, 3.0, 0.1, True), [1e-3, 0.1, 1.0]),
+    ("cos30w", data(30, lambda x: np.cos(2 * x), -1.0, 4.0, 0.2, True),
+     [0.01, 0.5]),
+    ("cubic40", data(40, lambda x: x ** 3 / 10, -2.0, 2.0, 0.05, False),
+     [0.003, 0.3]),
+    ("six", data(6, lambda x: 1 + x, 0.0, 1.0, 0.3, True), [1e-4, 0.02]),
+]
+
+
+def arr(name, xs):
+    xs = np.asarray(xs, float).ravel()
+    return f"static const double {name}[] = {{{', '.join(repr(float(v)) for v in xs)}}};"
+
+
+def between(x):
+    """The knots and the midpoints between them."""
+    mids = 0.5 * (x[1:] + x[:-1])
+    return np.sort(np.r_[x, mids])
+
+
+out = ["/* Generated by tests/tools/scipy_smoothing.py with SciPy "
+       f"{scipy.__version__} (make_smoothing_spline). Do not edit. */",
+       "#ifndef SCIPY_SMOOTH_H", "#define SCIPY_SMOOTH_H", "",
+       "#include <stddef.h>", "",
+       "/* One data set and one lambda: SciPy's values and first derivatives",
+       "** at ts (the knots and the midpoints), and the exact values at the",
+       "** knots. */",
+       "typedef struct smooth_case {",
+       "  const char *name;",
+       "  size_t n, m;",
+       "  const double *x, *y, *w;  /* w NULL: all 1 */",
+       "  double lambda, scale;     /* scale: max |y| */",
+       "  const double *ts, *value, *deriv, *exact;",
+       "} smooth_case;", "",
+       "/* One data set under GCV: SciPy's lambda and its GCV score there. */",
+       "typedef struct gcv_case {",
+       "  const char *name;",
+       "  size_t n;",
+       "  const double *x, *y, *w;",
+       "  double lambda, gcv;",
+       "} gcv_case;", ""]
+cases, gcvs = [], []
+lua_case = None
+for name, (x, y, w), lams in SETS:
+    n = len(x)
+    scale = float(np.max(np.abs(y)))
+    out.append(arr(f"{name}_x", x))
+    out.append(arr(f"{name}_y", y))
+    if w is not None:
+        out.append(arr(f"{name}_w", w))
+    ts = between(x)
+    out.append(arr(f"{name}_ts", ts))
+    for k, lam in enumerate(lams):
+        s = make_smoothing_spline(x, y, w, lam)
+        ex = exact(x, y, np.ones(n) if w is None else w, lam)
+        err = np.max(np.abs(s(x) - ex)) / scale
+        assert err <= 1e-11, (name, lam, err)
+        tag = f"{name}_{k}"
+        out.append(arr(f"{tag}_v", s(ts)))
+        out.append(arr(f"{tag}_d", s(ts, 1)))
+        out.append(arr(f"{tag}_e", ex))
+        cases.append(f'  {{"{tag}", {n}, {len(ts)}, {name}_x, {name}_y, '
+                     f'{name + "_w" if w is not None else "NULL"}, '
+                     f"{lam!r}, {scale!r}, {name}_ts, {tag}_v, {tag}_d, "
+                     f"{tag}_e}},")
+        if name == "sin12w" and k == 1:
+            lua_case = (x, y, w, lam, ts, s(ts), s(ts, 1))
+    make_smoothing_spline(x, y, w)
+    gcvs.append(f'  {{"{name}", {n}, {name}_x, {name}_y, '
+                f'{name + "_w" if w is not None else "NULL"}, '
+                f'{captured["lam"]!r}, {captured["gcv"]!r}}},')
+
+# Closed curves: n distinct points, the period, exact values, derivatives.
+periodic = []
+for name, m, f, noise in [("ring9", 9, np.sin, 0.2),
+                          ("ring25", 25, lambda t: np.cos(t) + 0.5 * np.sin(2 * t), 0.1)]:
+    t = np.sort(rng.uniform(0.0, 2 * np.pi, m))
+    period = 2 * np.pi
+    y = f(t) + noise * rng.normal(size=m)
+    w = rng.uniform(0.5, 2.0, m)
+    for k, lam in enumerate([0.05, 2.0]):
+        ex = exact(t, y, w, lam, period)
+        cs = CubicSpline(np.r_[t, t[0] + period], np.r_[ex, ex[0]],
+                         bc_type="periodic")
+        tag = f"{name}_{k}"
+        T = np.r_[t, t[0] + period]
+        ts = between(T)
+        if k == 0:
+            out.append(arr(f"{name}_t", T))
+            out.append(arr(f"{name}_y", np.r_[y, y[0]]))
+            out.append(arr(f"{name}_w", np.r_[w, w[0]]))
+        out.append(arr(f"{tag}_ts", ts))
+        out.append(arr(f"{tag}_v", cs(ts)))
+        out.append(arr(f"{tag}_d", cs(ts, 1)))
+        out.append(arr(f"{tag}_e", np.r_[ex, ex[0]]))
+        periodic.append(f'  {{"{tag}", {m + 1}, {len(ts)}, {name}_t, '
+                        f'{name}_y, {name}_w, {lam!r}, '
+                        f'{float(np.max(np.abs(y)))!r}, {tag}_ts, {tag}_v, '
+                        f'{tag}_d, {tag}_e}},')
+
+out += ["", "static const smooth_case smooth_cases[] = {"] + cases + ["};",
+        "#define SMOOTH_CASES (sizeof smooth_cases / sizeof smooth_cases[0])",
+        "", "/* Closed curves: n points, the last equal to the first; value,",
+        "** deriv from the exact values (no SciPy periodic smoothing). */",
+        "static const smooth_case periodic_cases[] = {"] + periodic + ["};",
+        "#define PERIODIC_CASES "
+        "(sizeof periodic_cases / sizeof periodic_cases[0])", "",
+        "static const gcv_case gcv_cases[] = {"] + gcvs + ["};",
+        "#define GCV_CASES (sizeof gcv_cases / sizeof gcv_cases[0])", "",
+        "#endif"]
+with open("tests/c/scipy_smooth.h", "w") as fh:
+    fh.write("\n".join(out) + "\n")
+
+
+def lua_list(xs):
+    xs = [repr(float(v)) for v in np.asarray(xs, float).ravel()]
+    lines, line = [], "    "
+    for v in xs:
+        if len(line) + len(v) + 2 > 78:
+            lines.append(line.rstrip())
+            line = "    "
+        line += v + ", "
+    lines.append(line.rstrip())
+    return "{\n" + "\n".join(lines) + "\n  }"
+
+
+x, y, w, lam, ts, v, dv = lua_case
+with open("tests/spec/scipy_smooth.lua", "w") as fh:
+    fh.write(f"""-- Generated by tests/tools/scipy_smoothing.py with SciPy {scipy.__version__}
+-- (make_smoothing_spline). Do not edit. One weighted data set at one
+-- lambda: SciPy's values and first derivatives at ts (knots and midpoints).
+return {{
+  x = {lua_list(x)},
+  y = {lua_list(y)},
+  w = {lua_list(w)},
+  lambda = {lam!r},
+  ts = {lua_list(ts)},
+  value = {lua_list(v)},
+  deriv = {lua_list(dv)},
+}}
+""")
