@@ -31,6 +31,7 @@ build = {
         "src/lua_object.c",
         "src/lua_opts.c",
         "src/lua_recipe.c",
+        "src/lua_smooth.c",
         "src/lua_util.c",
         "src/spl_attach.c",
         "src/spl_band.c",
@@ -61,8 +62,10 @@ build = {
     ["spline.cut"] = "lua/spline/cut.lua",
     ["spline.edit"] = "lua/spline/edit.lua",
     ["spline.frames"] = "lua/spline/frames.lua",
+    ["spline.keys"] = "lua/spline/keys.lua",
     ["spline.presets"] = "lua/spline/presets.lua",
     ["spline.recipe"] = "lua/spline/recipe.lua",
+    ["spline.smooth"] = "lua/spline/smooth.lua",
   },
 }
 test_dependencies = { "busted" }

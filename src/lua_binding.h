@@ -9,6 +9,7 @@
 **   lua_geom.c     the geometry methods
 **   lua_recipe.c   s:recipe()
 **   lua_array.c    spline.array
+**   lua_smooth.c   spline.smooth's C half, s:smoothing()
 **   lua_util.c     argument errors, reading and pushing points
 */
 #ifndef LUA_BINDING_H
@@ -26,7 +27,9 @@
 
 /* A spline object: a small userdata whose user value 2 is the block, a
 ** userdata of spl_size bytes placed with spl_place. User values: 1 the
-** description __tostring shows, 2 the block, 3 the geometry cache. */
+** description __tostring shows, 2 the block, 3 the cache: what is true of
+** the curve as it is (the geometry tables; a smoothed spline's report),
+** dropped by every edit. */
 typedef struct lspline {
   spl_spline *s;
 } lspline;
@@ -64,6 +67,8 @@ void lspl_push_points (lua_State *L, const double *p, size_t m, size_t d);
 void lspl_read_points (lua_State *L, const lspl_who *who, size_t n, size_t d,
                        double *p);
 double *lspl_scratch (lua_State *L, size_t count);
+spl_spline *lspl_new_spline (lua_State *L, const lspl_who *who, size_t n,
+                             size_t d);
 int lspl_find_name (const char *name, const char *const list[]);
 
 /* lua_opts.c */
@@ -92,6 +97,10 @@ void lspl_forget_geometry (lua_State *L, int obj);
 
 /* lua_recipe.c */
 extern const luaL_Reg lspl_recipe_methods[];
+
+/* lua_smooth.c */
+extern const luaL_Reg lspl_smooth_methods[];
+extern const luaL_Reg lspl_smooth_functions[];
 
 /* lua_array.c */
 lspl_array *lspl_new_array (lua_State *L, size_t m, size_t d,

@@ -98,6 +98,7 @@ LUAMOD_API int luaopen_spline_core (lua_State *L) {
   lua_newtable(L);
   luaL_setfuncs(L, lspl_object_functions, 0);
   luaL_setfuncs(L, lspl_edit_functions, 0);
+  luaL_setfuncs(L, lspl_smooth_functions, 0);
   lua_pushcfunction(L, l_set_methods);
   lua_setfield(L, -2, "set_methods");
   /* the metatable, whose __index is the C methods until the Lua layer
@@ -109,6 +110,7 @@ LUAMOD_API int luaopen_spline_core (lua_State *L) {
   luaL_setfuncs(L, lspl_edit_methods, 0);
   luaL_setfuncs(L, lspl_geometry_methods, 0);
   luaL_setfuncs(L, lspl_recipe_methods, 0);
+  luaL_setfuncs(L, lspl_smooth_methods, 0);
   lua_pushvalue(L, -1);
   lua_setfield(L, -3, "__index");
   lua_setfield(L, -3, "methods");  /* core.methods: the C methods */

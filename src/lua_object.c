@@ -20,25 +20,6 @@
 #include "lua_binding.h"
 
 
-/* A new spline object with an empty block for n points of dimension d,
-** left on the stack; returns the block's spline. */
-static spl_spline *new_spline (lua_State *L, const lspl_who *who, size_t n,
-                               size_t d) {
-  const size_t bytes = spl_size(n, d);
-  lspline *ls;
-  spl_spline *s;
-  void *mem;
-  if (bytes == 0) lspl_argfail(L, who->points, who->fname, "too many points");
-  ls = (lspline *)lua_newuserdatauv(L, sizeof *ls, LSPL_NUV);  /* object first */
-  ls->s = NULL;
-  mem = lua_newuserdatauv(L, bytes, 0);
-  spl_place(mem, bytes, n, d, &s, NULL);  /* cannot fail: size and alignment */
-  lua_setiuservalue(L, -2, LSPL_UV_BLOCK);
-  ls->s = s;
-  return s;
-}
-
-
 /* Whom the errors of core.fit(points, opts [, fname, arg]) blame: 'fit'
 ** and its arguments, or every error as argument arg of fname (the Lua
 ** layer's scripted edits). Leaves the stack at 4 values. */
@@ -65,7 +46,7 @@ static int l_fit (lua_State *L) {
   size_t n, d;
   int obj;
   d = lspl_points_dim(L, &who, &n);
-  s = new_spline(L, &who, n, d);
+  s = lspl_new_spline(L, &who, n, d);
   obj = lua_gettop(L);
   lspl_read_points(L, &who, n, d, spl_points_buffer(s));
   lspl_read_opts(L, &who, n, d, &fo);  /* its temporaries stay on the stack */

@@ -311,6 +311,12 @@ static const char *input_name (lua_State *L, const lspl_who *who,
     case SPL_FIELD_TENSION: return "opts.tension";
     case SPL_FIELD_CONTINUITY: return "opts.continuity";
     case SPL_FIELD_BIAS: return "opts.bias";
+    case SPL_FIELD_WEIGHTS:
+      return st->item == SPL_ITEM_POINT
+             ? lua_pushfstring(L, "opts.weights[%d]", (int)st->index + 1)
+             : "opts.weights";
+    case SPL_FIELD_LAMBDA: return "opts.lambda";
+    case SPL_FIELD_RESIDUAL: return "opts.residual";
     default: *arg = who->points; return NULL;
   }
 }

@@ -154,6 +154,26 @@ int lspl_find_name (const char *name, const char *const list[]) {
 }
 
 
+/* A new spline object with an empty block for n points of dimension d,
+** left on the stack (without its metatable: set when it is solved);
+** returns the block's spline. */
+spl_spline *lspl_new_spline (lua_State *L, const lspl_who *who, size_t n,
+                             size_t d) {
+  const size_t bytes = spl_size(n, d);
+  lspline *ls;
+  spl_spline *s;
+  void *mem;
+  if (bytes == 0) lspl_argfail(L, who->points, who->fname, "too many points");
+  ls = (lspline *)lua_newuserdatauv(L, sizeof *ls, LSPL_NUV);  /* object first */
+  ls->s = NULL;
+  mem = lua_newuserdatauv(L, bytes, 0);
+  spl_place(mem, bytes, n, d, &s, NULL);  /* cannot fail: size and alignment */
+  lua_setiuservalue(L, -2, LSPL_UV_BLOCK);
+  ls->s = s;
+  return s;
+}
+
+
 /* A temporary array of doubles in a userdata left on the stack. */
 double *lspl_scratch (lua_State *L, size_t count) {
   return (double *)lua_newuserdatauv(L, (count ? count : 1) * sizeof(double),

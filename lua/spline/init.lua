@@ -13,6 +13,7 @@ local cut = require "spline.cut"
 local recipe = require "spline.recipe"
 local edit = require "spline.edit"
 local blame = require "spline.blame"
+local smooth = require "spline.smooth"
 
 local spline = {
   _VERSION = core._VERSION,
@@ -220,6 +221,14 @@ blame.entry(fit)
 
 spline.fit = fit
 edit.build = build
+
+--- The smoothing spline of measured points; see docs/lua.md. Its param is
+-- resolved as a fit's (names, presets, functions).
+spline.smooth = smooth.entry(function(points, param, who)
+  local p = resolve_param(param, who)
+  if type(p) == "function" then return scripted_lengths(points, p, who) end
+  return p
+end)
 
 --- The text of a spline's recipe (versioned; docs/lua.md).
 spline.dump = recipe.dump

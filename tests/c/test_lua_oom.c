@@ -59,6 +59,10 @@ static const char *const cases[] = {
   "return a:get(3)",
   /* errors on the way */
   "return pcall(spline.fit, {{0,0},{0,0}})",
+  /* smoothing: GCV on a closed curve (scratch), a report, an edit */
+  "local s = spline.smooth({{0,0},{2,0.1},{2.1,2},{0.1,2.2},{0,0}}, "
+  "{ends = 'periodic', weights = {1, 2, 1, 1, 1}})\n"
+  "local r = s:smoothing() s:set(2, {2, 0}) return r.dof, s:smoothing()",
 };
 #define CASES (sizeof cases / sizeof cases[0])
 

@@ -1,0 +1,147 @@
+/*
+** lua_smooth.c -- core.smooth(points, opts): the smoothing spline of the
+** points (spl_smooth_solve) as a spline object, and s:smoothing(), what
+** the smoothing chose. The Lua layer (lua/spline/smooth.lua) checks the
+** option keys and resolves scripted parameterisations first; here the
+** fit options are read as core.fit reads them, plus opts.weights,
+** opts.lambda and opts.residual.
+**
+** The report lives in the object's cache (user value LSPL_UV_CACHE), so
+** that an edit, which makes the spline an interpolating spline of edited
+** points rather than a smoothing spline of data, drops it.
+*/
+#include "lua_binding.h"
+
+
+/* opts.weights: n numbers (the core checks their values), or NULL. The
+** array stays on the stack below the table. */
+static const double *read_weights (lua_State *L, const lspl_who *who,
+                                   size_t n) {
+  double *w;
+  size_t i;
+  if (lua_getfield(L, who->opts, "weights") == LUA_TNIL) {
+    lua_pop(L, 1);
+    return NULL;
+  }
+  if (!lua_istable(L, -1))
+    lspl_argfail(L, who->opts, who->fname, "opts.weights: array of numbers "
+                 "expected, got %s", luaL_typename(L, -1));
+  if (lua_rawlen(L, -1) != n)
+    lspl_argfail(L, who->opts, who->fname, "opts.weights has %d weights, "
+                 "expected %d (one per point)", (int)lua_rawlen(L, -1),
+                 (int)n);
+  w = lspl_scratch(L, n);
+  for (i = 0; i < n; i++)
+    w[i] = lspl_number_at(L, -2, (lua_Integer)i + 1, who->opts, who->fname,
+                          "opts.weights");
+  lua_insert(L, -2);
+  lua_pop(L, 1);
+  return w;
+}
+
+
+/* opts.key: a number, or absent (0). */
+static int read_number (lua_State *L, const lspl_who *who, const char *key,
+                        double *v) {
+  const int t = lua_getfield(L, who->opts, key);
+  if (t != LUA_TNIL && t != LUA_TNUMBER)
+    lspl_argfail(L, who->opts, who->fname, "opts.%s: number expected, got %s",
+                 key, luaL_typename(L, -1));
+  *v = (double)lua_tonumber(L, -1);
+  lua_pop(L, 1);
+  return t != LUA_TNIL;
+}
+
+
+static void read_smooth_opts (lua_State *L, const lspl_who *who, size_t n,
+                              spl_smooth_opts *so) {
+  int lam, res;
+  *so = spl_smooth_opts_default();
+  if (lua_isnoneornil(L, who->opts)) return;
+  so->weights = read_weights(L, who, n);
+  lam = read_number(L, who, "lambda", &so->lambda);
+  res = read_number(L, who, "residual", &so->residual);
+  if (lam && res)
+    lspl_argfail(L, who->opts, who->fname, "opts.lambda and opts.residual "
+                 "exclude each other (give one, or neither for GCV)");
+  so->mode = lam ? SPL_SMOOTH_LAMBDA
+           : res ? SPL_SMOOTH_RESIDUAL : SPL_SMOOTH_GCV;
+}
+
+
+static void set_number (lua_State *L, const char *key, double v) {
+  lua_pushnumber(L, v);
+  lua_setfield(L, -2, key);
+}
+
+
+/* core.smooth(points [, opts]) -> spline */
+static int l_smooth (lua_State *L) {
+  lspl_who who;
+  spl_fit_opts fo, recipe;
+  spl_smooth_opts so;
+  spl_smooth_info info;
+  spl_status st;
+  spl_spline *s;
+  size_t n, d, bytes;
+  void *scratch;
+  int obj;
+  who.fname = "smooth";
+  who.points = 1;
+  who.opts = 2;
+  lua_settop(L, 2);
+  d = lspl_points_dim(L, &who, &n);
+  s = lspl_new_spline(L, &who, n, d);
+  obj = lua_gettop(L);
+  lspl_read_points(L, &who, n, d, spl_points_buffer(s));
+  lspl_read_opts(L, &who, n, d, &fo);  /* temporaries stay on the stack */
+  read_smooth_opts(L, &who, n, &so);
+  bytes = spl_smooth_scratch_size(n, d, &fo);
+  scratch = bytes ? lspl_scratch(L, bytes / sizeof(double)) : NULL;
+  if (spl_smooth_solve(s, &fo, &so, scratch, bytes, &info, &st) != SPL_OK)
+    return lspl_fit_error(L, &who, &st);
+  spl_recipe(s, &recipe);  /* what it is now: a spline through its points */
+  lspl_set_label(L, obj, &recipe);
+  lua_createtable(L, 0, 1);  /* the cache, with the report */
+  lua_createtable(L, 0, 4);
+  set_number(L, "lambda", info.lambda);
+  set_number(L, "gcv", info.gcv);
+  set_number(L, "dof", info.dof);
+  set_number(L, "residual", info.residual);
+  lua_setfield(L, -2, "smoothing");
+  lua_setiuservalue(L, obj, LSPL_UV_CACHE);
+  lua_settop(L, obj);
+  luaL_setmetatable(L, SPLINE_T);
+  return 1;
+}
+
+
+/* s:smoothing() -> {lambda =, gcv =, dof =, residual =} for a spline made
+** by spline.smooth and not edited since, else nil. A copy each time. */
+static int m_smoothing (lua_State *L) {
+  static const char *const keys[] = {"lambda", "gcv", "dof", "residual"};
+  int i;
+  tolspline(L, 1);
+  if (lua_getiuservalue(L, 1, LSPL_UV_CACHE) != LUA_TTABLE
+      || lua_getfield(L, -1, "smoothing") != LUA_TTABLE) {
+    lua_pushnil(L);
+    return 1;
+  }
+  lua_createtable(L, 0, 4);
+  for (i = 0; i < 4; i++) {
+    lua_getfield(L, -2, keys[i]);
+    lua_setfield(L, -2, keys[i]);
+  }
+  return 1;
+}
+
+
+const luaL_Reg lspl_smooth_methods[] = {
+  {"smoothing", m_smoothing},
+  {NULL, NULL}
+};
+
+const luaL_Reg lspl_smooth_functions[] = {
+  {"smooth", l_smooth},
+  {NULL, NULL}
+};
