@@ -231,7 +231,7 @@ demo:
 	@sh tools/ensure-deps.sh $(DEMO_PKGS)
 	@$(MAKE) --no-print-directory run-demo
 
-EXAMPLES = quickstart yx animation catmullrom camera
+EXAMPLES = quickstart yx animation catmullrom camera smooth
 
 run-demo: all $(B)/quickstart_c
 	@for e in $(EXAMPLES); do echo "== examples/$$e.lua"; \
@@ -260,7 +260,7 @@ plots-check: module
 	@mkdir -p $(B)/plots
 	@LUA_PATH="./lua/?.lua;./lua/?/init.lua" LUA_CPATH="./$(B)/?.so" \
 	  $(LUA) examples/plot.lua $(B)/plots >/dev/null
-	@for f in params ends periodic rules; do \
+	@for f in params ends periodic rules smooth; do \
 	  grep -q "</svg>" $(B)/plots/$$f.svg || exit 1; done
 	@echo "plots: 1 passed, 0 failed"
 

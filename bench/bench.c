@@ -4,7 +4,9 @@
 ** line that matters is the ratio measured in the same run.
 **
 **   bench: <workload> ours_ns=<x> gsl_ns=<y> ratio=<x/y>
+**   bench: smooth_<workload> ours_ns=<x> ref_ns=<y> ratio=<x/y>
 **
+** (the second: smoothing against our interpolating fit of the same data).
 ** ns are per point. Build and run with `make bench` (GSL from Debian's
 ** libgsl-dev, for the benchmark only; without it the GSL columns are
 ** skipped with a message).
@@ -209,6 +211,81 @@ static void report (const char *name, double ours, double gsl, size_t per) {
       if (t_ < var) var = t_; } } while (0)
 
 
+/* ---------------------------------------------------------- smoothing */
+
+/* Smoothing the 1-D data at its knots (lambda given, or chosen by GCV),
+** against the interpolating fit of the same data: both allocating through
+** the hook (spl_smooth, spl_fit: what spline.smooth and spline.fit do),
+** or both into reused memory (spl_smooth_solve, spl_solve). */
+static double ours_smooth (const data *D, spl_smooth_mode mode, void *mem,
+                           size_t bytes, void *scratch, size_t extra) {
+  spl_fit_opts o = spl_fit_opts_default();
+  spl_smooth_opts so = spl_smooth_opts_default();
+  spl_spline *s;
+  double t;
+  o.param = SPL_PARAM_KNOTS;
+  o.knots = D->x;
+  so.mode = mode;
+  so.lambda = 100.0;
+  t = now();
+  if (mem == NULL) {
+    if (spl_smooth(D->y, D->n, 1, &o, &so, NULL, NULL, &s, NULL, NULL)
+        != SPL_OK)
+      exit(4);
+  }
+  else {
+    spl_place(mem, bytes, D->n, 1, &s, NULL);
+    memcpy(spl_points_buffer(s), D->y, D->n * sizeof(double));
+    if (spl_smooth_solve(s, &o, &so, scratch, extra, NULL, NULL) != SPL_OK)
+      exit(4);
+  }
+  sink = spl_tangents_out(s)[D->n / 2];
+  spl_free(s);
+  return now() - t;
+}
+
+
+static void report_ref (const char *name, double ours, double ref,
+                        size_t per) {
+  const double o = 1e9 * ours / (double)per, r = 1e9 * ref / (double)per;
+  printf("bench: %s ours_ns=%.2f ref_ns=%.2f ratio=%.3f\n", name, o, r,
+         o / r);
+  fflush(stdout);
+}
+
+
+static void bench_smoothing (void) {
+  data D;
+  spl_fit_opts o = spl_fit_opts_default();
+  size_t bytes, extra;
+  void *mem, *scratch;
+  double ours, ref;
+  make_data(&D, 1000000, 2, 1);
+  o.param = SPL_PARAM_KNOTS;
+  o.knots = D.x;
+  bytes = spl_size(D.n, 1);
+  extra = spl_smooth_scratch_size(D.n, 1, &o);
+  mem = malloc(bytes);
+  scratch = malloc(extra + 1);
+  if (mem == NULL || scratch == NULL) { fprintf(stderr, "oom\n"); exit(1); }
+  BEST(ref, ours_fit_cold(&D, 1));
+  BEST(ours, ours_smooth(&D, SPL_SMOOTH_LAMBDA, NULL, 0, NULL, 0));
+  report_ref("smooth_1e6_lambda", ours, ref, D.n);
+  BEST(ours, ours_smooth(&D, SPL_SMOOTH_GCV, NULL, 0, NULL, 0));
+  report_ref("smooth_1e6_gcv", ours, ref, D.n);
+  BEST(ref, ours_fit_warm(&D, 1, mem, bytes));
+  BEST(ours, ours_smooth(&D, SPL_SMOOTH_LAMBDA, mem, bytes, scratch, extra));
+  report_ref("smooth_1e6_lambda_warm", ours, ref, D.n);
+  BEST(ours, ours_smooth(&D, SPL_SMOOTH_GCV, mem, bytes, scratch, extra));
+  report_ref("smooth_1e6_gcv_warm", ours, ref, D.n);
+  printf("bench: smoothing memory: the block and %.1f bytes per point of "
+         "scratch (d = 1, open)\n", (double)extra / (double)D.n);
+  free(mem);
+  free(scratch);
+  free_data(&D);
+}
+
+
 int main (void) {
   data D;
   double ours, gsl = 0.0, *out;
@@ -283,5 +360,6 @@ int main (void) {
   spl_free(s);
   free(out);
   free_data(&D);
+  bench_smoothing();
   return 0;
 }

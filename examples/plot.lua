@@ -109,3 +109,25 @@ plot("rules", "Tangent rules: c2, centripetal Catmull-Rom, KB, PCHIP", P, fits {
                                         continuity = -0.5 } },
   { label = "pchip", opts = { tangents = "pchip" } },
 })
+
+-- A noisy trail, a position every 30 ms or so, a little off each time
+-- (as in examples/smooth.lua): through every sample, and the smoothing
+-- spline, with lambda by GCV and with ten times it.
+local seed, trail, times, ms = 1, {}, {}, 0
+local function noise()
+  seed = (seed * 1103515245 + 12345) % 2147483648
+  return seed / 2147483648 - 0.5
+end
+for i = 1, 70 do
+  trail[i] = { 10 * math.cos(ms / 400) + 1.2 * noise(),
+               6 * math.sin(ms / 200) + 1.2 * noise() }
+  times[i] = ms
+  ms = ms + 34 + 6 * noise()
+end
+local gcv = spline.smooth(trail, { knots = times })
+plot("smooth", "A noisy trail: through every sample, and smoothed", trail, {
+  { label = "interpolated", s = spline.fit(trail, { knots = times }) },
+  { label = "smoothed (GCV)", s = gcv },
+  { label = "10 x lambda", s = spline.smooth(trail, {
+      knots = times, lambda = 10 * gcv:smoothing().lambda }) },
+})
