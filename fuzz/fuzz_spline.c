@@ -1,10 +1,11 @@
 /*
 ** fuzz_spline.c -- libFuzzer target: arbitrary bytes become points, knots,
 ** end conditions, a tangent rule and query parameters; then fit, evaluate,
-** locate, edit, blend. Invariants checked beyond "no crash, no sanitizer
-** report": a fit that succeeds on finite input has finite knots and
-** tangents, passes through its points, and evaluates to finite values
-** inside its domain; every failure comes with a status message.
+** locate, edit, blend, smooth. Invariants checked beyond "no crash, no
+** sanitizer report": a fit (or smoothing) that succeeds on finite input has
+** finite knots and tangents, passes through its points, and evaluates to
+** finite values inside its domain; every failure comes with a status
+** message.
 **
 ** Build and run: make fuzz (FUZZ_SECONDS, default 60).
 */
@@ -213,6 +214,33 @@ int LLVMFuzzerTestOneInput (const uint8_t *data, size_t size) {
       free(mem);
     }
     spl_free(s);
+  }
+  {  /* smoothing the same points: natural or periodic ends, C2, weights
+     ** that may be bad, lambda given, by GCV or by a residual */
+    spl_smooth_opts so = spl_smooth_opts_default();
+    spl_smooth_info info;
+    double w[34];
+    o.rule = (byte(&b) & 7) ? SPL_RULE_C2 : o.rule;
+    o.first.kind = o.last.kind = (byte(&b) & 1) ? SPL_END_PERIODIC
+                                                : SPL_END_NATURAL;
+    so.mode = (spl_smooth_mode)(byte(&b) % 4);
+    so.lambda = fabs(number(&b)) * pow(10.0, (double)((int)byte(&b) % 40 - 20));
+    so.residual = number(&b);
+    for (i = 0; i < n; i++) w[i] = (byte(&b) & 3) ? fabs(number(&b)) : number(&b);
+    if (byte(&b) & 1) w[n - 1] = w[0];
+    so.weights = (byte(&b) & 1) ? w : NULL;
+    rc = spl_smooth(pts, n, d, &o, &so, NULL, NULL, &s, &info, &st);
+    if (rc != SPL_OK) {
+      CHECK(s == NULL);
+      CHECK(st.code == rc && st.message[0] != '\0');
+    }
+    else {
+      CHECK(s != NULL);
+      CHECK(info.dof >= 0.0 && info.dof <= (double)n + 1e-6);
+      CHECK(info.residual >= 0.0 && !isnan(info.lambda));
+      check_spline(s, &b);
+      spl_free(s);
+    }
   }
   {  /* the blending functions and the knots alone */
     double F[4];

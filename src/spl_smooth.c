@@ -5,24 +5,21 @@
 ** natural on an open curve, periodic on a closed one, with lambda given,
 ** chosen by generalised cross-validation, or chosen to meet a residual.
 **
-** S is found as the coefficients c of the weighted least-squares problem
-**     weight a w_i:    B(T_i)^T c = P_i                  (one row per point)
-**     weight b h_k/3:  S''(T_k) + S''(T_k+1) / 2 = 0     (two rows per
-**     weight b h_k/4:  S''(T_k+1) = 0                     segment)
-** with a = 1/(1+lambda), b = lambda/(1+lambda) (the two penalty rows are
-** h_k/3 (x^2 + x y + y^2), the integral of S''^2 over the segment),
-** solved by square-root-free Givens rotations (spl_band.c): O(n d) per
-** lambda, row-wise backward stable, so that neither widely varying knot
-** spacing nor a large lambda costs accuracy (Reinsch's second-derivative
-** system loses digits as (h_max / h_min)^2 and as lambda grows; the math
-** file has the numbers). The basis is the cubic B-splines on the knots
-** but two (one on a closed curve), plus the penalty's null space given
-** explicitly: the straight line a + b u (the constant), whose columns no
-** penalty row touches. Left implicit, that null space would be found from
-** the difference of penalty rows, and for large lambda the data rows,
-** lighter by a / b, drown in its rounding. The degrees of freedom,
-** tr A, are the sum of the data rows' leverages, from the band of
-** (R^T R)^{-1}.
+** S is found as the coefficients c of a weighted least-squares problem:
+** one row B(T_i)^T c = P_i of weight a w_i per point, and the penalty
+** integral S''^2 as rows of weight b (each_row), a = 1/(1+lambda),
+** b = lambda/(1+lambda); solved by square-root-free Givens rotations
+** (spl_band.c): O(n d) per lambda, with a row-wise small backward error,
+** so that neither widely varying knot spacing nor a large lambda costs
+** accuracy (Reinsch's second-derivative system loses digits as h_max /
+** h_min and lambda grow; the math file has the numbers). The basis is the
+** cubic B-splines on the knots but two (one on a closed curve), plus the
+** penalty's null space given explicitly: the straight line a + b u (the
+** constant), whose columns no penalty row touches. Left implicit, that
+** null space would be found from the difference of penalty rows, and for
+** large lambda the data rows, lighter by a / b, would drown in its
+** rounding. The degrees of freedom, tr A, are the sum of the data rows'
+** leverages, from the band of (U^T D U)^{-1}.
 **
 ** The block then becomes the natural (periodic) C2 spline through S(T_i):
 ** that is S, and an ordinary spline in every other respect.
@@ -48,7 +45,13 @@
 /* lambda (scaled) beyond which the fit is the straight line to working
 ** precision. (Below S->lam0, 1e-12 w h^3 for the smallest weight and
 ** segment, it interpolates to working precision.) */
-#define LAMBDA_INF 1e200
+#define LAMBDA_INF 1e100
+
+/* The smallest nonzero weight, relative to the largest. Lighter points
+** would fix some direction alone while heavier ones lean on it, and the
+** heavier ones' leverages, hence tr A, would be the difference of terms
+** larger by the ratio: rounding, at ratios near 1 / DBL_EPSILON. */
+#define MIN_WEIGHT 1e-16
 
 
 spl_smooth_opts spl_smooth_opts_default (void) {
@@ -371,10 +374,12 @@ static spl_code solve_at (smoother *S, double lam, int want_dof, int write,
     for (i = 0; i < S->A.nb; i++)
       if (bv[i] != 0.0) { col[k] = S->A.p + i; x[k++] = bv[i]; }
     for (c = 0; c < d; c++) {
+      double e;
       g = 0.0;
       for (i = 0; i < k; i++) g += x[i] * S->A.rhs[col[i] * d + c];
+      e = (P[c] - S->off[c]) * S->yscale - g;
       g = S->off[c] + g / S->yscale;
-      if (w > 0.0) e2 += (P[c] - g) * (P[c] - g);
+      if (w > 0.0) e2 += e * e;
       if (write) P[c] = g;
     }
     if (w > 0.0) {
@@ -403,12 +408,21 @@ static spl_code solve_at (smoother *S, double lam, int want_dof, int write,
       o->rdof = pen[0] - ((double)S->A.N - (double)S->neff);
     }
   }
+  if (want_dof) {  /* tr A lies in [2, n] ([1, n] closed): rounding at the
+                   ** ends of the range must not take it out */
+    const double lo = S->per ? 1.0 : 2.0, n = (double)S->neff;
+    o->dof = fmin(fmax(o->dof, lo), n);
+    o->rdof = fmin(fmax(o->rdof, 0.0), n - lo);
+  }
+  o->rss_u = o->rss_u / S->yscale / S->yscale;  /* summed scaled: no */
+  o->rss_w = o->rss_w / S->yscale / S->yscale;  /* overflow on the way */
   return SPL_OK;
 }
 
 
 /* lambda = infinity: the weighted least-squares line per coordinate in
-** t (closed: the weighted mean). Uses the right-hand sides as scratch. */
+** t (closed: the weighted mean), in scaled units. Uses the right-hand
+** sides as scratch. */
 static void line_at (smoother *S, int write, outcome *o) {
   const double *T = SPL__KNOTS(S->s);
   const size_t d = S->d;
@@ -421,7 +435,7 @@ static void line_at (smoother *S, int write, outcome *o) {
     const double *P = SPL__POINTS(S->s) + j * d;
     sw += w;
     su += w * (T[j] - T[0]) * S->tscale;
-    for (c = 0; c < d; c++) mean[c] += w * (P[c] - S->off[c]);
+    for (c = 0; c < d; c++) mean[c] += w * (P[c] - S->off[c]) * S->yscale;
   }
   ubar = su / sw;
   for (c = 0; c < d; c++) mean[c] /= sw;
@@ -431,7 +445,8 @@ static void line_at (smoother *S, int write, outcome *o) {
       const double u = (T[j] - T[0]) * S->tscale - ubar;
       const double *P = SPL__POINTS(S->s) + j * d;
       suu += w * u * u;
-      for (c = 0; c < d; c++) slope[c] += w * u * (P[c] - S->off[c] - mean[c]);
+      for (c = 0; c < d; c++)
+        slope[c] += w * u * ((P[c] - S->off[c]) * S->yscale - mean[c]);
     }
     for (c = 0; c < d; c++) slope[c] /= suu;
   }
@@ -441,15 +456,18 @@ static void line_at (smoother *S, int write, outcome *o) {
     const double u = (T[j] - T[0]) * S->tscale - ubar;
     double *P = SPL__POINTS(S->s) + j * d, e2 = 0.0;
     for (c = 0; c < d; c++) {
-      const double g = S->off[c] + mean[c] + (S->per ? 0.0 : slope[c] * u);
-      e2 += (P[c] - g) * (P[c] - g);
-      if (write) P[c] = g;
+      const double g = mean[c] + (S->per ? 0.0 : slope[c] * u);
+      const double e = (P[c] - S->off[c]) * S->yscale - g;
+      e2 += e * e;
+      if (write) P[c] = S->off[c] + g / S->yscale;
     }
     if (w > 0.0) {
       o->rss_u += e2;
       o->rss_w += w * e2;
     }
   }
+  o->rss_u = o->rss_u / S->yscale / S->yscale;
+  o->rss_w = o->rss_w / S->yscale / S->yscale;
   o->dof = S->per ? 1.0 : 2.0;
   o->rdof = (double)S->neff - o->dof;
 }
@@ -786,10 +804,12 @@ static spl_code check_smooth_opts (const spl_smooth_opts *o,
 }
 
 
-/* Finite, >= 0, at least 3 distinct points not 0; the closing point of a
-** closed curve weighs what point 1 weighs. Counts them into S->neff. */
+/* Finite, >= 0, at least 3 distinct points not 0, none but 0 below
+** MIN_WEIGHT of the largest; the closing point of a closed curve weighs
+** what point 1 weighs. Counts them into S->neff. */
 static spl_code check_weights (smoother *S, spl_status *st) {
   const double *w = S->w;
+  double wmax = 0.0;
   size_t i;
   char name[48];
   S->neff = S->m;
@@ -817,6 +837,18 @@ static spl_code check_weights (smoother *S, spl_status *st) {
       return spl__fail(st, SPL_EARG,
                        spl__at(SPL_FIELD_WEIGHTS, SPL_ITEM_NONE, 0), NULL,
                        "all weights are 0");
+    for (i = 0; i < S->m; i++)
+      if (w[i] > wmax) wmax = w[i];
+    for (i = 0; i < S->m; i++)
+      if (w[i] > 0.0 && w[i] < MIN_WEIGHT * wmax) {
+        snprintf(name, sizeof name, "weight %zu", i + 1);
+        return spl__fail(st, SPL_EARG,
+                         spl__at_value(SPL_FIELD_WEIGHTS, SPL_ITEM_POINT, i,
+                                       SPL_NO_COORD, w[i]),
+                         name, " (%g) is below %g times the largest (%g): "
+                         "give 0 to leave a point out", w[i], MIN_WEIGHT,
+                         wmax);
+      }
   }
   if (S->neff < 3)
     return spl__fail(st, SPL_EARG,

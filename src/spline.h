@@ -567,8 +567,9 @@ typedef struct spl_smooth_opts {
   double lambda;           /* SPL_SMOOTH_LAMBDA */
   double residual;         /* SPL_SMOOTH_RESIDUAL */
   const double *weights;   /* n finite weights >= 0, at least 3 of them not
-                              0 (borrowed), or NULL: all 1. A point of
-                              weight 0 is only a knot. */
+                              0 and none of those below 1e-16 times the
+                              largest (borrowed), or NULL: all 1. A point
+                              of weight 0 is only a knot. */
 } spl_smooth_opts;
 
 /* What a smoothing chose and what it gives. n below counts the points of

@@ -545,6 +545,9 @@ static void bad_input (void **state) {
   w[2] = INFINITY;
   smooth_fails(y, 6, &o, &so, SPL_ENONFINITE, SPL_FIELD_WEIGHTS,
                "weight 3 is not finite (inf)");
+  w[2] = 1e-20;
+  smooth_fails(y, 6, &o, &so, SPL_EARG, SPL_FIELD_WEIGHTS,
+               "weight 3 (1e-20) is below 1e-16 times the largest (1)");
   memset(w, 0, sizeof w);
   smooth_fails(y, 6, &o, &so, SPL_EARG, SPL_FIELD_WEIGHTS,
                "all weights are 0");

@@ -218,6 +218,10 @@ describe("bad input to spline.smooth", function()
     w[4] = math.huge
     fails_with("opts.weights[4] is not finite (inf)", spline.smooth, Y,
                { knots = X, weights = w })
+    w[4] = 1e-20
+    fails_with("opts.weights[4] (1e-20) is below 1e-16 times the largest (1): "
+               .. "give 0 to leave a point out", spline.smooth, Y,
+               { knots = X, weights = w })
     fails_with("opts.weights: all weights are 0", spline.smooth, Y,
                { knots = X, weights = ones(10, 0) })
     w = ones(10, 0)
