@@ -578,10 +578,14 @@ typedef struct spl_smooth_info {
   double lambda;    /* the lambda used; HUGE_VAL for the straight-line
                        (periodic: weighted-mean) limit */
   double gcv;       /* n RSS / (n - dof)^2, RSS = sum_i |P_i - S(T_i)|^2
-                       unweighted; NaN for lambda = 0 (0 / 0) */
+                       unweighted; NaN (0 / 0) where the spline
+                       interpolates to working precision: lambda = 0, or
+                       below about 1e-12 w h^3 (the smallest weight and
+                       segment) */
   double dof;       /* the effective degrees of freedom, tr A: n at
                        lambda = 0, 2 (periodic 1) in the limit */
-  double residual;  /* sum_i w_i |P_i - S(T_i)|^2 */
+  double residual;  /* sum_i w_i |P_i - S(T_i)|^2 (HUGE_VAL beyond the
+                       largest double) */
 } spl_smooth_info;
 
 /* GCV, lambda 0, residual 0, weights NULL. */
