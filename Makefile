@@ -56,7 +56,7 @@ CORE_OBJ = $(CORE_SRC:src/%.c=$(B)/obj/%.o)
 CORE_HDR = src/spline.h $(wildcard src/spl_*.h)
 C_TESTS = scipy identities eval errors memory blend rules edit index numbers \
           threads big geometry attach semantics null energy length bvh frames \
-          tess paths
+          tess paths smooth
 C_TEST_BIN = $(C_TESTS:%=$(B)/test_%)
 
 .PHONY: all lib module test check env test-c test-lua test-rock demo run-demo \
@@ -111,7 +111,7 @@ $(B)/lib$(LUALIB).so: $(LUA_OBJ) $(B)/libspline.so
 	$(CC) $(LIBFLAG) -Wl,-soname,lib$(LUALIB).so.0 $(LUA_OBJ) -L$(B) \
 	  -l:libspline.so -lm -o $@
 
-$(B)/test_%: tests/c/test_%.c tests/c/helpers.h tests/c/scipy_ref.h tests/c/scipy_rules.h tests/c/scipy_geom.h $(B)/libspline.a
+$(B)/test_%: tests/c/test_%.c tests/c/helpers.h tests/c/scipy_ref.h tests/c/scipy_rules.h tests/c/scipy_geom.h tests/c/scipy_smooth.h $(B)/libspline.a
 	$(CC) $(ALL_CFLAGS) -Isrc $< $(B)/libspline.a -lcmocka -lm -lpthread -o $@
 
 # The module under a failing allocator, in a C host (tests/c/test_lua_oom.c).
@@ -317,7 +317,7 @@ demo:
 	@sh tools/ensure-deps.sh $(DEMO_PKGS)
 	@$(MAKE) --no-print-directory run-demo
 
-EXAMPLES = quickstart yx animation catmullrom camera
+EXAMPLES = quickstart yx animation catmullrom camera smooth
 
 run-demo: all $(B)/quickstart_c
 	@for e in $(EXAMPLES); do echo "== examples/$$e.lua"; \
@@ -350,7 +350,7 @@ plots-check: module
 	@mkdir -p $(B)/plots
 	@LUA_PATH="./lua/?.lua;./lua/?/init.lua" LUA_CPATH="./$(B)/?.so" \
 	  $(LUA) examples/plot.lua $(B)/plots >/dev/null
-	@for f in params ends periodic rules; do \
+	@for f in params ends periodic rules smooth; do \
 	  grep -q "</svg>" $(B)/plots/$$f.svg || exit 1; done
 	@echo "plots: 1 passed, 0 failed"
 

@@ -10,6 +10,7 @@
 **   lua_rail.c     frames, ribbons and split (objects on a rail)
 **   lua_recipe.c   s:recipe()
 **   lua_array.c    spline.array
+**   lua_smooth.c   spline.smooth's C half, s:smoothing()
 **   lua_util.c     argument errors, reading and pushing points
 **   lua_host.c     spline_lua.h: the API of C hosts that share splines
 */
@@ -43,7 +44,8 @@ typedef struct lspline {
 } lspline;
 
 enum { LSPL_UV_LABEL = 1, LSPL_UV_BLOCK, LSPL_NUV = 2 };
-#define LSPL_BLOCK_NUV 3  /* the length table, the hierarchy, the frame table */
+#define LSPL_BLOCK_NUV 4  /* the caches: the length table, the hierarchy, the
+                            frame table, a smoothing's report */
 
 #define tolspline(L, i) lspl_checkspline(L, i)
 #define tospline(L, i) (tolspline(L, i)->s)
@@ -84,15 +86,22 @@ void lspl_push_points (lua_State *L, const double *p, size_t m, size_t d);
 void lspl_read_points (lua_State *L, const lspl_who *who, size_t n, size_t d,
                        double *p);
 double *lspl_scratch (lua_State *L, size_t count);
+void *lspl_new_object (lua_State *L, size_t bytes);
+spl_spline *lspl_new_spline (lua_State *L, const lspl_who *who, size_t n,
+                             size_t d);
 int lspl_find_name (const char *name, const char *const list[]);
 int lspl_rawfield (lua_State *L, int t, const char *k);
 void lspl_check_keys (lua_State *L, int t, const char *const known[],
                       int arg, const char *fname, const char *what);
 
 /* lua_opts.c */
-extern const char *const *const lspl_fit_keys;  /* NULL-terminated */
+/* The option keys of core.fit and of core.smooth, NULL-terminated: [0]
+** is the Lua layer's _names, a user's keys start at [1]. lspl_read_opts
+** refuses any key not in keys. */
+extern const char *const *const lspl_fit_keys;
+extern const char *const *const lspl_smooth_keys;
 void lspl_read_opts (lua_State *L, const lspl_who *who, size_t n, size_t d,
-                     spl_fit_opts *fo);
+                     spl_fit_opts *fo, const char *const keys[]);
 void lspl_set_label (lua_State *L, int obj, const spl_fit_opts *fo);
 int lspl_fit_error (lua_State *L, const lspl_who *who,
                     const spl_status *st);
@@ -100,11 +109,7 @@ const char *lspl_status_text (lua_State *L, const spl_status *st,
                               const char *name);
 spl_rule lspl_rule_named (const char *name);  /* SPL_RULE_GIVEN: none */
 
-/* lua_object.c: the methods of a spline object that read it, and a new
-** object with an empty block */
-void *lspl_new_object (lua_State *L, size_t bytes);
-spl_spline *lspl_new_spline (lua_State *L, const lspl_who *who, size_t n,
-                             size_t d);
+/* lua_object.c: the methods of a spline object that read it */
 extern const luaL_Reg lspl_object_methods[];
 extern const luaL_Reg lspl_object_meta[];
 extern const luaL_Reg lspl_object_functions[];
@@ -113,11 +118,13 @@ extern const luaL_Reg lspl_object_functions[];
 extern const luaL_Reg lspl_edit_methods[];
 extern const luaL_Reg lspl_edit_functions[];
 
-/* lua_geom.c: the geometry methods; the cached length table, hierarchy
-** and frame table of the object at index obj dropped after an edit */
+/* lua_geom.c: the geometry methods; the caches of the object at index
+** obj (its block's user values: what is true of the curve as it is)
+** dropped after an edit */
 extern const luaL_Reg lspl_geometry_methods[];
-void lspl_forget_geometry (lua_State *L, int obj);
-enum { LSPL_CACHE_CUM = 1, LSPL_CACHE_BVH, LSPL_CACHE_FRAMES };
+void lspl_forget_caches (lua_State *L, int obj);
+enum { LSPL_CACHE_CUM = 1, LSPL_CACHE_BVH, LSPL_CACHE_FRAMES,
+       LSPL_CACHE_SMOOTHING };
 typedef spl_code (*lspl_fill_fn) (const spl_spline *s, double *out,
                                   spl_status *st);
 /* The array in the block's user value slot (the block held at stack index
@@ -133,6 +140,10 @@ extern const luaL_Reg lspl_rail_methods[];
 
 /* lua_recipe.c */
 extern const luaL_Reg lspl_recipe_methods[];
+
+/* lua_smooth.c */
+extern const luaL_Reg lspl_smooth_methods[];
+extern const luaL_Reg lspl_smooth_functions[];
 
 /* lua_array.c */
 lspl_array *lspl_new_array (lua_State *L, size_t m, size_t d,

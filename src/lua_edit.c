@@ -132,7 +132,7 @@ static void adopt_block (lua_State *L, int blk, spl_spline *s) {
   lua_setiuservalue(L, 1, LSPL_UV_BLOCK);
   tolspline(L, 1)->s = s;
   tolspline(L, 1)->edits++;
-  lspl_forget_geometry(L, 1);
+  lspl_forget_caches(L, 1);
 }
 
 
@@ -184,7 +184,7 @@ static int apply_edit (lua_State *L, const edit_args *a) {
   if (a->op == SPL_EDIT_SET && !in_collection(L)) {
     s = tospline(L, 1);
     tolspline(L, 1)->edits++;
-    lspl_forget_geometry(L, 1);  /* (a failed set leaves s as it was) */
+    lspl_forget_caches(L, 1);  /* (a failed set leaves s as it was) */
     if (spl_set_point(s, k, a->p, &st) != SPL_OK) return edit_error(L, a, &st);
     lua_settop(L, 1);
     return 1;
@@ -243,7 +243,7 @@ static int l_adopt (lua_State *L) {
   lua_setiuservalue(L, 1, LSPL_UV_BLOCK);
   dst->s = src->s;
   dst->edits++;
-  lspl_forget_geometry(L, 1);
+  lspl_forget_caches(L, 1);
   return 0;
 }
 

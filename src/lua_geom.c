@@ -17,10 +17,10 @@
 
 #include "lua_binding.h"
 
-void lspl_forget_geometry (lua_State *L, int obj) {
+void lspl_forget_caches (lua_State *L, int obj) {
   int slot;
   lua_getiuservalue(L, obj, LSPL_UV_BLOCK);
-  for (slot = LSPL_CACHE_CUM; slot <= LSPL_CACHE_FRAMES; slot++) {
+  for (slot = 1; slot <= LSPL_BLOCK_NUV; slot++) {
     lua_pushnil(L);
     lua_setiuservalue(L, -2, slot);
   }

@@ -25,37 +25,6 @@
 #include "lua_binding.h"
 
 
-/* A new spline object (no spline yet, a zeroed cursor, no edits) and its
-** block of bytes in its first user value, the object left on the stack
-** (no metatable yet); returns the block's memory. */
-void *lspl_new_object (lua_State *L, size_t bytes) {
-  lspline *ls = (lspline *)lua_newuserdatauv(L, sizeof *ls, LSPL_NUV);
-  void *mem;
-  ls->s = NULL;
-  ls->cur.seg = 0;
-  ls->edits = 0;
-  mem = lua_newuserdatauv(L, bytes, LSPL_BLOCK_NUV);
-  lua_setiuservalue(L, -2, LSPL_UV_BLOCK);
-  return mem;
-}
-
-
-/* A new spline object with an empty block for n points of dimension d,
-** left on the stack (no metatable yet); returns the block's spline, placed
-** at the start of the block. */
-spl_spline *lspl_new_spline (lua_State *L, const lspl_who *who, size_t n,
-                             size_t d) {
-  const size_t bytes = spl_size(n, d);
-  spl_spline *s;
-  void *mem;
-  if (bytes == 0) lspl_argfail(L, who->points, who->fname, "too many points");
-  mem = lspl_new_object(L, bytes);
-  spl_place(mem, bytes, n, d, &s, NULL);  /* cannot fail: size and alignment */
-  ((lspline *)lua_touserdata(L, -1))->s = s;
-  return s;
-}
-
-
 /* Whom the errors of core.fit(points, opts [, fname, arg]) blame: 'fit'
 ** and its arguments, or every error as argument arg of fname (the Lua
 ** layer's scripted edits). Leaves the stack at 4 values. */
@@ -85,7 +54,8 @@ static int l_fit (lua_State *L) {
   s = lspl_new_spline(L, &who, n, d);
   obj = lua_gettop(L);
   lspl_read_points(L, &who, n, d, spl_points_buffer(s));
-  lspl_read_opts(L, &who, n, d, &fo);  /* its temporaries stay on the stack */
+  /* its temporaries stay on the stack */
+  lspl_read_opts(L, &who, n, d, &fo, lspl_fit_keys);
   if (spl_solve(s, &fo, &st) != SPL_OK) return lspl_fit_error(L, &who, &st);
   lspl_set_label(L, obj, &fo);
   lua_settop(L, obj);
@@ -106,7 +76,7 @@ static int l_knots_for (lua_State *L) {
   p = lspl_scratch(L, n * d);
   k = lspl_scratch(L, n);
   lspl_read_points(L, &who, n, d, p);
-  lspl_read_opts(L, &who, n, d, &fo);
+  lspl_read_opts(L, &who, n, d, &fo, lspl_fit_keys);
   if (spl_knots_for(p, n, d, &fo, k, &st) != SPL_OK)
     return lspl_fit_error(L, &who, &st);
   lspl_push_points(L, k, n, 1);
@@ -114,13 +84,17 @@ static int l_knots_for (lua_State *L) {
 }
 
 
-/* core.check_options(opts, fname, arg): a user's fit options hold only
-** known keys, or an error against argument arg of fname. */
+/* core.check_options(opts, fname, arg [, "smooth"]): a user's fit (or
+** smoothing) options hold only known keys, or an error against argument
+** arg of fname. */
 static int l_check_options (lua_State *L) {
+  static const char *const kinds[] = {"fit", "smooth", NULL};
   const char *fname = luaL_checkstring(L, 2);
   const int arg = (int)luaL_checkinteger(L, 3);
+  const int kind = luaL_checkoption(L, 4, "fit", kinds);
   if (lua_istable(L, 1))
-    lspl_check_keys(L, 1, lspl_fit_keys, arg, fname, "unknown option");
+    lspl_check_keys(L, 1, (kind ? lspl_smooth_keys : lspl_fit_keys) + 1, arg,
+                    fname, "unknown option");
   return 0;
 }
 

@@ -282,23 +282,27 @@ static void read_rule (lua_State *L, const lspl_who *who, int o, size_t n,
 }
 
 
-/* The keys core.fit reads: _names, the Lua layer's (lspl_set_label), then
-** a user's options, lspl_fit_keys. */
+/* The keys core.fit and core.smooth read: _names, the Lua layer's
+** (lspl_set_label), then a user's options, from [1]. */
 static const char *const fit_keys[] = {"_names", "param", "knots", "ends",
                                        "extrapolate", "tangents",
                                        "tangents_in", "tension",
                                        "continuity", "bias", NULL};
-const char *const *const lspl_fit_keys = fit_keys + 1;
+static const char *const smooth_keys[] = {"_names", "param", "knots", "ends",
+                                          "extrapolate", "weights", "lambda",
+                                          "residual", NULL};
+const char *const *const lspl_fit_keys = fit_keys;
+const char *const *const lspl_smooth_keys = smooth_keys;
 
 
 void lspl_read_opts (lua_State *L, const lspl_who *who, size_t n, size_t d,
-                     spl_fit_opts *fo) {
+                     spl_fit_opts *fo, const char *const keys[]) {
   *fo = spl_fit_opts_default();
   if (lua_isnoneornil(L, 2)) return;
   if (!lua_istable(L, 2))
     lspl_argfail(L, who->opts, who->fname, "table of options expected, got "
                  "%s", luaL_typename(L, 2));
-  lspl_check_keys(L, 2, fit_keys, who->opts, who->fname, "unknown option");
+  lspl_check_keys(L, 2, keys, who->opts, who->fname, "unknown option");
   read_param(L, who, 2, n, fo);
   read_knots(L, who, 2, n, fo);
   read_ends(L, who, 2, d, fo);
@@ -337,6 +341,12 @@ static const char *input_name (lua_State *L, const lspl_who *who,
     case SPL_FIELD_TENSION: return "opts.tension";
     case SPL_FIELD_CONTINUITY: return "opts.continuity";
     case SPL_FIELD_BIAS: return "opts.bias";
+    case SPL_FIELD_WEIGHTS:
+      return st->item == SPL_ITEM_POINT
+             ? lua_pushfstring(L, "opts.weights[%d]", (int)st->index + 1)
+             : "opts.weights";
+    case SPL_FIELD_LAMBDA: return "opts.lambda";
+    case SPL_FIELD_RESIDUAL: return "opts.residual";
     default: *arg = who->points; return NULL;
   }
 }

@@ -283,9 +283,32 @@ static const char *closest_name (const char *key, const char *const known[]) {
 }
 
 
+/* The known names a user may give (not the Lua layer's own, which begin
+** with '_'), in alphabetical order and comma-separated, pushed. */
+static void push_known (lua_State *L, const char *const known[]) {
+  const char *sorted[32];
+  luaL_Buffer b;
+  int n = 0, i, j;
+  for (i = 0; known[i] && n < 32; i++) {
+    if (known[i][0] == '_') continue;
+    for (j = n; j > 0 && strcmp(sorted[j - 1], known[i]) > 0; j--)
+      sorted[j] = sorted[j - 1];  /* insertion: a dozen names at most */
+    sorted[j] = known[i];
+    n++;
+  }
+  luaL_buffinit(L, &b);
+  for (i = 0; i < n; i++) {
+    if (i > 0) luaL_addstring(&b, ", ");
+    luaL_addstring(&b, sorted[i]);
+  }
+  luaL_pushresult(&b);
+}
+
+
 /* Every key of the table at index t (read raw) must be one of known: an
-** error names the first that is not, as "<what> 'key'" (with the closest
-** known name when one is near), against argument arg of fname. */
+** error names the first that is not, as "<what> 'key'" with the closest
+** known name when one is near, else with the list of them, against
+** argument arg of fname. */
 void lspl_check_keys (lua_State *L, int t, const char *const known[],
                       int arg, const char *fname, const char *what) {
   t = lua_absindex(L, t);
@@ -299,12 +322,21 @@ void lspl_check_keys (lua_State *L, int t, const char *const known[],
       if (near)
         lspl_argfail(L, arg, fname, "%s '%s' (did you mean '%s'?)", what, key,
                      near);
-      lspl_argfail(L, arg, fname, "%s '%s'", what, key);
+      push_known(L, known);
+      lspl_argfail(L, arg, fname, "%s '%s' (known: %s)", what, key,
+                   lua_tostring(L, -1));
     }
-    lspl_argfail(L, arg, fname, "%s [%s] (keys are names: { %s = ... })",
-                 what, lua_type(L, -1) == LUA_TNUMBER
-                       ? (lua_pushvalue(L, -1), lua_tostring(L, -1))
-                       : luaL_typename(L, -1), known[0]);
+    {  /* a key that is not a name: shown as [1], or as its type */
+      const char *shown = luaL_typename(L, -1), *names;
+      if (lua_type(L, -1) == LUA_TNUMBER) {
+        lua_pushvalue(L, -1);
+        shown = lua_tostring(L, -1);  /* the copy, kept on the stack */
+      }
+      push_known(L, known);
+      names = lua_tostring(L, -1);
+      lspl_argfail(L, arg, fname, "%s [%s] (keys are names: %s)", what, shown,
+                   names);
+    }
   }
 }
 
@@ -325,6 +357,37 @@ int lspl_find_name (const char *name, const char *const list[]) {
   for (i = 0; list[i]; i++)
     if (strcmp(list[i], name) == 0) return i;
   return -1;
+}
+
+
+/* A new spline object (no spline yet, a zeroed cursor, no edits) and its
+** block of bytes in its first user value, the object left on the stack
+** (no metatable yet); returns the block's memory. */
+void *lspl_new_object (lua_State *L, size_t bytes) {
+  lspline *ls = (lspline *)lua_newuserdatauv(L, sizeof *ls, LSPL_NUV);
+  void *mem;
+  ls->s = NULL;
+  ls->cur.seg = 0;
+  ls->edits = 0;
+  mem = lua_newuserdatauv(L, bytes, LSPL_BLOCK_NUV);
+  lua_setiuservalue(L, -2, LSPL_UV_BLOCK);
+  return mem;
+}
+
+
+/* A new spline object with an empty block for n points of dimension d,
+** left on the stack (no metatable yet); returns the block's spline, placed
+** at the start of the block. */
+spl_spline *lspl_new_spline (lua_State *L, const lspl_who *who, size_t n,
+                             size_t d) {
+  const size_t bytes = spl_size(n, d);
+  spl_spline *s;
+  void *mem;
+  if (bytes == 0) lspl_argfail(L, who->points, who->fname, "too many points");
+  mem = lspl_new_object(L, bytes);
+  spl_place(mem, bytes, n, d, &s, NULL);  /* cannot fail: size and alignment */
+  ((lspline *)lua_touserdata(L, -1))->s = s;
+  return s;
 }
 
 

@@ -13,6 +13,7 @@ local recipe = require "spline.recipe"
 local edit = require "spline.edit"
 local blame = require "spline.blame"
 local by_length = require "spline.view"
+local smooth = require "spline.smooth"
 
 local spline = {
   _VERSION = core._VERSION,
@@ -255,6 +256,16 @@ end
 
 spline.fit = fit
 edit.build = build
+
+--- The smoothing spline of measured points; see docs/lua.md. Its param is
+-- resolved as a fit's (names, presets, functions).
+spline.smooth = smooth.entry(function(points, param, who)
+  local p = resolve_param(param, who)
+  if type(p) == "function" then
+    return scripted_lengths(raw_points(points), p, who)  -- as the core reads
+  end
+  return p
+end)
 
 --- The text of a spline's recipe (versioned; docs/lua.md).
 spline.dump = recipe.dump

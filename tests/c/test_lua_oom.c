@@ -73,6 +73,10 @@ static const char *const cases[] = {
   "local h = s:frame(1.5) local l, r = s:ribbon(1, 0.1, {up = {0, 0, 1}})\n"
   "local a, b = s:split(2) local fl = s:flatten(0.1)\n"
   "return #f + #l + #fl + #s:sample(5, 'length') + #c + #ts",
+  /* smoothing: GCV on a closed curve (scratch), a report, an edit */
+  "local s = spline.smooth({{0,0},{2,0.1},{2.1,2},{0.1,2.2},{0,0}}, "
+  "{ends = 'periodic', weights = {1, 2, 1, 1, 1}})\n"
+  "local r = s:smoothing() s:set(2, {2, 0}) return r.dof, s:smoothing()",
 };
 #define CASES (sizeof cases / sizeof cases[0])
 

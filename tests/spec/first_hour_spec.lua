@@ -187,8 +187,12 @@ describe("errors a user can act on", function()
                .. "mean 'tangents'?))", spline.fit, PATH, { tangent = "pchip" })
     fails_with("unknown option 'parm' (did you mean 'param'?)", spline.fit,
                PATH, { parm = "uniform" })
-    fails_with("unknown option 'bogus'", spline.fit, PATH, { bogus = 1 })
-    fails_with("unknown option [1]", spline.fit, PATH, { "uniform" })
+    fails_with("bad argument #2 to 'fit' (unknown option 'bogus' (known: "
+               .. "bias, continuity, ends, extrapolate, knots, param, "
+               .. "tangents, tangents_in, tension))", spline.fit, PATH,
+               { bogus = 1 })
+    fails_with("unknown option [1] (keys are names: bias, continuity, ",
+               spline.fit, PATH, { "uniform" })
     fails_with("opts.ends[2]: unknown key 'secnd' (did you mean 'second'?)",
                spline.fit, PATH, { ends = { "natural", { secnd = { 0, 0 } } } })
     fails_with("opts.ends[1]: unknown key 'second'", spline.fit, PATH,
