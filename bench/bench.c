@@ -9,7 +9,8 @@
 ** ns are per point (per query for the nearest points, whose reference is
 ** our own query in another setting: a shorter track, or no hint). Build and run with `make bench` (GSL from Debian's
 ** libgsl-dev, for the benchmark only; without it the GSL columns are
-** skipped with a message).
+** skipped with a message). `./build/bench closest` runs the nearest-point
+** benchmarks alone.
 */
 #define _POSIX_C_SOURCE 199309L
 #include <math.h>
@@ -431,14 +432,19 @@ static void report (const char *name, double ours, double gsl, size_t per) {
       if (t_ < var) var = t_; } } while (0)
 
 
-int main (void) {
+int main (int argc, char **argv) {
   data D;
   double ours, gsl = 0.0, *out;
   spl_spline *s;
 #ifdef HAVE_GSL
   gsl_spline *g;
   gsl_set_error_handler_off();
-#else
+#endif
+  if (argc > 1 && strcmp(argv[1], "closest") == 0) {  /* those alone */
+    closest_benches();
+    return 0;
+  }
+#ifndef HAVE_GSL
   printf("bench: GSL not found (install libgsl-dev): GSL columns skipped\n");
 #endif
 
