@@ -4,20 +4,30 @@
 ** plane crossings; and the older box-list API (spl_boxes, spl_closest)
 ** on the same segment solver.
 **
-** The hierarchy is a tree over index ranges: level 0 holds every
-** segment's exact box (spl__segment_box), level L + 1 the union of pairs
-** of level L, up to one root. A curve's consecutive segments are
-** neighbours in space, so boxes of index ranges are tight, and the tree
-** is built in O(n) with no sorting; node i of level L covers segments
-** i 2^L .. (i + 1) 2^L - 1, so no child pointer is stored.
+** The hierarchy is a tree over index ranges: level 0 has a node per
+** segment (its exact box), level L + 1 one per ARITY nodes of level L
+** (the union of their boxes), up to one root. A curve's consecutive
+** segments are neighbours in space, so boxes of index ranges are tight,
+** and the tree is built in O(n) with no sorting; node i of level L covers
+** segments i A^L .. (i + 1) A^L - 1, so no child pointer is stored.
 **
-** A nearest-point query descends nearest box first and skips every node
-** whose box is farther than the best distance so far; a leaf is solved
-** exactly (segment_nearest). With a hint, the hinted segment is solved
-** first and the tree is then walked up from it, each sibling's subtree
-** searched only when its box is nearer than that first answer: the same
-** global minimum, found with less work when the query moved little.
-** docs/math.md, "The nearest point through a hierarchy".
+** Laid out for a query far along a long curve, whose cost is trips to
+** memory: the boxes of ARITY siblings are stored together, coordinate by
+** coordinate (lo_1 of each, then lo_2, ..., hi_d), so that a node's
+** children are tested in one pass over a few cache lines; and each
+** segment has a record with what solving it needs (its u-form
+** coefficients, its knots, how far it strays from its chord, its
+** clearance) side by side, so a query reads no array of the spline but
+** the knots, to find a hint's segment.
+**
+** A nearest-point query searches the children of a node nearest box
+** first, skipping every one whose box is farther than the best distance
+** so far; a leaf is solved exactly (segment_nearest). With a hint, the
+** hinted segment is solved first and the tree is then walked up from it,
+** each sibling's subtree searched only when its box is nearer than that
+** first answer: the same global minimum, found with less work when the
+** query moved little. docs/math.md, "The nearest point through a
+** hierarchy".
 */
 #include <float.h>
 #include <math.h>
@@ -30,15 +40,34 @@
 #include "spl_segment.h"
 
 #define GROUP 32          /* segments per group box (spl_boxes) */
-#ifndef ARITY
-#define ARITY 4           /* children per node */
-#endif
-#define BVH_MAGIC 1651928674.0  /* the first double of a hierarchy */
+#define ARITY 8           /* children per node */
+#define BVH_MAGIC 1651928675.0  /* the first double of a hierarchy */
 #define BVH_HEAD 4        /* magic, n, d, levels */
 #define MAX_LEVELS 66     /* more than any size_t count of segments needs */
+#if defined(__GNUC__)
+#define INLINE __attribute__((always_inline)) inline
+#else
+#define INLINE inline
+#endif
 #define WINDOW 2          /* a hint's neighbours: segments k-2 .. k+2 */
-#define STRAY(bvh, k) ((bvh)[BVH_HEAD + (k)])
-#define CLEAR(bvh, m, k) ((bvh)[BVH_HEAD + (m) + (k)])
+
+/* A segment's record, in doubles: C_1..C_4 (4d), T_k, T_{k+1}, its stray
+** from the chord, its clearance, 1 / |chord|^2 (a division saved per
+** visit). */
+#define REC_T(d) (4 * (d))
+#define REC_STRAY(d) (4 * (d) + 2)
+#define REC_CLEAR(d) (4 * (d) + 3)
+#define REC_INV(d) (4 * (d) + 4)
+#define REC_DOUBLES(d) (4 * (d) + 5)
+
+/* A group of ARITY sibling boxes: lo_1 of each, ..., lo_d, hi_1, ...,
+** hi_d. A box is a pointer to its lo_1 and coordinate j is at j ARITY. */
+#define GROUP_DOUBLES(d) (2 * (d) * ARITY)
+
+/* A block of ARITY segments: their group of boxes, then their records. */
+#define BLOCK_DOUBLES(d) (GROUP_DOUBLES(d) + ARITY * REC_DOUBLES(d))
+
+
 
 
 /*
@@ -48,10 +77,10 @@
 */
 
 /* |v| for d coordinates. */
-static double vnorm (const double *v, size_t stride, size_t d) {
+static double vnorm (const double *v, size_t d) {
   double ss = 0.0;
   size_t j;
-  for (j = 0; j < d; j++) ss += v[j * stride] * v[j * stride];
+  for (j = 0; j < d; j++) ss += v[j] * v[j];
   return sqrt(ss);
 }
 
@@ -68,52 +97,95 @@ static int level_counts (size_t m, size_t *cnt) {
 }
 
 
-/* The offsets (in doubles, from bvh) of each level's first box, after the
-** header and the chord bounds. */
-static int level_offsets (size_t m, size_t d, size_t *cnt, size_t *off) {
-  const int levels = level_counts(m, cnt);
+/* Where everything is, in doubles from bvh: the header, the blocks of
+** the segments, then each level's groups of boxes (one group per node of
+** the level above; the root's alone). */
+typedef struct layout {
+  size_t cnt[MAX_LEVELS];    /* nodes of each level */
+  size_t start[MAX_LEVELS];  /* where each level's groups start */
+  size_t step[MAX_LEVELS];   /* from one group to the next */
+  int levels;
+} layout;
+
+static size_t groups (size_t cnt) {
+  return cnt / ARITY + (cnt % ARITY != 0);
+}
+
+static void layout_of (size_t m, size_t d, layout *Y) {
   int L;
-  off[0] = BVH_HEAD + 2 * m;
-  for (L = 1; L < levels; L++) off[L] = off[L - 1] + 2 * d * cnt[L - 1];
-  return levels;
+  Y->levels = level_counts(m, Y->cnt);
+  Y->start[0] = BVH_HEAD;
+  Y->step[0] = BLOCK_DOUBLES(d);
+  for (L = 1; L < Y->levels; L++) {
+    Y->start[L] = Y->start[L - 1] + Y->step[L - 1] * groups(Y->cnt[L - 1]);
+    Y->step[L] = GROUP_DOUBLES(d);
+  }
+}
+
+
+/* Where the box of node i of level L is, in doubles from bvh; segment k's
+** box and record (no layout needed). */
+static size_t box_at (const layout *Y, int L, size_t i) {
+  return Y->start[L] + Y->step[L] * (i / ARITY) + i % ARITY;
+}
+
+static size_t leaf_box (size_t d, size_t k) {
+  return BVH_HEAD + BLOCK_DOUBLES(d) * (k / ARITY) + k % ARITY;
+}
+
+static size_t leaf_record (size_t d, size_t k) {
+  return BVH_HEAD + BLOCK_DOUBLES(d) * (k / ARITY) + GROUP_DOUBLES(d)
+         + REC_DOUBLES(d) * (k % ARITY);
 }
 
 
 size_t spl_bvh_size (size_t n, size_t d) {
-  size_t cnt[MAX_LEVELS], nodes = 0, m;
+  size_t cnt[MAX_LEVELS], g = 0, m;
   int L, levels;
   if (n < 2 || d < 1 || d > SPL__GEOM_MAX_D) return 0;
   m = n - 1;
   levels = level_counts(m, cnt);
-  for (L = 0; L < levels; L++) nodes += cnt[L];  /* < m A / (A - 1) + levels */
-  if (m > (size_t)-1 / 4 || nodes > ((size_t)-1 - BVH_HEAD - 2 * m) / (2 * d))
+  for (L = 1; L < levels; L++) g += groups(cnt[L]);  /* < m/56 + levels */
+  if (groups(m) > ((size_t)-1 - BVH_HEAD) / (2 * BLOCK_DOUBLES(d))
+      || g > ((size_t)-1 - BVH_HEAD) / (2 * GROUP_DOUBLES(d)))
     return 0;
-  return BVH_HEAD + 2 * m + 2 * d * nodes;
+  return BVH_HEAD + BLOCK_DOUBLES(d) * groups(m) + GROUP_DOUBLES(d) * g;
 }
 
 
-/* How far segment k strays from its chord: the larger distance of its
-** inner Bezier control points P_k + C_2/3 and P_{k+1} - (C_2 + 2 C_3 +
-** 3 C_4)/3 from the chord. The segment lies in the convex hull of its four
-** control points, so within that distance of the chord. */
-static double chord_stray (const spl_spline *s, size_t k) {
-  const size_t d = s->d;
-  double C[4 * SPL__GEOM_MAX_D], c[2][SPL__GEOM_MAX_D], e = 0.0;
-  const double *P = SPL__POINTS(s) + k * d;
+/* Where a segment's chord ends: C_1 + C_2 + C_3 + C_4 (P_{k+1} up to
+** rounding), computed alike when building and when querying. */
+INLINE static void chord_end (const double *C, size_t d, double *b) {
+  size_t j;
+  for (j = 0; j < d; j++)
+    b[j] = ((C[j] + C[d + j]) + C[2 * d + j]) + C[3 * d + j];
+}
+
+
+/* How far a segment (u-form coefficients C) strays from its chord, C_1 to
+** chord_end: the larger distance of its inner Bezier control points C_1 +
+** C_2/3 and P(1) - (C_2 + 2 C_3 + 3 C_4)/3 from the chord. The segment
+** lies in the convex hull of its four control points, so within that
+** distance of the chord. */
+static double chord_stray (const double *C, size_t d) {
+  double c[2][SPL__GEOM_MAX_D], b[SPL__GEOM_MAX_D], e = 0.0, mag;
   size_t j;
   int i;
-  spl__ucoeffs(s, k, C, NULL);
+  chord_end(C, d, b);
   for (j = 0; j < d; j++) {
-    c[0][j] = P[j] + C[d + j] / 3.0;
-    c[1][j] = P[d + j] - (C[d + j] + 2.0 * C[2 * d + j] + 3.0 * C[3 * d + j])
-                         / 3.0;
+    c[0][j] = C[j] + C[d + j] / 3.0;
+    c[1][j] = b[j] - (C[d + j] + 2.0 * C[2 * d + j] + 3.0 * C[3 * d + j])
+                     / 3.0;
   }
   for (i = 0; i < 2; i++) {
-    const double r = spl__to_chord(c[i], P, P + d, d, NULL);
+    const double r = spl__to_chord(c[i], C, b, d, NULL);
     if (r > e) e = r;
   }
-  /* rounding in the control points and in the query's chord distance */
-  return e * (1.0 + 1e-12) + 1e-15 * (vnorm(P, 1, d) + vnorm(P + d, 1, d));
+  /* rounding in the control points, in the chord's end (a few units of
+  ** the coefficients' last place) and in the query's chord distance */
+  mag = vnorm(b, d);
+  for (i = 0; i < 4; i++) mag += vnorm(C + i * d, d);
+  return e * (1.0 + 1e-12) + 1e-15 * mag;
 }
 
 
@@ -122,7 +194,8 @@ static double boxes_d2 (const double *a, const double *b, size_t d) {
   double s2 = 0.0;
   size_t j;
   for (j = 0; j < d; j++) {
-    const double g1 = a[j] - b[d + j], g2 = b[j] - a[d + j];
+    const double g1 = a[j * ARITY] - b[(d + j) * ARITY];
+    const double g2 = b[j * ARITY] - a[(d + j) * ARITY];
     const double g = 0.5 * ((g1 + fabs(g1)) + (g2 + fabs(g2)));
     s2 += g * g;
   }
@@ -151,17 +224,16 @@ static int in_window (size_t first, size_t last, size_t k, size_t m,
 ** hint's query that finds a point nearer than half of it, with the window
 ** solved, needs to look no further. */
 static double clearance (const double *bvh, int closed, size_t m, size_t d,
-                         int levels, const size_t *cnt, const size_t *off,
-                         size_t k) {
+                         const layout *Y, size_t k) {
   struct { int L; size_t i; double d2; } stack[ARITY * MAX_LEVELS], c[ARITY];
-  const double *box = bvh + off[0] + 2 * d * k;
+  const double *box = bvh + box_at(Y, 0, k);
   double c2 = INFINITY;
   int sp = 0;
   if (k + WINDOW + 1 < m)  /* a first candidate: the next outside */
-    c2 = boxes_d2(box, bvh + off[0] + 2 * d * (k + WINDOW + 1), d);
+    c2 = boxes_d2(box, bvh + box_at(Y, 0, k + WINDOW + 1), d);
   else if (k > WINDOW)
-    c2 = boxes_d2(box, bvh + off[0] + 2 * d * (k - WINDOW - 1), d);
-  stack[sp].L = levels - 1;
+    c2 = boxes_d2(box, bvh + box_at(Y, 0, k - WINDOW - 1), d);
+  stack[sp].L = Y->levels - 1;
   stack[sp].i = 0;
   stack[sp++].d2 = 0.0;
   while (sp > 0) {  /* nearest first, so that c2 shrinks early */
@@ -171,7 +243,7 @@ static double clearance (const double *bvh, int closed, size_t m, size_t d,
     int nc = 0, x, y;
     if (stack[sp].d2 >= c2) continue;
     if (L == 0) { c2 = stack[sp].d2; continue; }
-    for (ci = ARITY * i; ci < ARITY * i + ARITY && ci < cnt[L - 1]; ci++) {
+    for (ci = ARITY * i; ci < ARITY * i + ARITY && ci < Y->cnt[L - 1]; ci++) {
       size_t first = ci, last = ci;
       double d2;
       int l;
@@ -181,7 +253,7 @@ static double clearance (const double *bvh, int closed, size_t m, size_t d,
       }
       if (last >= m) last = m - 1;
       if (in_window(first, last, k, m, closed)) continue;
-      d2 = boxes_d2(box, bvh + off[L - 1] + 2 * d * ci, d);
+      d2 = boxes_d2(box, bvh + box_at(Y, L - 1, ci), d);
       if (d2 >= c2) continue;
       c[nc].L = L - 1;
       c[nc].i = ci;
@@ -198,40 +270,76 @@ static double clearance (const double *bvh, int closed, size_t m, size_t d,
 }
 
 
+/* What solving segment k needs of its record, its coefficients and knots
+** (all that a query without a hierarchy fills in), into r. */
+static void solve_part (const spl_spline *s, size_t k, double *r) {
+  const size_t d = s->d;
+  spl__ucoeffs(s, k, r, NULL);
+  r[REC_T(d)] = SPL__KNOTS(s)[k];
+  r[REC_T(d) + 1] = SPL__KNOTS(s)[k + 1];
+  {
+    double b[SPL__GEOM_MAX_D], den = 0.0;
+    size_t j;
+    chord_end(r, d, b);
+    for (j = 0; j < d; j++) den += (b[j] - r[j]) * (b[j] - r[j]);
+    r[REC_INV(d)] = den > 0.0 ? 1.0 / den : 0.0;
+  }
+}
+
+
 spl_code spl_bvh_build (const spl_spline *s, double *bvh, spl_status *st) {
-  size_t cnt[MAX_LEVELS], off[MAX_LEVELS], d, m, k, i, j, c;
-  int L, levels;
+  layout Y;
+  size_t d, m, k, i, j, c;
+  int L;
   spl_code rc;
   if ((rc = spl__check_geometry(s, st)) != SPL_OK
       || (rc = spl__need(bvh, SPL_FIELD_BVH, "bvh", st)) != SPL_OK)
     return rc;
   d = s->d;
   m = s->n - 1;
-  levels = level_offsets(m, d, cnt, off);
+  layout_of(m, d, &Y);
   bvh[0] = BVH_MAGIC;
   bvh[1] = (double)s->n;
   bvh[2] = (double)d;
-  bvh[3] = (double)levels;
+  bvh[3] = (double)Y.levels;
+  for (L = 0; L < Y.levels; L++)  /* every box empty, the padding too */
+    for (i = 0; i < groups(Y.cnt[L]) * ARITY; i++) {
+      double *box = bvh + box_at(&Y, L, i);
+      for (j = 0; j < d; j++) {
+        box[j * ARITY] = INFINITY;
+        box[(d + j) * ARITY] = -INFINITY;
+      }
+    }
+  for (k = m; k % ARITY != 0; k++)  /* the last block's unused records */
+    memset(bvh + leaf_record(d, k), 0, REC_DOUBLES(d) * sizeof(double));
   for (k = 0; k < m; k++) {
-    double *lo = bvh + off[0] + 2 * d * k, *hi = lo + d;
+    double *r = bvh + leaf_record(d, k);
+    double *box = bvh + box_at(&Y, 0, k);
+    double lo[SPL__GEOM_MAX_D], hi[SPL__GEOM_MAX_D];
+    solve_part(s, k, r);
+    r[REC_STRAY(d)] = chord_stray(r, d);
     for (j = 0; j < d; j++) lo[j] = INFINITY, hi[j] = -INFINITY;
     spl__segment_box(s, k, lo, hi);
-    STRAY(bvh, k) = chord_stray(s, k);
+    for (j = 0; j < d; j++) {
+      box[j * ARITY] = lo[j];
+      box[(d + j) * ARITY] = hi[j];
+    }
   }
-  for (L = 1; L < levels; L++)
-    for (i = 0; i < cnt[L]; i++) {
-      double *lo = bvh + off[L] + 2 * d * i, *hi = lo + d;
-      for (j = 0; j < d; j++) lo[j] = INFINITY, hi[j] = -INFINITY;
-      for (c = ARITY * i; c < ARITY * (i + 1) && c < cnt[L - 1]; c++) {
-        const double *a = bvh + off[L - 1] + 2 * d * c;
+  for (L = 1; L < Y.levels; L++)
+    for (i = 0; i < Y.cnt[L]; i++) {
+      double *box = bvh + box_at(&Y, L, i);
+      for (c = ARITY * i; c < ARITY * (i + 1) && c < Y.cnt[L - 1]; c++) {
+        const double *a = bvh + box_at(&Y, L - 1, c);
         for (j = 0; j < d; j++) {
-          lo[j] = fmin(lo[j], a[j]);
-          hi[j] = fmax(hi[j], a[d + j]);
+          box[j * ARITY] = fmin(box[j * ARITY], a[j * ARITY]);
+          box[(d + j) * ARITY] = fmax(box[(d + j) * ARITY],
+                                      a[(d + j) * ARITY]);
         }
       }
     }
   for (k = 0; k < m; k++)
-    CLEAR(bvh, m, k) = clearance(bvh, s->wrap > 0, m, d, levels, cnt, off, k);
+    bvh[leaf_record(d, k) + REC_CLEAR(d)]
+      = clearance(bvh, s->wrap > 0, m, d, &Y, k);
   return SPL_OK;
 }
 
@@ -258,15 +366,15 @@ static spl_code check_bvh (const spl_spline *s, const double *bvh,
 ** =======================================================
 */
 
-/* The squared distance from q to a box (0 inside): a lower bound of the
-** squared distance to anything in it. Overflow gives infinity, underflow
-** 0: both only weaken the pruning. */
-static double box_d2 (const double *lo, const double *hi, const double *q,
-                      size_t d) {
+/* The squared distance from q to a box (0 inside), its lo[] and hi[]
+** stride apart: a lower bound of the squared distance to anything in it.
+** Overflow gives infinity, underflow 0: both only weaken the pruning. */
+static double box_d2 (const double *lo, const double *hi, size_t stride,
+                      const double *q, size_t d) {
   double s2 = 0.0;
   size_t j;
   for (j = 0; j < d; j++) {  /* max(x, 0) = (x + |x|)/2: no branch */
-    const double a = lo[j] - q[j], b = q[j] - hi[j];
+    const double a = lo[j * stride] - q[j], b = q[j] - hi[j * stride];
     const double g = 0.5 * ((a + fabs(a)) + (b + fabs(b)));
     s2 += g * g;
   }
@@ -274,11 +382,54 @@ static double box_d2 (const double *lo, const double *hi, const double *q,
 }
 
 
-/* The distance from q to segment k's chord, and where along it (0..1). */
-static double chord_distance (const spl_spline *s, size_t k, const double *q,
-                              double *u) {
-  const double *P = SPL__POINTS(s) + k * s->d;
-  return spl__to_chord(q, P, P + s->d, s->d, u);
+/* The same for every box of a group at once, into d2[ARITY] (an empty
+** box, lo > hi by infinities, is infinitely far). */
+static void group_d2 (const double *group, const double *q, size_t d,
+                      double *d2) {
+  size_t j, c;
+  for (c = 0; c < ARITY; c++) d2[c] = 0.0;
+  for (j = 0; j < d; j++) {
+    const double *lo = group + j * ARITY, *hi = group + (d + j) * ARITY;
+    const double x = q[j];
+    for (c = 0; c < ARITY; c++) {  /* one pass over ARITY: vectorised */
+      const double a = lo[c] - x, b = x - hi[c];
+      const double g = 0.5 * ((a + fabs(a)) + (b + fabs(b)));
+      d2[c] += g * g;
+    }
+  }
+}
+
+
+/* The squared distance from q to the chord of a segment (its record C),
+** and where along it (0..1). */
+INLINE static double chord_d2 (const double *C, size_t d, const double *q,
+                               double *u) {
+  const double inv = C[REC_INV(d)];
+  double b[SPL__GEOM_MAX_D], num = 0.0, den = 0.0, r = 0.0, w = 0.0;
+  size_t j;
+  chord_end(C, d, b);
+  for (j = 0; j < d; j++) {  /* as spl__to_chord, but squared */
+    const double c = b[j] - C[j];
+    num += c * (q[j] - C[j]);
+    den += c * c;
+  }
+  if (den > 0.0 && num > 0.0)  /* 1/den overflows for a chord of 1e-154 */
+    w = num >= den ? 1.0 : inv < INFINITY ? num * inv : num / den;
+  for (j = 0; j < d; j++) {
+    const double g = C[j] + w * (b[j] - C[j]) - q[j];
+    r += g * g;
+  }
+  *u = w;
+  return r;
+}
+
+
+/* |p - q|: spl__norm, with its common case inline. */
+INLINE static double distance (const double *p, const double *q, size_t d) {
+  double ss = 0.0;
+  size_t j;
+  for (j = 0; j < d; j++) ss += (p[j] - q[j]) * (p[j] - q[j]);
+  return ss > 1e-280 && ss < 1e280 ? sqrt(ss) : spl__norm(p, q, d);
 }
 
 
@@ -294,7 +445,7 @@ static double chord_distance (const spl_spline *s, size_t k, const double *q,
 
 /* g(u) = a(u) . a'(u) and, if dg is not NULL, g'(u) and g''(u) into
 ** dg[0..1]. */
-static double g_at (const double *a, size_t d, double u, double *dg) {
+INLINE static double g_at (const double *a, size_t d, double u, double *dg) {
   double g = 0.0, h = 0.0, h2 = 0.0;
   size_t j;
   for (j = 0; j < d; j++) {
@@ -309,7 +460,7 @@ static double g_at (const double *a, size_t d, double u, double *dg) {
 }
 
 
-/* The point of segment k nearest to q for u in [ua, ub]: *u and its
+/* The point of a segment (coefficients C) nearest to q for u in [ua, ub]: *u and its
 ** distance. In the segment's u-form, scaled by its largest coefficient
 ** (which moves no root), a(u) = (P(u) - q) / scale and the squared
 ** distance's derivative is the quintic g(u) = a(u) . a'(u). When the
@@ -321,15 +472,13 @@ static double g_at (const double *a, size_t d, double u, double *dg) {
 ** steps. Otherwise every root of g in [ua, ub] and both
 ** ends are compared (spl__poly_roots misses none). Either way the result
 ** is the segment's global minimum over [ua, ub]. */
-static double segment_nearest (const spl_spline *s, size_t k,
-                               const double *q, double ua, double ub,
-                               double u0, double *u_best) {
-  const size_t d = s->d;
-  double C[4 * SPL__GEOM_MAX_D], a[4 * SPL__GEOM_MAX_D], p[SPL__GEOM_MAX_D];
+INLINE static double nearest_on (const double *C, size_t d, const double *q,
+                                  double ua, double ub, double u0,
+                                  double *u_best) {
+  double a[4 * SPL__GEOM_MAX_D], p[SPL__GEOM_MAX_D];
   double scale = 0.0, best = INFINITY, m0 = 0.0, m1 = 0.0, s2 = 0.0, R = 0.0;
   double M2, S;
   size_t j;
-  spl__ucoeffs(s, k, C, NULL);
   for (j = 0; j < d; j++) {  /* P(u) - q = a0 + a1 u + a2 u^2 + a3 u^3 */
     a[j] = C[j] - q[j];
     a[d + j] = C[d + j];
@@ -340,7 +489,7 @@ static double segment_nearest (const spl_spline *s, size_t k,
   if (!(scale > 0.0) || !(scale < INFINITY)) {  /* q on a still segment */
     *u_best = ua;
     for (j = 0; j < d; j++) p[j] = spl__ucubic(C + j, d, 0, ua);
-    return spl__norm(p, q, d);
+    return distance(p, q, d);
   }
   if (scale < 1e-100 || scale > 1e100) {  /* keep the products finite */
     const double is = 1.0 / scale;
@@ -400,7 +549,7 @@ static double segment_nearest (const spl_spline *s, size_t k,
     }
     *u_best = u;
     for (j = 0; j < d; j++) p[j] = spl__ucubic(C + j, d, 0, u);
-    return spl__norm(p, q, d);
+    return distance(p, q, d);
   }
   {
     double c[6] = {0, 0, 0, 0, 0, 0}, u[7];
@@ -419,13 +568,13 @@ static double segment_nearest (const spl_spline *s, size_t k,
       c[4] += 5.0 * a2 * a3;
       c[5] += 3.0 * a3 * a3;
     }
-    u[0] = ua;
+    u[0] = *u_best = ua;
     u[1] = ub;
     nr = spl__poly_roots(c, 5, ua, ub, u + 2);
     for (r = 0; r < 2 + nr; r++) {
       double dist;
       for (j = 0; j < d; j++) p[j] = spl__ucubic(C + j, d, 0, u[r]);
-      dist = spl__norm(p, q, d);
+      dist = distance(p, q, d);
       if (dist < best) { best = dist; *u_best = u[r]; }
     }
   }
@@ -433,10 +582,22 @@ static double segment_nearest (const spl_spline *s, size_t k,
 }
 
 
-/* u in [0, 1] of t in segment k (t in the segment's span). */
-static double u_in (const spl_spline *s, size_t k, double t) {
-  const double *T = SPL__KNOTS(s);
-  const double u = (t - T[k]) / (T[k + 1] - T[k]);
+/* nearest_on for the common dimensions with d a constant, so that its
+** loops over the coordinates unroll (a query's cost is mostly here). */
+static double segment_nearest (const double *C, size_t d, const double *q,
+                               double ua, double ub, double u0,
+                               double *u_best) {
+  switch (d) {
+    case 2: return nearest_on(C, 2, q, ua, ub, u0, u_best);
+    case 3: return nearest_on(C, 3, q, ua, ub, u0, u_best);
+    default: return nearest_on(C, d, q, ua, ub, u0, u_best);
+  }
+}
+
+
+/* u in [0, 1] of t in a segment's span T[0], T[1]. */
+static double u_in (const double *T, double t) {
+  const double u = (t - T[0]) / (T[1] - T[0]);
   return u < 0.0 ? 0.0 : u > 1.0 ? 1.0 : u;
 }
 
@@ -457,30 +618,41 @@ typedef struct query {
   double ta, tb;               /* the range */
   double best, best2, bt, bu;  /* the best so far: distance, t, u */
   size_t bk;
-  size_t cnt[MAX_LEVELS], off[MAX_LEVELS];
-  int levels;
+  layout Y;                    /* the levels, when the tree is walked */
 } query;
+
+
+/* Segment k's record in the hierarchy. */
+static const double *record (const query *Q, size_t k) {
+  return Q->bvh + leaf_record(Q->d, k);
+}
 
 
 /* Solve segment k (inside the range) and keep it if it is better; a tie
 ** goes to the smaller t, so the answer does not depend on the order.
 ** prune: skip it if its chord's bound is no better than the best. */
 static void visit_leaf (query *Q, size_t k, int prune) {
-  const spl_spline *s = Q->s;
-  const double *T = SPL__KNOTS(s);
-  const double ua = k == Q->ka ? u_in(s, k, Q->ta) : 0.0;
-  const double ub = k == Q->kb ? u_in(s, k, Q->tb) : 1.0;
-  double u, u0, t, dist;
+  const size_t d = Q->d;
+  double own[REC_DOUBLES(SPL__GEOM_MAX_D)], ua, ub, u, u0, t, dist;
+  const double *C = own, *T;
+  if (Q->bvh != NULL) C = record(Q, k);
+  else solve_part(Q->s, k, own);  /* the query without a hierarchy */
+  T = C + REC_T(d);
   {  /* first the chord's bound (the segment strays little from its
      ** chord), and where Newton's method starts: q's place along it */
-    const double cd = chord_distance(s, k, Q->q, &u0);
-    if (prune && Q->bvh != NULL && cd - STRAY(Q->bvh, k) > Q->best) return;
+    const double cd2 = chord_d2(C, d, Q->q, &u0);
+    if (prune && Q->bvh != NULL) {  /* |chord| - stray > best, squared */
+      const double b = Q->best + C[REC_STRAY(d)];
+      if (cd2 > b * b * (1.0 + 4.0 * DBL_EPSILON)) return;
+    }
   }
-  dist = segment_nearest(s, k, Q->q, ua, ub, u0, &u);
+  ua = k == Q->ka ? u_in(T, Q->ta) : 0.0;
+  ub = k == Q->kb ? u_in(T, Q->tb) : 1.0;
+  dist = segment_nearest(C, d, Q->q, ua, ub, u0, &u);
   if (k == Q->ka && u == ua) t = Q->ta;       /* the range's ends exactly */
   else if (k == Q->kb && u == ub) t = Q->tb;
-  else if (u == 1.0) t = T[k + 1];
-  else t = T[k] + u * (T[k + 1] - T[k]);
+  else if (u == 1.0) t = T[1];
+  else t = T[0] + u * (T[1] - T[0]);
   if (dist < Q->best || (dist == Q->best && t < Q->bt)) {
     Q->best = dist;
     Q->best2 = dist * dist;
@@ -503,84 +675,86 @@ static int in_range (const query *Q, int L, size_t i) {
 }
 
 
-static double node_d2 (const query *Q, int L, size_t i) {
-  const double *lo = Q->bvh + Q->off[L] + 2 * Q->d * i;
-  return box_d2(lo, lo + Q->d, Q->q, Q->d);
-}
-
-
-/* Ask for what a node pushed will need when popped: its children's boxes,
-** or a segment's points and tangents, so that the misses of a long curve
+/* Ask for bytes of memory from p on, to be read soon: a query far along
+** a long curve waits mostly on memory, and asking early lets the trips
 ** overlap instead of following one another. */
-static void prefetch_node (const query *Q, int L, size_t i) {
+static void ask (const void *p, size_t bytes) {
 #if defined(__GNUC__) && !defined(SPL_NO_PREFETCH)
-  if (L > 0) {
-    const double *c = Q->bvh + Q->off[L - 1] + 2 * Q->d * ARITY * i;
-    __builtin_prefetch(c);
-    __builtin_prefetch(c + 8);
-    __builtin_prefetch(c + 16);
-  }
-  else {
-    const spl_spline *s = Q->s;
-    __builtin_prefetch(SPL__POINTS(s) + i * s->d);
-    __builtin_prefetch(SPL__TOUT(s) + i * s->d);
-    __builtin_prefetch(SPL__TIN(s) + (i + 1) * s->d);
-    __builtin_prefetch(Q->bvh + BVH_HEAD + i);
-  }
+  const char *c = (const char *)p, *e = c + bytes;
+  for (; c < e; c += 64) __builtin_prefetch(c);
+  __builtin_prefetch(e - 1);
 #else
-  (void)Q; (void)L; (void)i;
+  (void)p; (void)bytes;
 #endif
 }
 
 
-typedef struct node {
-  int L;
-  size_t i;
-  double d2;
-} node;
-
-
-/* The children c0..c1 - 1 of level L (all but skip) that may hold a
-** better point, pushed farthest first so that the nearest is popped
-** first. */
-static int push_children (const query *Q, int L, size_t c0, size_t c1,
-                          size_t skip, node *stack, int sp) {
-  double d2[ARITY];
-  size_t idx[ARITY], ci;
-  int nc = 0, x, y;
-  if (c1 > Q->cnt[L]) c1 = Q->cnt[L];
-  for (ci = c0; ci < c1; ci++) {
-    double v;
-    if (ci == skip || (Q->ranged && !in_range(Q, L, ci))) continue;
-    v = node_d2(Q, L, ci);
-    if (v > Q->best2) continue;
-    d2[nc] = v;
-    idx[nc++] = ci;
+/* Ask for the blocks (boxes and records) of the two nearest nodes of
+** todo, level 1 nodes whose segments are solved next if their boxes are
+** near enough. */
+static void ask_nearest_blocks (const query *Q, size_t c0,
+                                const double *d2, unsigned todo) {
+  double past = -1.0;
+  int r;
+  for (r = 0; r < 2; r++) {
+    double near = INFINITY;
+    size_t c, at = ARITY;
+    for (c = 0; c < ARITY; c++)
+      if ((todo >> c & 1u) && d2[c] > past && d2[c] < near) {
+        near = d2[c];
+        at = c;
+      }
+    if (at == ARITY || near > Q->best2) return;
+    past = near;
+    ask(Q->bvh + BVH_HEAD + BLOCK_DOUBLES(Q->d) * (c0 + at),
+        BLOCK_DOUBLES(Q->d) * sizeof(double));
   }
-  for (y = 0; y < nc; y++) {  /* farthest first (selection: a few at most) */
-    int far = y;
-    for (x = y + 1; x < nc; x++) if (d2[x] > d2[far]) far = x;
-    prefetch_node(Q, L, idx[far]);
-    stack[sp].L = L;
-    stack[sp].i = idx[far];
-    stack[sp++].d2 = d2[far];
-    d2[far] = d2[y];
-    idx[far] = idx[y];
-  }
-  return sp;
 }
 
 
-/* Depth first from the nodes on the stack, nearer child first, skipping
-** every node farther than the best so far. */
-static void descend (query *Q, node *stack, int sp) {
-  while (sp > 0) {
-    const node nd = stack[--sp];
-    if (nd.d2 > Q->best2) continue;
-    if (nd.L == 0) { visit_leaf(Q, nd.i, 1); continue; }
-    sp = push_children(Q, nd.L - 1, ARITY * nd.i, ARITY * nd.i + ARITY,
-                       (size_t)-1, stack, sp);
+static void search (query *Q, int L, size_t i);
+
+/* The nodes of group g of level L (nodes ARITY g ..) but skip, nearest
+** box first, each searched unless its box is farther than the best so far
+** (which the nearer ones may have lowered). */
+static void search_group (query *Q, int L, size_t g, size_t skip) {
+  const size_t c0 = ARITY * g, left = Q->Y.cnt[L] - c0;
+  double d2[ARITY];
+  unsigned todo = 0;
+  size_t c;
+  if (L == 0)  /* the records, read right after the boxes */
+    ask(record(Q, c0), REC_DOUBLES(Q->d) * sizeof(double)
+                       * (left < ARITY ? left : ARITY));
+  else if (L == 1) {  /* the children's boxes, while these are tested */
+    const double *p = Q->bvh + Q->Y.start[0] + Q->Y.step[0] * c0;
+    for (c = 0; c < ARITY && c < left; c++, p += Q->Y.step[0])
+      ask(p, GROUP_DOUBLES(Q->d) * sizeof(double));
   }
+  group_d2(Q->bvh + Q->Y.start[L] + Q->Y.step[L] * g, Q->q, Q->d, d2);
+  for (c = 0; c < ARITY && c < left; c++)
+    if (c0 + c != skip && (!Q->ranged || in_range(Q, L, c0 + c)))
+      todo |= 1u << c;
+  if (L == 1) ask_nearest_blocks(Q, c0, d2, todo);
+  while (todo != 0) {
+    double near = INFINITY;
+    size_t at = ARITY;
+    for (c = 0; c < ARITY; c++)
+      if ((todo >> c & 1u) && d2[c] < near) { near = d2[c]; at = c; }
+    if (at == ARITY) {  /* only boxes too far to tell (overflow) left */
+      if (Q->best2 < INFINITY) return;
+      for (at = 0; !(todo >> at & 1u); at++) continue;
+    }
+    else if (near > Q->best2) return;
+    todo &= ~(1u << at);
+    search(Q, L, c0 + at);
+  }
+}
+
+
+/* Node i of level L searched: a segment solved, or its children. */
+static void search (query *Q, int L, size_t i) {
+  if (L == 0) visit_leaf(Q, i, 1);
+  else search_group(Q, L - 1, i, (size_t)-1);
 }
 
 
@@ -649,8 +823,7 @@ static spl_code start_query (query *Q, const spl_spline *s, const double *bvh,
   Q->bt = INFINITY;
   Q->bu = 0.0;
   Q->bk = Q->ka;
-  Q->levels = 0;  /* the levels' offsets when first needed */
-  Q->off[0] = BVH_HEAD + 2 * (s->n - 1);
+  Q->Y.levels = 0;  /* the levels' offsets when first needed */
   return SPL_OK;
 }
 
@@ -660,13 +833,14 @@ static spl_code start_query (query *Q, const spl_spline *s, const double *bvh,
 ** outside the window is at least k's clearance from k's box, so at least
 ** the clearance less q's distance to the box from q. */
 static int certified (query *Q, size_t k) {
-  const size_t m = Q->s->n - 1;
+  const size_t m = Q->s->n - 1, d = Q->d;
   const int closed = Q->s->wrap > 0;  /* the window of the clearance */
-  const double *box = Q->bvh + Q->off[0] + 2 * Q->d * k;
+  const double *box = Q->bvh + leaf_box(d, k);
   size_t o;
   for (o = 1; o <= WINDOW; o++) {
     int side;
     for (side = 0; side < 2; side++) {
+      const double *b;
       size_t j;
       if (side == 0) {
         if (k >= o) j = k - o; else if (closed) j = k + m - o; else continue;
@@ -674,18 +848,23 @@ static int certified (query *Q, size_t k) {
       else {
         if (k + o < m) j = k + o; else if (closed) j = k + o - m; else continue;
       }
-      if (j < Q->ka || j > Q->kb || node_d2(Q, 0, j) > Q->best2) continue;
+      b = Q->bvh + leaf_box(d, j);
+      if (j < Q->ka || j > Q->kb
+          || box_d2(b, b + d * ARITY, ARITY, Q->q, d) > Q->best2)
+        continue;
       visit_leaf(Q, j, 1);
     }
   }
-  return CLEAR(Q->bvh, m, k) - sqrt(box_d2(box, box + Q->d, Q->q, Q->d))
-         >= Q->best;
+  {  /* clearance - |q to box| >= best, without a square root */
+    const double room = record(Q, k)[REC_CLEAR(d)] - Q->best;
+    return room >= 0.0
+           && room * room >= box_d2(box, box + d * ARITY, ARITY, Q->q, d);
+  }
 }
 
 
 /* The query, set up: from the hint's segment up, or from the root. */
 static void run_query (query *Q, const double *hint) {
-  node stack[ARITY * MAX_LEVELS];
   if (Q->bvh == NULL) { scan(Q); return; }
   if (hint != NULL) {
     const spl_spline *s = Q->s;
@@ -704,18 +883,13 @@ static void run_query (query *Q, const double *hint) {
     if (k > Q->kb) k = Q->kb;
     visit_leaf(Q, k, 0);  /* solved first, whatever its bounds */
     if (certified(Q, k)) return;
-    Q->levels = level_offsets(s->n - 1, s->d, Q->cnt, Q->off);
-    for (L = 0, i = k; L + 1 < Q->levels; L++, i /= ARITY) {
-      const size_t c0 = i / ARITY * ARITY;
-      descend(Q, stack, push_children(Q, L, c0, c0 + ARITY, i, stack, 0));
-    }
+    layout_of(s->n - 1, s->d, &Q->Y);
+    for (L = 0, i = k; L + 1 < Q->Y.levels; L++, i /= ARITY)
+      search_group(Q, L, i / ARITY, i);
     return;
   }
-  Q->levels = level_offsets(Q->s->n - 1, Q->s->d, Q->cnt, Q->off);
-  stack[0].L = Q->levels - 1;
-  stack[0].i = 0;
-  stack[0].d2 = 0.0;
-  descend(Q, stack, 1);
+  layout_of(Q->s->n - 1, Q->s->d, &Q->Y);
+  search(Q, Q->Y.levels, 0);
 }
 
 
@@ -846,16 +1020,17 @@ spl_code spl_closest (const spl_spline *s, const double *q,
     size_t near = 0;
     double nd = INFINITY;
     for (g = 0; g < groups; g++) {  /* start in the nearest group */
-      const double dg = box_d2(group + 2 * d * g, group + 2 * d * g + d, q, d);
+      const double dg = box_d2(group + 2 * d * g, group + 2 * d * g + d, 1,
+                               q, d);
       if (dg < nd) { nd = dg; near = g; }
     }
     for (g = 0; g < groups; g++) {
       const size_t gg = (near + g) % groups;
       const double *glo = group + 2 * d * gg;
-      if (box_d2(glo, glo + d, q, d) > Q.best2) continue;
+      if (box_d2(glo, glo + d, 1, q, d) > Q.best2) continue;
       for (k = gg * GROUP; k < m && k < (gg + 1) * GROUP; k++) {
         const double *lo = boxes + 2 * d * k;
-        if (box_d2(lo, lo + d, q, d) > Q.best2) continue;
+        if (box_d2(lo, lo + d, 1, q, d) > Q.best2) continue;
         visit_leaf(&Q, k, 1);
       }
     }
@@ -881,7 +1056,7 @@ typedef struct cross {
   size_t cap, count;
   double first, last; /* the first and last t reported */
   int flat;           /* the segment before lay in the plane */
-  size_t cnt[MAX_LEVELS], off[MAX_LEVELS];
+  layout Y;
 } cross;
 
 
@@ -930,11 +1105,14 @@ static void cross_segment (cross *X, size_t k) {
 ** over its box (widened by the rounding of the dot products). */
 static int may_cross (const cross *X, int L, size_t i) {
   const size_t d = X->s->d;
-  const double *lo = X->bvh + X->off[L] + 2 * d * i, *hi = lo + d;
+  const double *box = X->bvh + box_at(&X->Y, L, i);
   double mn = 0.0, mx = 0.0, mag = fabs(X->c);
   size_t j;
   for (j = 0; j < d; j++) {
-    const double a = X->nv[j] * lo[j], b = X->nv[j] * hi[j];
+    double a, b;
+    if (X->nv[j] == 0.0) continue;  /* not 0 times an infinite float */
+    a = X->nv[j] * box[j * ARITY];
+    b = X->nv[j] * box[(d + j) * ARITY];
     mn += fmin(a, b);
     mx += fmax(a, b);
     mag += fmax(fabs(a), fabs(b));
@@ -949,7 +1127,7 @@ static void cross_node (cross *X, int L, size_t i) {
   size_t c;
   if (!may_cross(X, L, i)) { X->flat = 0; return; }
   if (L == 0) { cross_segment(X, i); return; }
-  for (c = ARITY * i; c < ARITY * (i + 1) && c < X->cnt[L - 1]; c++)
+  for (c = ARITY * i; c < ARITY * (i + 1) && c < X->Y.cnt[L - 1]; c++)
     cross_node(X, L - 1, c);
 }
 
@@ -995,8 +1173,8 @@ spl_code spl_crossings (const spl_spline *s, const double *bvh,
   X.first = X.last = NAN;
   X.flat = 0;
   if (bvh != NULL) {
-    const int levels = level_offsets(s->n - 1, s->d, X.cnt, X.off);
-    cross_node(&X, levels - 1, 0);
+    layout_of(s->n - 1, s->d, &X.Y);
+    cross_node(&X, X.Y.levels - 1, 0);
   }
   else
     for (k = 0; k + 1 < s->n; k++) cross_segment(&X, k);
