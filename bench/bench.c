@@ -11,7 +11,8 @@
 ** smoothing, the reference is our interpolating fit of the same data).
 ** Build and run with `make bench` (GSL from Debian's
 ** libgsl-dev, for the benchmark only; without it the GSL columns are
-** skipped with a message).
+** skipped with a message). `./build/bench closest` runs the nearest-point
+** benchmarks alone.
 */
 #define _POSIX_C_SOURCE 199309L
 #include <math.h>
@@ -508,14 +509,23 @@ static void bench_smoothing (void) {
 }
 
 
-int main (void) {
+int main (int argc, char **argv) {
   data D;
   double ours, gsl = 0.0, *out;
   spl_spline *s;
 #ifdef HAVE_GSL
   gsl_spline *g;
   gsl_set_error_handler_off();
-#else
+#endif
+  if (argc > 1 && strcmp(argv[1], "closest") == 0) {  /* those alone */
+    closest_benches();
+    return 0;
+  }
+  if (argc > 1 && strcmp(argv[1], "smooth") == 0) {
+    bench_smoothing();
+    return 0;
+  }
+#ifndef HAVE_GSL
   printf("bench: GSL not found (install libgsl-dev): GSL columns skipped\n");
 #endif
 
