@@ -22,7 +22,7 @@
 **
 ** A nearest-point query searches the children of a node nearest box
 ** first, skipping every one whose box is farther than the best distance
-** so far; a leaf is solved exactly (segment_nearest). With a hint, the
+** so far; a leaf is solved exactly (nearest_on). With a hint, the
 ** hinted segment is solved first and the tree is then walked up from it,
 ** each sibling's subtree searched only when its box is nearer than that
 ** first answer: the same global minimum, found with less work when the
@@ -50,15 +50,17 @@
 #define INLINE inline
 #endif
 #define WINDOW 2          /* a hint's neighbours: segments k-2 .. k+2 */
+#define NEAR_WINDOW 1     /* tried first: k-1 .. k+1 */
 
 /* A segment's record, in doubles: C_1..C_4 (4d), T_k, T_{k+1}, its stray
-** from the chord, its clearance, 1 / |chord|^2 (a division saved per
-** visit). */
+** from the chord, its clearances outside WINDOW and NEAR_WINDOW, 1 /
+** |chord|^2 (a division saved per visit). */
 #define REC_T(d) (4 * (d))
 #define REC_STRAY(d) (4 * (d) + 2)
 #define REC_CLEAR(d) (4 * (d) + 3)
-#define REC_INV(d) (4 * (d) + 4)
-#define REC_DOUBLES(d) (4 * (d) + 5)
+#define REC_NEAR(d) (4 * (d) + 4)
+#define REC_INV(d) (4 * (d) + 5)
+#define REC_DOUBLES(d) (4 * (d) + 6)
 
 /* A group of ARITY sibling boxes: lo_1 of each, ..., lo_d, hi_1, ...,
 ** hi_d. A box is a pointer to its lo_1 and coordinate j is at j ARITY. */
@@ -68,6 +70,13 @@
 #define BLOCK_DOUBLES(d) (GROUP_DOUBLES(d) + ARITY * REC_DOUBLES(d))
 
 
+
+
+/* spl__need with its test inline (checked per query). */
+INLINE static spl_code need (const void *p, spl_field field,
+                             const char *what, spl_status *st) {
+  return p != NULL ? SPL_OK : spl__need(p, field, what, st);
+}
 
 
 /*
@@ -204,35 +213,35 @@ static double boxes_d2 (const double *a, const double *b, size_t d) {
 
 
 /* 1 if segments first..last all lie in the window of segment k: within
-** WINDOW of it (around the closing point too when closed). */
+** w of it (around the closing point too when closed). */
 static int in_window (size_t first, size_t last, size_t k, size_t m,
-                      int closed) {
+                      int closed, size_t w) {
   size_t j;
-  if (last - first > 2 * WINDOW) return 0;
+  if (last - first > 2 * w) return 0;
   for (j = first; j <= last; j++) {
     size_t gap = j > k ? j - k : k - j;
     if (closed && m - gap < gap) gap = m - gap;
-    if (gap > WINDOW) return 0;
+    if (gap > w) return 0;
   }
   return 1;
 }
 
 
 /* Segment k's clearance: how far its box is from the box of every segment
-** outside its window, found through the boxes built so far (a lower bound
+** outside its window (the w segments on each side), found through the boxes built so far (a lower bound
 ** of the distance between the segments, shrunk by a rounding's worth). A
 ** hint's query that finds a point nearer than half of it, with the window
 ** solved, needs to look no further. */
 static double clearance (const double *bvh, int closed, size_t m, size_t d,
-                         const layout *Y, size_t k) {
+                         const layout *Y, size_t k, size_t w) {
   struct { int L; size_t i; double d2; } stack[ARITY * MAX_LEVELS], c[ARITY];
   const double *box = bvh + box_at(Y, 0, k);
   double c2 = INFINITY;
   int sp = 0;
-  if (k + WINDOW + 1 < m)  /* a first candidate: the next outside */
-    c2 = boxes_d2(box, bvh + box_at(Y, 0, k + WINDOW + 1), d);
-  else if (k > WINDOW)
-    c2 = boxes_d2(box, bvh + box_at(Y, 0, k - WINDOW - 1), d);
+  if (k + w + 1 < m)  /* a first candidate: the next outside */
+    c2 = boxes_d2(box, bvh + box_at(Y, 0, k + w + 1), d);
+  else if (k > w)
+    c2 = boxes_d2(box, bvh + box_at(Y, 0, k - w - 1), d);
   stack[sp].L = Y->levels - 1;
   stack[sp].i = 0;
   stack[sp++].d2 = 0.0;
@@ -252,7 +261,7 @@ static double clearance (const double *bvh, int closed, size_t m, size_t d,
         last = last * ARITY + ARITY - 1;
       }
       if (last >= m) last = m - 1;
-      if (in_window(first, last, k, m, closed)) continue;
+      if (in_window(first, last, k, m, closed, w)) continue;
       d2 = boxes_d2(box, bvh + box_at(Y, L - 1, ci), d);
       if (d2 >= c2) continue;
       c[nc].L = L - 1;
@@ -293,7 +302,7 @@ spl_code spl_bvh_build (const spl_spline *s, double *bvh, spl_status *st) {
   int L;
   spl_code rc;
   if ((rc = spl__check_geometry(s, st)) != SPL_OK
-      || (rc = spl__need(bvh, SPL_FIELD_BVH, "bvh", st)) != SPL_OK)
+      || (rc = need(bvh, SPL_FIELD_BVH, "bvh", st)) != SPL_OK)
     return rc;
   d = s->d;
   m = s->n - 1;
@@ -337,9 +346,11 @@ spl_code spl_bvh_build (const spl_spline *s, double *bvh, spl_status *st) {
         }
       }
     }
-  for (k = 0; k < m; k++)
-    bvh[leaf_record(d, k) + REC_CLEAR(d)]
-      = clearance(bvh, s->wrap > 0, m, d, &Y, k);
+  for (k = 0; k < m; k++) {
+    double *r = bvh + leaf_record(d, k);
+    r[REC_CLEAR(d)] = clearance(bvh, s->wrap > 0, m, d, &Y, k, WINDOW);
+    r[REC_NEAR(d)] = clearance(bvh, s->wrap > 0, m, d, &Y, k, NEAR_WINDOW);
+  }
   return SPL_OK;
 }
 
@@ -348,7 +359,7 @@ spl_code spl_bvh_build (const spl_spline *s, double *bvh, spl_status *st) {
 static spl_code check_bvh (const spl_spline *s, const double *bvh,
                            spl_status *st) {
   spl_code rc;
-  if ((rc = spl__need(bvh, SPL_FIELD_BVH, "bvh", st)) != SPL_OK) return rc;
+  if ((rc = need(bvh, SPL_FIELD_BVH, "bvh", st)) != SPL_OK) return rc;
   if (bvh[0] != BVH_MAGIC || bvh[1] != (double)s->n || bvh[2] != (double)s->d)
     return spl__fail(st, SPL_EARG, spl__at(SPL_FIELD_BVH, SPL_ITEM_NONE, 0),
                      NULL, "the bvh was not built for this spline (%zu "
@@ -582,19 +593,6 @@ INLINE static double nearest_on (const double *C, size_t d, const double *q,
 }
 
 
-/* nearest_on for the common dimensions with d a constant, so that its
-** loops over the coordinates unroll (a query's cost is mostly here). */
-static double segment_nearest (const double *C, size_t d, const double *q,
-                               double ua, double ub, double u0,
-                               double *u_best) {
-  switch (d) {
-    case 2: return nearest_on(C, 2, q, ua, ub, u0, u_best);
-    case 3: return nearest_on(C, 3, q, ua, ub, u0, u_best);
-    default: return nearest_on(C, d, q, ua, ub, u0, u_best);
-  }
-}
-
-
 /* u in [0, 1] of t in a segment's span T[0], T[1]. */
 static double u_in (const double *T, double t) {
   const double u = (t - T[0]) / (T[1] - T[0]);
@@ -631,8 +629,8 @@ static const double *record (const query *Q, size_t k) {
 /* Solve segment k (inside the range) and keep it if it is better; a tie
 ** goes to the smaller t, so the answer does not depend on the order.
 ** prune: skip it if its chord's bound is no better than the best. */
-static void visit_leaf (query *Q, size_t k, int prune) {
-  const size_t d = Q->d;
+INLINE static void visit_leaf_in (query *Q, size_t k, int prune,
+                                  size_t d) {
   double own[REC_DOUBLES(SPL__GEOM_MAX_D)], ua, ub, u, u0, t, dist;
   const double *C = own, *T;
   if (Q->bvh != NULL) C = record(Q, k);
@@ -648,7 +646,7 @@ static void visit_leaf (query *Q, size_t k, int prune) {
   }
   ua = k == Q->ka ? u_in(T, Q->ta) : 0.0;
   ub = k == Q->kb ? u_in(T, Q->tb) : 1.0;
-  dist = segment_nearest(C, d, Q->q, ua, ub, u0, &u);
+  dist = nearest_on(C, d, Q->q, ua, ub, u0, &u);
   if (k == Q->ka && u == ua) t = Q->ta;       /* the range's ends exactly */
   else if (k == Q->kb && u == ub) t = Q->tb;
   else if (u == 1.0) t = T[1];
@@ -659,6 +657,17 @@ static void visit_leaf (query *Q, size_t k, int prune) {
     Q->bt = t;
     Q->bk = k;
     Q->bu = u;
+  }
+}
+
+
+/* visit_leaf_in with d a constant for the common dimensions, so that
+** the loops over the coordinates unroll: a query's time is mostly here. */
+static void visit_leaf (query *Q, size_t k, int prune) {
+  switch (Q->d) {
+    case 2: visit_leaf_in(Q, k, prune, 2); break;
+    case 3: visit_leaf_in(Q, k, prune, 3); break;
+    default: visit_leaf_in(Q, k, prune, Q->d); break;
   }
 }
 
@@ -828,38 +837,56 @@ static spl_code start_query (query *Q, const spl_spline *s, const double *bvh,
 }
 
 
-/* After the hinted segment k: its window solved (what the box and the
-** chord's bound do not rule out), 1 if that is the answer: every segment
-** outside the window is at least k's clearance from k's box, so at least
-** the clearance less q's distance to the box from q. */
-static int certified (query *Q, size_t k) {
+/* The segments o away from k on either side (across the closing point
+** of a closed curve), inside the range, solved unless their boxes or
+** chords rule them out. */
+static void visit_neighbours (query *Q, size_t k, size_t o) {
   const size_t m = Q->s->n - 1, d = Q->d;
-  const int closed = Q->s->wrap > 0;  /* the window of the clearance */
-  const double *box = Q->bvh + leaf_box(d, k);
-  size_t o;
-  for (o = 1; o <= WINDOW; o++) {
-    int side;
-    for (side = 0; side < 2; side++) {
-      const double *b;
-      size_t j;
-      if (side == 0) {
-        if (k >= o) j = k - o; else if (closed) j = k + m - o; else continue;
-      }
-      else {
-        if (k + o < m) j = k + o; else if (closed) j = k + o - m; else continue;
-      }
-      b = Q->bvh + leaf_box(d, j);
-      if (j < Q->ka || j > Q->kb
-          || box_d2(b, b + d * ARITY, ARITY, Q->q, d) > Q->best2)
-        continue;
-      visit_leaf(Q, j, 1);
+  const int closed = Q->s->wrap > 0;
+  int side;
+  for (side = 0; side < 2; side++) {
+    const double *b;
+    size_t j;
+    if (side == 0) {
+      if (k >= o) j = k - o; else if (closed) j = k + m - o; else continue;
     }
+    else {
+      if (k + o < m) j = k + o; else if (closed) j = k + o - m; else continue;
+    }
+    b = Q->bvh + leaf_box(d, j);
+    if (j < Q->ka || j > Q->kb
+        || box_d2(b, b + d * ARITY, ARITY, Q->q, d) > Q->best2)
+      continue;
+    visit_leaf(Q, j, 1);
   }
-  {  /* clearance - |q to box| >= best, without a square root */
-    const double room = record(Q, k)[REC_CLEAR(d)] - Q->best;
-    return room >= 0.0
-           && room * room >= box_d2(box, box + d * ARITY, ARITY, Q->q, d);
-  }
+}
+
+
+/* 1 if clearance c (outside a window already solved) less q's distance
+** to k's box (squared: dq2) is at least the best: nothing outside that
+** window can be nearer. Compared squared, without a square root. */
+static int clear_of (const query *Q, double c, double dq2) {
+  const double room = c - Q->best;
+  return room >= 0.0 && room * room >= dq2;
+}
+
+
+/* After the hinted segment k: 1 if its answer is the answer. Every
+** segment outside k's window is at least k's clearance from k's box, so
+** at least the clearance less q's distance to the box from q; the window
+** is solved first (what the boxes and chords do not rule out). The near
+** window (k-1 .. k+1) is tried first: for a query close to the curve
+** against its segments' length its clearance suffices, and two
+** neighbours are not looked at. */
+static int certified (query *Q, size_t k) {
+  const size_t d = Q->d;
+  const double *box = Q->bvh + leaf_box(d, k), *r = record(Q, k);
+  const double dq2 = box_d2(box, box + d * ARITY, ARITY, Q->q, d);
+  size_t o;
+  for (o = 1; o <= NEAR_WINDOW; o++) visit_neighbours(Q, k, o);
+  if (clear_of(Q, r[REC_NEAR(d)], dq2)) return 1;
+  for (; o <= WINDOW; o++) visit_neighbours(Q, k, o);
+  return clear_of(Q, r[REC_CLEAR(d)], dq2);
 }
 
 
@@ -878,7 +905,7 @@ static void run_query (query *Q, const double *hint) {
       if (h < T[0]) h += per;
     }
     h = h < Q->ta ? Q->ta : h > Q->tb ? Q->tb : h;
-    k = spl__find_segment(s, h, NULL);
+    k = spl__lookup(s, h);
     if (k < Q->ka) k = Q->ka;
     if (k > Q->kb) k = Q->kb;
     visit_leaf(Q, k, 0);  /* solved first, whatever its bounds */
@@ -914,9 +941,9 @@ spl_code spl_closest_opts (const spl_spline *s, const double *bvh,
   query Q;
   spl_code rc;
   if ((rc = spl__check_geometry(s, st)) != SPL_OK
-      || (rc = spl__need(q, SPL_FIELD_QUERY, "q", st)) != SPL_OK
-      || (rc = spl__need(t, SPL_FIELD_OUTPUT, "t", st)) != SPL_OK
-      || (rc = spl__need(dist, SPL_FIELD_OUTPUT, "dist", st)) != SPL_OK)
+      || (rc = need(q, SPL_FIELD_QUERY, "q", st)) != SPL_OK
+      || (rc = need(t, SPL_FIELD_OUTPUT, "t", st)) != SPL_OK
+      || (rc = need(dist, SPL_FIELD_OUTPUT, "dist", st)) != SPL_OK)
     return rc;
   if (bvh != NULL && (rc = check_bvh(s, bvh, st)) != SPL_OK) return rc;
   if ((rc = start_query(&Q, s, bvh, q, o, st)) != SPL_OK) return rc;
@@ -936,9 +963,9 @@ spl_code spl_closest_many (const spl_spline *s, const double *bvh,
   spl_code rc;
   if ((rc = spl__check_geometry(s, st)) != SPL_OK
       || (m > 0
-          && ((rc = spl__need(qs, SPL_FIELD_QUERY, "qs", st)) != SPL_OK
-              || (rc = spl__need(ts, SPL_FIELD_OUTPUT, "ts", st)) != SPL_OK
-              || (rc = spl__need(dists, SPL_FIELD_OUTPUT, "dists", st))
+          && ((rc = need(qs, SPL_FIELD_QUERY, "qs", st)) != SPL_OK
+              || (rc = need(ts, SPL_FIELD_OUTPUT, "ts", st)) != SPL_OK
+              || (rc = need(dists, SPL_FIELD_OUTPUT, "dists", st))
                  != SPL_OK)))
     return rc;
   if (bvh != NULL && (rc = check_bvh(s, bvh, st)) != SPL_OK) return rc;
@@ -981,7 +1008,7 @@ spl_code spl_boxes (const spl_spline *s, double *boxes, spl_status *st) {
   size_t k, j;
   spl_code rc;
   if ((rc = spl__check_geometry(s, st)) != SPL_OK
-      || (rc = spl__need(boxes, SPL_FIELD_OUTPUT, "boxes", st)) != SPL_OK)
+      || (rc = need(boxes, SPL_FIELD_OUTPUT, "boxes", st)) != SPL_OK)
     return rc;
   group = boxes + 2 * d * m;
   for (k = 0; k < m; k++) {
@@ -1009,9 +1036,9 @@ spl_code spl_closest (const spl_spline *s, const double *q,
   size_t k, g;
   spl_code rc;
   if ((rc = spl__check_geometry(s, st)) != SPL_OK
-      || (rc = spl__need(q, SPL_FIELD_QUERY, "q", st)) != SPL_OK
-      || (rc = spl__need(t, SPL_FIELD_OUTPUT, "t", st)) != SPL_OK
-      || (rc = spl__need(dist, SPL_FIELD_OUTPUT, "dist", st)) != SPL_OK
+      || (rc = need(q, SPL_FIELD_QUERY, "q", st)) != SPL_OK
+      || (rc = need(t, SPL_FIELD_OUTPUT, "t", st)) != SPL_OK
+      || (rc = need(dist, SPL_FIELD_OUTPUT, "dist", st)) != SPL_OK
       || (rc = start_query(&Q, s, NULL, q, NULL, st)) != SPL_OK)
     return rc;
   if (boxes == NULL) scan(&Q);
@@ -1140,10 +1167,10 @@ spl_code spl_crossings (const spl_spline *s, const double *bvh,
   size_t j, k;
   spl_code rc;
   if ((rc = spl__check_geometry(s, st)) != SPL_OK
-      || (rc = spl__need(normal, SPL_FIELD_NORMAL, "normal", st)) != SPL_OK
-      || (rc = spl__need(count, SPL_FIELD_OUTPUT, "count", st)) != SPL_OK
+      || (rc = need(normal, SPL_FIELD_NORMAL, "normal", st)) != SPL_OK
+      || (rc = need(count, SPL_FIELD_OUTPUT, "count", st)) != SPL_OK
       || (cap > 0
-          && (rc = spl__need(ts, SPL_FIELD_OUTPUT, "ts", st)) != SPL_OK))
+          && (rc = need(ts, SPL_FIELD_OUTPUT, "ts", st)) != SPL_OK))
     return rc;
   if (bvh != NULL && (rc = check_bvh(s, bvh, st)) != SPL_OK) return rc;
   for (j = 0; j < s->d; j++) {

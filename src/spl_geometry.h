@@ -22,7 +22,10 @@ static inline double spl__shown (double x) {
 /* SPL_OK if s can take a geometric query: solved, d <= SPL__GEOM_MAX_D. */
 static inline spl_code spl__check_geometry (const spl_spline *s,
                                             spl_status *st) {
-  const spl_code rc = spl__check_solved(s, st);
+  spl_code rc;
+  if (s != NULL && s->solved && s->d <= SPL__GEOM_MAX_D)
+    return SPL_OK;  /* inline: a nearest point per object per frame */
+  rc = spl__check_solved(s, st);
   if (rc != SPL_OK) return rc;
   if (s->d > SPL__GEOM_MAX_D)
     return spl__fail(st, SPL_EARG, spl__at(SPL_FIELD_SHAPE, SPL_ITEM_NONE, 0),
