@@ -35,4 +35,13 @@ function blame.fail(who, which, msg, ...)
         level or 0)
 end
 
+--- f(...), protected: its (first) result, or its error raised again at
+-- the user's line (for core functions whose messages already read as
+-- they should).
+function blame.call(f, ...)
+  local ok, v = pcall(f, ...)
+  if not ok then blame.raise(v) end
+  return v
+end
+
 return blame

@@ -53,8 +53,7 @@ end
 
 -- The scripted edit `name` of s with the edit's arguments.
 local function refit(s, name, ...)
-  local ok, k = pcall(core.check_edit, name, s, ...)
-  if not ok then blame.raise(k) end
+  local k = blame.call(core.check_edit, name, s, ...)
   local args = { ... }
   local p, extra = args[2], args[3]
   if name == "append" then p, extra = args[1], args[2] end

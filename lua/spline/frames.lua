@@ -1,6 +1,8 @@
 --- The Frenet frame at a point (d = 3). Rotation-minimising frames along
 -- the curve, with roll, up and closing, are the C methods s:frames and
 -- s:frame (src/spl_frames.c, src/lua_rail.c).
+local blame = require "spline.blame"
+
 local frames = {}
 
 local function dot(a, b)
@@ -21,26 +23,18 @@ local function cross(a, b)
            a[1] * b[2] - a[2] * b[1] }
 end
 
-local function check_dim(s, want, what)
-  local d = s:dim()
-  if not want[d] then
-    error(("bad argument #1 to '%s' (a curve of dimension %d has no %s)")
-          :format(what, d, what == "frenet" and "Frenet frame (d = 3 only)"
-                  or "rotation-minimising frame (d = 2 or 3)"), 3)
-  end
-  return d
-end
-
 --- s:frenet(t) -> T, N, B: unit tangent, principal normal, binormal (d = 3).
 function frames.frenet(s, t)
-  check_dim(s, { [3] = true }, "frenet")
+  local d = s:dim()
+  if d ~= 3 then blame.raise(("bad argument #1 to 'frenet' (a curve of "
+    .. "dimension %d has no Frenet frame (d = 3 only))"):format(d)) end
   local v, a = { s:deriv(t, 1) }, { s:deriv(t, 2) }
   local T, speed = unit(v)
-  if speed == 0 then error(("bad argument #1 to 'frenet' (the tangent "
-    .. "vanishes at t = %g)"):format(t), 2) end
+  if speed == 0 then blame.raise(("bad argument #1 to 'frenet' (the tangent "
+    .. "vanishes at t = %g)"):format(t)) end
   local b = cross(v, a)
-  if dot(b, b) == 0 then error(("bad argument #1 to 'frenet' (the curve is "
-    .. "straight at t = %g: no principal normal)"):format(t), 2) end
+  if dot(b, b) == 0 then blame.raise(("bad argument #1 to 'frenet' (the "
+    .. "curve is straight at t = %g: no principal normal)"):format(t)) end
   local B = unit(b)
   return T, cross(B, T), B
 end

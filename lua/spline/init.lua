@@ -148,12 +148,19 @@ local function scripted_tangents(f, points, n, knots_of, who)
   return out, arriving
 end
 
--- A protected call of a core function whose errors already read as they
--- should: raised again at the caller of the entry point.
-local function call_core(f, ...)
-  local ok, v = pcall(f, ...)
-  if not ok then blame.raise(v) end
-  return v
+-- The points and options of an entry point (fit, smooth, an edit's
+-- refit) checked for their types; a copy of the options, to be read raw
+-- from here on, as the core reads them.
+local function arguments(points, opts, who)
+  if type(points) ~= "table" then
+    blame.fail(who, "points", "table of points expected, got %s",
+               type(points))
+  end
+  if opts == nil then opts = {} end
+  if type(opts) ~= "table" then
+    blame.fail(who, "opts", "table of options expected, got %s", type(opts))
+  end
+  return copy(opts)
 end
 
 -- The fit behind spline.fit and behind every scripted edit: the scripted
@@ -164,15 +171,7 @@ local function build(points, opts, who)
     blame.fail(who, "points", "called as spline:fit(...); use spline.fit(points "
                .. "[, opts]), with a dot")
   end
-  if type(points) ~= "table" then
-    blame.fail(who, "points", "table of points expected, got %s",
-               type(points))
-  end
-  if opts == nil then opts = {} end
-  if type(opts) ~= "table" then
-    blame.fail(who, "opts", "table of options expected, got %s", type(opts))
-  end
-  opts = copy(opts)  -- read raw from here on
+  opts = arguments(points, opts, who)
   if opts.points ~= nil then  -- s:recipe() given back whole
     if opts.points ~= points then
       blame.fail(who, "opts", "unknown option 'points' (the points are the "
@@ -180,7 +179,7 @@ local function build(points, opts, who)
     end
     opts.points = nil
   end
-  call_core(core.check_options, opts, who.name, who.opts)  -- before any runs
+  blame.call(core.check_options, opts, who.name, who.opts)  -- before any runs
   local raw = raw_points(points)  -- as the core reads them: no metamethods
   local spec = copy(opts)
   local names = {}
@@ -198,7 +197,7 @@ local function build(points, opts, who)
   local knots  -- computed once, only if a scripted piece asks
   local function knots_of()
     if not knots then
-      knots = call_core(core.knots, points,
+      knots = blame.call(core.knots, points,
                         { param = spec.param, knots = spec.knots }, as,
                         as and who.opts)
     end
@@ -244,7 +243,7 @@ local function build(points, opts, who)
   end
   spec._names = names
 
-  return call_core(core.fit, points, spec, as, as and who.opts), scripted
+  return blame.call(core.fit, points, spec, as, as and who.opts), scripted
 end
 
 --- Fit a spline through `points`; see docs/lua.md for every option.
@@ -259,7 +258,7 @@ edit.build = build
 
 --- The smoothing spline of measured points; see docs/lua.md. Its param is
 -- resolved as a fit's (names, presets, functions).
-spline.smooth = smooth.entry(function(points, param, who)
+spline.smooth = smooth.entry(arguments, function(points, param, who)
   local p = resolve_param(param, who)
   if type(p) == "function" then
     return scripted_lengths(raw_points(points), p, who)  -- as the core reads

@@ -12,25 +12,14 @@ local smooth = {}
 
 local WHO = { name = "smooth", points = 1, opts = 2 }
 
---- The public function, with resolve(points, param, who): the core's value
--- for opts.param (a name, a number, or the lengths a scripted
--- parameterisation gives), from the fit's own resolution.
-function smooth.entry(resolve)
+--- The public function, with the fit's own arguments(points, opts, who)
+-- (their types checked; a raw copy of opts) and resolve(points, param,
+-- who): the core's value for opts.param (a name, a number, or the lengths
+-- a scripted parameterisation gives).
+function smooth.entry(arguments, resolve)
   local function f(points, opts)
-    if type(points) ~= "table" then
-      blame.fail(WHO, "points", "table of points expected, got %s",
-                 type(points))
-    end
-    if opts == nil then opts = {} end
-    if type(opts) ~= "table" then
-      blame.fail(WHO, "opts", "table of options expected, got %s",
-                 type(opts))
-    end
-    local spec = {}  -- read raw from here on, as the core reads it
-    for k, v in next, opts do spec[k] = v end
-    local ok, err = pcall(core.check_options, spec, WHO.name, WHO.opts,
-                          "smooth")
-    if not ok then blame.raise(err) end
+    local spec = arguments(points, opts, WHO)
+    blame.call(core.check_options, spec, WHO.name, WHO.opts, "smooth")
     local ends = spec.ends
     if ends ~= nil and ends ~= "natural" and ends ~= "periodic" then
       blame.fail(WHO, "opts", "opts.ends: smoothing takes 'natural' (the "
@@ -38,9 +27,7 @@ function smooth.entry(resolve)
                  and ("'" .. ends .. "'") or type(ends))
     end
     if spec.knots == nil then spec.param = resolve(points, spec.param, WHO) end
-    local made, s = pcall(core.smooth, points, spec)
-    if not made then blame.raise(s) end
-    return s
+    return blame.call(core.smooth, points, spec)
   end
   return f
 end
