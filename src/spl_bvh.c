@@ -70,8 +70,6 @@
 #define BLOCK_DOUBLES(d) (GROUP_DOUBLES(d) + ARITY * REC_DOUBLES(d))
 
 
-
-
 /* spl__need with its test inline (checked per query). */
 INLINE static spl_code need (const void *p, spl_field field,
                              const char *what, spl_status *st) {
@@ -94,15 +92,33 @@ static double vnorm (const double *v, size_t d) {
 }
 
 
+/* How many groups of ARITY cnt nodes make (the last one partly full). */
+static size_t groups (size_t cnt) {
+  return cnt / ARITY + (cnt % ARITY != 0);
+}
+
+
 /* The node counts of each level for m segments, into cnt[]; the levels. */
 static int level_counts (size_t m, size_t *cnt) {
   int L = 0;
   cnt[0] = m;
   while (cnt[L] > 1) {
-    cnt[L + 1] = cnt[L] / ARITY + (cnt[L] % ARITY != 0);
+    cnt[L + 1] = groups(cnt[L]);
     L++;
   }
   return L + 1;
+}
+
+
+/* The segments first..last that node i of level L covers (last may lie
+** past the curve's last segment). */
+static void node_span (int L, size_t i, size_t *first, size_t *last) {
+  int l;
+  *first = *last = i;
+  for (l = 0; l < L; l++) {
+    *first *= ARITY;
+    *last = *last * ARITY + ARITY - 1;
+  }
 }
 
 
@@ -115,10 +131,6 @@ typedef struct layout {
   size_t step[MAX_LEVELS];   /* from one group to the next */
   int levels;
 } layout;
-
-static size_t groups (size_t cnt) {
-  return cnt / ARITY + (cnt % ARITY != 0);
-}
 
 static void layout_of (size_t m, size_t d, layout *Y) {
   int L;
@@ -212,6 +224,20 @@ static double boxes_d2 (const double *a, const double *b, size_t d) {
 }
 
 
+/* The segment o before (side 0) or after (side 1) segment k into *j,
+** across the closing point when closed; 0 if there is none. */
+static int neighbour (size_t k, size_t o, int side, size_t m, int closed,
+                      size_t *j) {
+  if (side == 0) {
+    if (k >= o) *j = k - o; else if (closed) *j = k + m - o; else return 0;
+  }
+  else {
+    if (k + o < m) *j = k + o; else if (closed) *j = k + o - m; else return 0;
+  }
+  return *j < m;  /* not on a closed curve shorter than o */
+}
+
+
 /* 1 if segments first..last all lie in the window of segment k: within
 ** w of it (around the closing point too when closed). */
 static int in_window (size_t first, size_t last, size_t k, size_t m,
@@ -227,21 +253,23 @@ static int in_window (size_t first, size_t last, size_t k, size_t m,
 }
 
 
-/* Segment k's clearance: how far its box is from the box of every segment
-** outside its window (the w segments on each side), found through the boxes built so far (a lower bound
-** of the distance between the segments, shrunk by a rounding's worth). A
-** hint's query that finds a point nearer than half of it, with the window
-** solved, needs to look no further. */
-static double clearance (const double *bvh, int closed, size_t m, size_t d,
-                         const layout *Y, size_t k, size_t w) {
+/* Segment k's clearance, squared: how near its box comes to the box of
+** any segment outside its window (the w segments on each side), found
+** through the boxes built so far (a lower bound of the distance between
+** the segments). A hint's query that finds a point nearer than half of
+** it, with the window solved, needs to look no further. */
+static double clearance2 (const double *bvh, int closed, size_t m, size_t d,
+                          const layout *Y, size_t k, size_t w) {
   struct { int L; size_t i; double d2; } stack[ARITY * MAX_LEVELS], c[ARITY];
   const double *box = bvh + box_at(Y, 0, k);
   double c2 = INFINITY;
   int sp = 0;
-  if (k + w + 1 < m)  /* a first candidate: the next outside */
-    c2 = boxes_d2(box, bvh + box_at(Y, 0, k + w + 1), d);
-  else if (k > w)
-    c2 = boxes_d2(box, bvh + box_at(Y, 0, k - w - 1), d);
+  {  /* a first candidate: the next outside (if a short closed curve
+     ** does not bring it back inside) */
+    const size_t j = k + w + 1 < m ? k + w + 1 : k > w ? k - w - 1 : k;
+    if (!in_window(j, j, k, m, closed, w))
+      c2 = boxes_d2(box, bvh + box_at(Y, 0, j), d);
+  }
   stack[sp].L = Y->levels - 1;
   stack[sp].i = 0;
   stack[sp++].d2 = 0.0;
@@ -253,13 +281,9 @@ static double clearance (const double *bvh, int closed, size_t m, size_t d,
     if (stack[sp].d2 >= c2) continue;
     if (L == 0) { c2 = stack[sp].d2; continue; }
     for (ci = ARITY * i; ci < ARITY * i + ARITY && ci < Y->cnt[L - 1]; ci++) {
-      size_t first = ci, last = ci;
+      size_t first, last;
       double d2;
-      int l;
-      for (l = 0; l < L - 1; l++) {
-        first *= ARITY;
-        last = last * ARITY + ARITY - 1;
-      }
+      node_span(L - 1, ci, &first, &last);
       if (last >= m) last = m - 1;
       if (in_window(first, last, k, m, closed, w)) continue;
       d2 = boxes_d2(box, bvh + box_at(Y, L - 1, ci), d);
@@ -275,7 +299,33 @@ static double clearance (const double *bvh, int closed, size_t m, size_t d,
       c[far] = c[y];
     }
   }
-  return sqrt(c2) * (1.0 - 1e-12);
+  return c2;
+}
+
+
+/* Segment k's two clearances into its record, from one search: outside
+** the near window they are also those of the segments exactly WINDOW
+** away (which is all the two windows differ by); shrunk by a rounding's
+** worth. */
+static void set_clearances (double *bvh, int closed, size_t m, size_t d,
+                            const layout *Y, size_t k) {
+  double *r = bvh + leaf_record(d, k);
+  const double *box = bvh + box_at(Y, 0, k);
+  const double wide = clearance2(bvh, closed, m, d, Y, k, WINDOW);
+  double near = wide;
+  size_t o;
+  int side;
+  for (o = NEAR_WINDOW + 1; o <= WINDOW; o++)
+    for (side = 0; side < 2; side++) {
+      size_t j, gap;
+      if (!neighbour(k, o, side, m, closed, &j)) continue;
+      gap = j > k ? j - k : k - j;
+      if (closed && m - gap < gap) gap = m - gap;
+      if (gap > NEAR_WINDOW)  /* not inside the near window after all */
+        near = fmin(near, boxes_d2(box, bvh + box_at(Y, 0, j), d));
+    }
+  r[REC_CLEAR(d)] = sqrt(wide) * (1.0 - 1e-12);
+  r[REC_NEAR(d)] = sqrt(near) * (1.0 - 1e-12);
 }
 
 
@@ -346,11 +396,7 @@ spl_code spl_bvh_build (const spl_spline *s, double *bvh, spl_status *st) {
         }
       }
     }
-  for (k = 0; k < m; k++) {
-    double *r = bvh + leaf_record(d, k);
-    r[REC_CLEAR(d)] = clearance(bvh, s->wrap > 0, m, d, &Y, k, WINDOW);
-    r[REC_NEAR(d)] = clearance(bvh, s->wrap > 0, m, d, &Y, k, NEAR_WINDOW);
-  }
+  for (k = 0; k < m; k++) set_clearances(bvh, s->wrap > 0, m, d, &Y, k);
   return SPL_OK;
 }
 
@@ -471,18 +517,18 @@ INLINE static double g_at (const double *a, size_t d, double u, double *dg) {
 }
 
 
-/* The point of a segment (coefficients C) nearest to q for u in [ua, ub]: *u and its
-** distance. In the segment's u-form, scaled by its largest coefficient
-** (which moves no root), a(u) = (P(u) - q) / scale and the squared
-** distance's derivative is the quintic g(u) = a(u) . a'(u). When the
-** squared distance is provably convex on [0, 1] (its second derivative
-** |a'|^2 + a . a'' bounded below by S^2 - R M2 > 0, with S a lower bound of
-** |a'|, M2 the largest |a''| and R the largest |a|), g is increasing and
-** its one root (or an end) is the minimum: Halley's method (Newton's far
-** from the root) safeguarded by bisection, from u0, finds it in a few
-** steps. Otherwise every root of g in [ua, ub] and both
-** ends are compared (spl__poly_roots misses none). Either way the result
-** is the segment's global minimum over [ua, ub]. */
+/* The point of a segment (coefficients C) nearest to q for u in [ua, ub]:
+** *u and its distance. In the segment's u-form, scaled by its largest
+** coefficient (which moves no root), a(u) = (P(u) - q) / scale and the
+** squared distance's derivative is the quintic g(u) = a(u) . a'(u). When
+** the squared distance is provably convex on [0, 1] (its second
+** derivative |a'|^2 + a . a'' bounded below by S^2 - R M2 > 0, with S a
+** lower bound of |a'|, M2 the largest |a''| and R the largest |a|), g is
+** increasing and its one root (or an end) is the minimum: Halley's method
+** (Newton's far from the root) safeguarded by bisection, from u0, finds
+** it in a few steps. Otherwise every root of g in [ua, ub] and both ends
+** are compared (spl__poly_roots misses none). Either way the result is
+** the segment's global minimum over [ua, ub]. */
 INLINE static double nearest_on (const double *C, size_t d, const double *q,
                                   double ua, double ub, double u0,
                                   double *u_best) {
@@ -674,12 +720,8 @@ static void visit_leaf (query *Q, size_t k, int prune) {
 
 /* 1 if node i of level L covers a segment of the range. */
 static int in_range (const query *Q, int L, size_t i) {
-  size_t first = i, last = i;
-  int l;
-  for (l = 0; l < L; l++) {
-    first *= ARITY;
-    last = last * ARITY + ARITY - 1;
-  }
+  size_t first, last;
+  node_span(L, i, &first, &last);
   return first <= Q->kb && last >= Q->ka;
 }
 
@@ -842,17 +884,11 @@ static spl_code start_query (query *Q, const spl_spline *s, const double *bvh,
 ** chords rule them out. */
 static void visit_neighbours (query *Q, size_t k, size_t o) {
   const size_t m = Q->s->n - 1, d = Q->d;
-  const int closed = Q->s->wrap > 0;
   int side;
   for (side = 0; side < 2; side++) {
     const double *b;
     size_t j;
-    if (side == 0) {
-      if (k >= o) j = k - o; else if (closed) j = k + m - o; else continue;
-    }
-    else {
-      if (k + o < m) j = k + o; else if (closed) j = k + o - m; else continue;
-    }
+    if (!neighbour(k, o, side, m, Q->s->wrap > 0, &j)) continue;
     b = Q->bvh + leaf_box(d, j);
     if (j < Q->ka || j > Q->kb
         || box_d2(b, b + d * ARITY, ARITY, Q->q, d) > Q->best2)
