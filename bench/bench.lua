@@ -9,17 +9,7 @@ local common = require "common"
 local N = 1000000
 local RUNS = 3
 
-local function best(f)
-  local b = math.huge
-  for _ = 1, RUNS do
-    collectgarbage()
-    collectgarbage()
-    local t = os.clock()
-    f()
-    b = math.min(b, os.clock() - t)
-  end
-  return b * 1e9 / N
-end
+local function best(f) return common.best(N, RUNS, f) end
 
 local function report(name, ours, theirs)
   if theirs then

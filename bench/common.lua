@@ -6,10 +6,13 @@
 local common = {}
 
 --- ns per call of f's m calls (f runs them all), the best of runs, CPU
--- time (a machine busy with other work stretches wall time, not this).
+-- time (a machine busy with other work stretches wall time, not this);
+-- two full collections before each (the second frees what finalizers of
+-- the first released), so no run pays for the garbage of the one before.
 function common.best(m, runs, f)
   local b = math.huge
   for _ = 1, runs do
+    collectgarbage()
     collectgarbage()
     local t = os.clock()
     f()
