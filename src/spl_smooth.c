@@ -1000,14 +1000,9 @@ spl_code spl_smooth_solve (spl_spline *s, const spl_fit_opts *opts,
     return rc;
   spl__store_recipe(s, &fo);
   if (S.per) {
-    size_t changed[2];  /* a fresh fit: every tangent is made anyway */
     if (S.n < 4)  /* fewer than 3 distinct points: said as for weights */
       return check_weights(&S, st);
-    if ((rc = spl__close_curve(SPL__POINTS(s), S.n, S.d, st)) != SPL_OK)
-      return rc;
-    if (!SPL__FIXED_KNOTS(s)
-        && (rc = spl__knots_again(s, changed, st)) != SPL_OK)
-      return rc;
+    if ((rc = spl__close_curve(s, st)) != SPL_OK) return rc;
   }
   if ((rc = check_weights(&S, st)) != SPL_OK) return rc;
   if ((rc = set_memory(&S, scratch, scratch_size, st)) != SPL_OK) return rc;

@@ -155,10 +155,12 @@ static spl_code check_opts (const spl_fit_opts *o, size_t n, size_t d,
 
 /* Periodic: the last point must equal the first. Equal within rounding
 ** (64 ulps of the largest coordinate, so that points computed as cos 2pi,
-** sin 2pi close the curve) is snapped to exactly equal. */
-spl_code spl__close_curve (double *P, size_t n, size_t d, spl_status *st) {
-  double scale = 0.0, tol;
-  size_t i, j;
+** sin 2pi close the curve) is snapped to exactly equal, and the lengths
+** made again from the snapped points (unless the knots are given). */
+spl_code spl__close_curve (spl_spline *s, spl_status *st) {
+  double *P = SPL__POINTS(s), scale = 0.0, tol;
+  const size_t n = s->n, d = s->d;
+  size_t i, j, changed[2];  /* a fresh fit: every tangent is made anyway */
   for (i = 0; i < n * d; i++)
     if (fabs(P[i]) > scale) scale = fabs(P[i]);
   tol = 64.0 * DBL_EPSILON * scale;
@@ -173,7 +175,7 @@ spl_code spl__close_curve (double *P, size_t n, size_t d, spl_status *st) {
                        "coordinate %zu", n, gap, j + 1);
   }
   memcpy(P + (n - 1) * d, P, d * sizeof(double));
-  return SPL_OK;
+  return SPL__FIXED_KNOTS(s) ? SPL_OK : spl__knots_again(s, changed, st);
 }
 
 
@@ -247,14 +249,9 @@ spl_code spl_solve (spl_spline *s, const spl_fit_opts *opts,
       != SPL_OK)
     return rc;
   spl__store_recipe(s, opts);
-  if (opts->first.kind == SPL_END_PERIODIC) {  /* snap, then lengths again */
-    size_t changed[2];  /* a fresh fit: every tangent is made anyway */
-    if ((rc = spl__close_curve(SPL__POINTS(s), n, d, st)) != SPL_OK)
-      return rc;
-    if (!SPL__FIXED_KNOTS(s)
-        && (rc = spl__knots_again(s, changed, st)) != SPL_OK)
-      return rc;
-  }
+  if (opts->first.kind == SPL_END_PERIODIC
+      && (rc = spl__close_curve(s, st)) != SPL_OK)
+    return rc;
   if (opts->rule == SPL_RULE_GIVEN) {
     memcpy(SPL__TOUT(s), opts->tangents, n * d * sizeof(double));
     memcpy(SPL__TIN(s), opts->tangents_in ? opts->tangents_in

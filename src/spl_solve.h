@@ -22,9 +22,11 @@ typedef enum spl__change {
 spl_code spl__refresh (spl_spline *s, size_t lo, size_t hi,
                        spl__change change, spl_status *st);
 
-/* Periodic ends: the last point must equal the first (within 64 ulps of
-** the largest coordinate; then it is made exactly equal). */
-spl_code spl__close_curve (double *P, size_t n, size_t d, spl_status *st);
+/* Periodic ends of a fresh fit: the last point must equal the first
+** (within 64 ulps of the largest coordinate; then it is made exactly
+** equal), and the knots are made again from the snapped points unless
+** they were given. */
+spl_code spl__close_curve (spl_spline *s, spl_status *st);
 
 /* A new block from alloc(ud, ...) (a NULL hook: realloc and free) for n
 ** points of dimension d, placed, owning itself, the points copied in; not
