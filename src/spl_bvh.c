@@ -961,10 +961,12 @@ static void finish_query (const query *Q, double *t, double *dist,
                           double *point) {
   *t = Q->bt;
   *dist = Q->best;
-  if (point != NULL) {
-    double C[4 * SPL__GEOM_MAX_D];
+  if (point != NULL) {  /* the record's coefficients, when there is one */
+    double own[4 * SPL__GEOM_MAX_D];
+    const double *C = own;
     size_t j;
-    spl__ucoeffs(Q->s, Q->bk, C, NULL);
+    if (Q->bvh != NULL) C = record(Q, Q->bk);
+    else spl__ucoeffs(Q->s, Q->bk, own, NULL);
     for (j = 0; j < Q->d; j++) point[j] = spl__ucubic(C + j, Q->d, 0, Q->bu);
   }
 }
