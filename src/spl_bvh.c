@@ -49,18 +49,31 @@
 #else
 #define INLINE inline
 #endif
+/* Before a loop over the coordinates that a query runs: unrolled, so that
+** in the copies for d = 2 and 3 (visit_leaf) it is straight-line code. At
+** -O2 GCC unrolls none of them by itself, and they are most of a query's
+** instructions. */
+#if defined(__clang__)
+#define UNROLL _Pragma("unroll 4")
+#elif defined(__GNUC__) && __GNUC__ >= 8
+#define UNROLL _Pragma("GCC unroll 4")
+#else
+#define UNROLL
+#endif
 #define WINDOW 2          /* a hint's neighbours: segments k-2 .. k+2 */
 #define NEAR_WINDOW 1     /* tried first: k-1 .. k+1 */
 
 /* A segment's record, in doubles: C_1..C_4 (4d), T_k, T_{k+1}, its stray
 ** from the chord, its clearances outside WINDOW and NEAR_WINDOW, 1 /
-** |chord|^2 (a division saved per visit). */
+** |chord|^2 (a division saved per visit), its convexity bound (the part
+** of the convexity test that does not depend on the query). */
 #define REC_T(d) (4 * (d))
 #define REC_STRAY(d) (4 * (d) + 2)
 #define REC_CLEAR(d) (4 * (d) + 3)
 #define REC_NEAR(d) (4 * (d) + 4)
 #define REC_INV(d) (4 * (d) + 5)
-#define REC_DOUBLES(d) (4 * (d) + 6)
+#define REC_CONVEX(d) (4 * (d) + 6)
+#define REC_DOUBLES(d) (4 * (d) + 7)
 
 /* A group of ARITY sibling boxes: lo_1 of each, ..., lo_d, hi_1, ...,
 ** hi_d. A box is a pointer to its lo_1 and coordinate j is at j ARITY. */
@@ -178,6 +191,7 @@ size_t spl_bvh_size (size_t n, size_t d) {
 ** rounding), computed alike when building and when querying. */
 INLINE static void chord_end (const double *C, size_t d, double *b) {
   size_t j;
+  UNROLL
   for (j = 0; j < d; j++)
     b[j] = ((C[j] + C[d + j]) + C[2 * d + j]) + C[3 * d + j];
 }
@@ -329,8 +343,44 @@ static void set_clearances (double *bvh, int closed, size_t m, size_t d,
 }
 
 
-/* What solving segment k needs of its record, its coefficients and knots
-** (all that a query without a hierarchy fills in), into r. */
+/* The convexity bound of a segment (u-form coefficients C): for a query
+** q with sum_j |C_1j - q_j| below it, the squared distance |P(u) - q|^2
+** is convex on [0, 1]. Its second derivative is 2 (|a'|^2 + a . a'') with
+** a(u) = P(u) - q, at least 2 (S^2 - R M_2) for S = |a'(1/2)| - M_2 / 2 a
+** lower bound of |a'| on [0, 1], M_2 the larger |a''| at the ends (a'' is
+** linear) and R = sum_j (|C_1j - q_j| + |C_2j| + |C_3j| + |C_4j|) a bound
+** of |a|; of these only R depends on q, and S^2 > (1 + 2e-8) R M_2 (a
+** margin for rounding) is that sum below S^2 / ((1 + 2e-8) M_2) - R_1.
+** -1 (never) when S <= 0, or when the largest of C_2..C_4 lies outside
+** 1e-64 .. 1e64: without scaling, Halley's products (g'^2 is of the
+** fourth power of a) could then leave the doubles' range. At most 1e64,
+** which keeps C_1 - q within that range too. */
+static double convex_bound (const double *C, size_t d) {
+  double m0 = 0.0, m1 = 0.0, s2 = 0.0, r1 = 0.0, big = 0.0, M2, S, kappa;
+  size_t j;
+  for (j = 0; j < d; j++) {
+    const double c2 = C[d + j], c3 = C[2 * d + j], c4 = C[3 * d + j];
+    const double w0 = 2.0 * c3, w1 = 2.0 * c3 + 6.0 * c4;  /* a''(0), a''(1) */
+    const double v = c2 + c3 + 0.75 * c4;                  /* a'(1/2) */
+    m0 += w0 * w0;
+    m1 += w1 * w1;
+    s2 += v * v;
+    r1 += fabs(c2) + fabs(c3) + fabs(c4);
+    big = fmax(big, fmax(fabs(c2), fmax(fabs(c3), fabs(c4))));
+  }
+  if (!(big >= 1e-64 && big <= 1e64)) return -1.0;
+  M2 = sqrt(fmax(m0, m1));
+  S = sqrt(s2) - 0.5 * M2;
+  if (!(S > 0.0)) return -1.0;
+  if (M2 == 0.0) return 1e64;  /* a'' = 0: the distance's square is convex */
+  kappa = S * S / ((1.0 + 2e-8) * M2) - r1;
+  return kappa < 1e64 ? kappa : 1e64;
+}
+
+
+/* What solving segment k needs of its record, its coefficients, knots
+** and convexity bound (all that a query without a hierarchy fills in),
+** into r. */
 static void solve_part (const spl_spline *s, size_t k, double *r) {
   const size_t d = s->d;
   spl__ucoeffs(s, k, r, NULL);
@@ -343,6 +393,7 @@ static void solve_part (const spl_spline *s, size_t k, double *r) {
     for (j = 0; j < d; j++) den += (b[j] - r[j]) * (b[j] - r[j]);
     r[REC_INV(d)] = den > 0.0 ? 1.0 / den : 0.0;
   }
+  r[REC_CONVEX(d)] = convex_bound(r, d);
 }
 
 
@@ -430,6 +481,7 @@ static double box_d2 (const double *lo, const double *hi, size_t stride,
                       const double *q, size_t d) {
   double s2 = 0.0;
   size_t j;
+  UNROLL
   for (j = 0; j < d; j++) {  /* max(x, 0) = (x + |x|)/2: no branch */
     const double a = lo[j * stride] - q[j], b = q[j] - hi[j * stride];
     const double g = 0.5 * ((a + fabs(a)) + (b + fabs(b)));
@@ -445,6 +497,7 @@ static void group_d2 (const double *group, const double *q, size_t d,
                       double *d2) {
   size_t j, c;
   for (c = 0; c < ARITY; c++) d2[c] = 0.0;
+  UNROLL
   for (j = 0; j < d; j++) {
     const double *lo = group + j * ARITY, *hi = group + (d + j) * ARITY;
     const double x = q[j];
@@ -465,6 +518,7 @@ INLINE static double chord_d2 (const double *C, size_t d, const double *q,
   double b[SPL__GEOM_MAX_D], num = 0.0, den = 0.0, r = 0.0, w = 0.0;
   size_t j;
   chord_end(C, d, b);
+  UNROLL
   for (j = 0; j < d; j++) {  /* as spl__to_chord, but squared */
     const double c = b[j] - C[j];
     num += c * (q[j] - C[j]);
@@ -472,6 +526,7 @@ INLINE static double chord_d2 (const double *C, size_t d, const double *q,
   }
   if (den > 0.0 && num > 0.0)  /* 1/den overflows for a chord of 1e-154 */
     w = num >= den ? 1.0 : inv < INFINITY ? num * inv : num / den;
+  UNROLL
   for (j = 0; j < d; j++) {
     const double g = C[j] + w * (b[j] - C[j]) - q[j];
     r += g * g;
@@ -485,57 +540,99 @@ INLINE static double chord_d2 (const double *C, size_t d, const double *q,
 INLINE static double distance (const double *p, const double *q, size_t d) {
   double ss = 0.0;
   size_t j;
+  UNROLL
   for (j = 0; j < d; j++) ss += (p[j] - q[j]) * (p[j] - q[j]);
   return ss > 1e-280 && ss < 1e280 ? sqrt(ss) : spl__norm(p, q, d);
 }
 
 
-/* a(u), a'(u), a''(u) of one coordinate's cubic a[0] + a[d] u + ... */
-#define CUBIC3(a, d, u, x, x1, x2) do { \
-    const double c1_ = (a)[0], c2_ = (a)[d], c3_ = (a)[2 * (d)]; \
-    const double c4_ = (a)[3 * (d)]; \
-    x = c1_ + (u) * (c2_ + (u) * (c3_ + (u) * c4_)); \
+/* a(u), a'(u), a''(u) of one coordinate's cubic c1 + a[d] u + a[2d] u^2 +
+** a[3d] u^3 (its constant term apart: the segment's, less q's). */
+#define CUBIC3(c1, a, d, u, x, x1, x2) do { \
+    const double c2_ = (a)[d], c3_ = (a)[2 * (d)], c4_ = (a)[3 * (d)]; \
+    x = (c1) + (u) * (c2_ + (u) * (c3_ + (u) * c4_)); \
     x1 = c2_ + (u) * (2.0 * c3_ + (u) * 3.0 * c4_); \
     x2 = 2.0 * c3_ + 6.0 * (u) * c4_; \
   } while (0)
 
 
 /* g(u) = a(u) . a'(u) and, if dg is not NULL, g'(u) and g''(u) into
-** dg[0..1]. */
-INLINE static double g_at (const double *a, size_t d, double u, double *dg) {
+** dg[0..1]; a's constant terms in a0[], the others in A as above. */
+INLINE static double g_at (const double *a0, const double *A, size_t d,
+                           double u, double *dg) {
   double g = 0.0, h = 0.0, h2 = 0.0;
   size_t j;
+  UNROLL
   for (j = 0; j < d; j++) {
     double x, x1, x2;
-    CUBIC3(a + j, d, u, x, x1, x2);
+    CUBIC3(a0[j], A + j, d, u, x, x1, x2);
     g += x * x1;
     h += x1 * x1 + x * x2;
-    h2 += 3.0 * x1 * x2 + 6.0 * x * a[3 * d + j];
+    h2 += 3.0 * x1 * x2 + 6.0 * x * A[3 * d + j];
   }
   if (dg) { dg[0] = h; dg[1] = h2; }
   return g;
 }
 
 
-/* The point of a segment (coefficients C) nearest to q for u in [ua, ub]:
-** *u and its distance. In the segment's u-form, scaled by its largest
-** coefficient (which moves no root), a(u) = (P(u) - q) / scale and the
-** squared distance's derivative is the quintic g(u) = a(u) . a'(u). When
-** the squared distance is provably convex on [0, 1] (its second
-** derivative |a'|^2 + a . a'' bounded below by S^2 - R M2 > 0, with S a
-** lower bound of |a'|, M2 the largest |a''| and R the largest |a|), g is
-** increasing and its one root (or an end) is the minimum: Halley's method
-** (Newton's far from the root) safeguarded by bisection, from u0, finds
-** it in a few steps. Otherwise every root of g in [ua, ub] and both ends
-** are compared (spl__poly_roots misses none). Either way the result is
-** the segment's global minimum over [ua, ub]. */
-INLINE static double nearest_on (const double *C, size_t d, const double *q,
-                                  double ua, double ub, double u0,
-                                  double *u_best) {
-  double a[4 * SPL__GEOM_MAX_D], p[SPL__GEOM_MAX_D];
-  double scale = 0.0, best = INFINITY, m0 = 0.0, m1 = 0.0, s2 = 0.0, R = 0.0;
-  double M2, S;
+/* The root of g in [ua, ub], g increasing there (the squared distance
+** convex), or the end where g does not change sign: the minimum of the
+** squared distance over [ua, ub]. Halley's method (Newton's far from the
+** root) safeguarded by bisection, from u0. */
+INLINE static double halley_on (const double *a0, const double *A, size_t d,
+                                double ua, double ub, double u0) {
+  double lo = ua, hi = ub, u, dg[2], g0 = 0.0, g1 = 0.0;
   size_t j;
+  int it;
+  if (ua == 0.0 && ub == 1.0)  /* g at the ends without Horner */
+    UNROLL
+    for (j = 0; j < d; j++) {
+      const double a1 = A[d + j], a2 = A[2 * d + j], a3 = A[3 * d + j];
+      g0 += a0[j] * a1;
+      g1 += (a0[j] + a1 + a2 + a3) * (a1 + 2.0 * a2 + 3.0 * a3);
+    }
+  else {
+    g0 = g_at(a0, A, d, ua, NULL);
+    g1 = g_at(a0, A, d, ub, NULL);
+  }
+  if (g0 >= 0.0) return ua;
+  if (g1 <= 0.0) return ub;
+  u = u0 > lo && u0 < hi ? u0 : 0.5 * (lo + hi);
+  for (it = 0; it < 100; it++) {
+    const double g = g_at(a0, A, d, u, dg);
+    double nu, den = 2.0 * dg[0] * dg[0] - g * dg[1];
+    int halley = den >= dg[0] * dg[0];  /* near the root */
+    if (g == 0.0) break;
+    if (g < 0.0) lo = u; else hi = u;
+    /* Halley's step (cubic convergence), or Newton's far from the root */
+    nu = halley ? u - 2.0 * g * dg[0] / den
+       : dg[0] > 0.0 ? u - g / dg[0] : 0.5 * (lo + hi);
+    if (!(nu > lo && nu < hi)) {  /* left the bracket */
+      nu = 0.5 * (lo + hi);
+      halley = 0;
+    }
+    /* a step of 1e-6 (Halley) or 1e-9 (Newton) leaves an error of the
+    ** order of its cube or square, below rounding */
+    if (fabs(nu - u) <= (halley ? 1e-6 : 1e-9)
+        || hi - lo <= 4.0 * DBL_EPSILON)
+      return nu;
+    u = nu;
+  }
+  return u;
+}
+
+
+/* The point of a segment (coefficients C) nearest to q for u in [ua, ub]
+** when its squared distance may not be convex: every root of the quintic
+** g(u) = a(u) . a'(u) in [ua, ub] and both ends compared (spl__poly_roots
+** misses none), with a(u) = (P(u) - q) / scale scaled by its largest
+** coefficient (which moves no root). *u and its distance. */
+static double roots_on (const double *C, size_t d, const double *q,
+                        double ua, double ub, double *u_best) {
+  double a[4 * SPL__GEOM_MAX_D], p[SPL__GEOM_MAX_D], c[6] = {0, 0, 0, 0, 0, 0};
+  double u[7], scale = 0.0, best = INFINITY;
+  size_t j;
+  int r, nr;
   for (j = 0; j < d; j++) {  /* P(u) - q = a0 + a1 u + a2 u^2 + a3 u^3 */
     a[j] = C[j] - q[j];
     a[d + j] = C[d + j];
@@ -548,94 +645,56 @@ INLINE static double nearest_on (const double *C, size_t d, const double *q,
     for (j = 0; j < d; j++) p[j] = spl__ucubic(C + j, d, 0, ua);
     return distance(p, q, d);
   }
-  if (scale < 1e-100 || scale > 1e100) {  /* keep the products finite */
+  {
     const double is = 1.0 / scale;
     for (j = 0; j < 4 * d; j++) a[j] *= is;
   }
-  for (j = 0; j < d; j++) {
-    const double w0 = 2.0 * a[2 * d + j];                       /* a''(0) */
-    const double w1 = 2.0 * a[2 * d + j] + 6.0 * a[3 * d + j];  /* a''(1) */
-    const double v = a[d + j] + a[2 * d + j] + 0.75 * a[3 * d + j];
-    m0 += w0 * w0;
-    m1 += w1 * w1;
-    s2 += v * v;  /* |a'(1/2)|^2 */
-    R += fabs(a[j]) + fabs(a[d + j]) + fabs(a[2 * d + j]) + fabs(a[3 * d + j]);
+  for (j = 0; j < d; j++) {  /* a . a', a quintic */
+    const double a0 = a[j], a1 = a[d + j], a2 = a[2 * d + j];
+    const double a3 = a[3 * d + j];
+    c[0] += a0 * a1;
+    c[1] += a1 * a1 + 2.0 * a0 * a2;
+    c[2] += 3.0 * a1 * a2 + 3.0 * a0 * a3;
+    c[3] += 2.0 * a2 * a2 + 4.0 * a1 * a3;
+    c[4] += 5.0 * a2 * a3;
+    c[5] += 3.0 * a3 * a3;
   }
-  M2 = sqrt(fmax(m0, m1));
-  S = sqrt(s2) - 0.5 * M2;
-  if (S > 0.0 && S * S > (1.0 + 1e-8) * R * M2) {  /* convex: Newton */
-    double lo = ua, hi = ub, u, dg[2], g0 = 0.0, g1 = 0.0;
-    int it;
-    if (ua == 0.0 && ub == 1.0)  /* g at the ends without Horner */
-      for (j = 0; j < d; j++) {
-        const double a0 = a[j], a1 = a[d + j], a2 = a[2 * d + j];
-        const double a3 = a[3 * d + j];
-        g0 += a0 * a1;
-        g1 += (a0 + a1 + a2 + a3) * (a1 + 2.0 * a2 + 3.0 * a3);
-      }
-    else {
-      g0 = g_at(a, d, ua, NULL);
-      g1 = g_at(a, d, ub, NULL);
-    }
-    if (g0 >= 0.0) u = ua;
-    else if (g1 <= 0.0) u = ub;
-    else {
-      u = u0 > lo && u0 < hi ? u0 : 0.5 * (lo + hi);
-      for (it = 0; it < 100; it++) {
-        const double g = g_at(a, d, u, dg);
-        double nu, den = 2.0 * dg[0] * dg[0] - g * dg[1];
-        int halley = den >= dg[0] * dg[0];  /* near the root */
-        if (g == 0.0) break;
-        if (g < 0.0) lo = u; else hi = u;
-        /* Halley's step (cubic convergence), or Newton's far from the root */
-        nu = halley ? u - 2.0 * g * dg[0] / den
-           : dg[0] > 0.0 ? u - g / dg[0] : 0.5 * (lo + hi);
-        if (!(nu > lo && nu < hi)) {  /* left the bracket */
-          nu = 0.5 * (lo + hi);
-          halley = 0;
-        }
-        /* a step of 1e-6 (Halley) or 1e-9 (Newton) leaves an error of the
-        ** order of its cube or square, below rounding */
-        if (fabs(nu - u) <= (halley ? 1e-6 : 1e-9)
-            || hi - lo <= 4.0 * DBL_EPSILON) {
-          u = nu;
-          break;
-        }
-        u = nu;
-      }
-    }
-    *u_best = u;
-    for (j = 0; j < d; j++) p[j] = spl__ucubic(C + j, d, 0, u);
-    return distance(p, q, d);
-  }
-  {
-    double c[6] = {0, 0, 0, 0, 0, 0}, u[7];
-    int r, nr;
-    if (!(scale < 1e-100 || scale > 1e100)) {  /* scaled for the quintic */
-      const double is = 1.0 / scale;
-      for (j = 0; j < 4 * d; j++) a[j] *= is;
-    }
-    for (j = 0; j < d; j++) {  /* a . a', a quintic */
-      const double a0 = a[j], a1 = a[d + j], a2 = a[2 * d + j];
-      const double a3 = a[3 * d + j];
-      c[0] += a0 * a1;
-      c[1] += a1 * a1 + 2.0 * a0 * a2;
-      c[2] += 3.0 * a1 * a2 + 3.0 * a0 * a3;
-      c[3] += 2.0 * a2 * a2 + 4.0 * a1 * a3;
-      c[4] += 5.0 * a2 * a3;
-      c[5] += 3.0 * a3 * a3;
-    }
-    u[0] = *u_best = ua;
-    u[1] = ub;
-    nr = spl__poly_roots(c, 5, ua, ub, u + 2);
-    for (r = 0; r < 2 + nr; r++) {
-      double dist;
-      for (j = 0; j < d; j++) p[j] = spl__ucubic(C + j, d, 0, u[r]);
-      dist = distance(p, q, d);
-      if (dist < best) { best = dist; *u_best = u[r]; }
-    }
+  u[0] = *u_best = ua;
+  u[1] = ub;
+  nr = spl__poly_roots(c, 5, ua, ub, u + 2);
+  for (r = 0; r < 2 + nr; r++) {
+    double dist;
+    for (j = 0; j < d; j++) p[j] = spl__ucubic(C + j, d, 0, u[r]);
+    dist = distance(p, q, d);
+    if (dist < best) { best = dist; *u_best = u[r]; }
   }
   return best;
+}
+
+
+/* The point of a segment (its record C) nearest to q for u in [ua, ub]:
+** *u and its distance, the segment's global minimum over [ua, ub]. In
+** the segment's u-form a(u) = P(u) - q, the squared distance's derivative
+** is the quintic g(u) = a(u) . a'(u). When sum_j |C_1j - q_j| is below the
+** record's convexity bound (convex_bound: q near a gently curved
+** segment, the usual case) the squared distance is convex on [0, 1], and
+** its one minimum is found by halley_on from u0 (where q projects on the
+** chord); otherwise by roots_on. */
+INLINE static double nearest_on (const double *C, size_t d, const double *q,
+                                  double ua, double ub, double u0,
+                                  double *u_best) {
+  double a0[SPL__GEOM_MAX_D], p[SPL__GEOM_MAX_D], sum = 0.0, u;
+  size_t j;
+  UNROLL
+  for (j = 0; j < d; j++) {
+    a0[j] = C[j] - q[j];
+    sum += fabs(a0[j]);
+  }
+  if (!(sum < C[REC_CONVEX(d)])) return roots_on(C, d, q, ua, ub, u_best);
+  *u_best = u = halley_on(a0, C, d, ua, ub, u0);
+  UNROLL
+  for (j = 0; j < d; j++) p[j] = spl__ucubic(C + j, d, 0, u);
+  return distance(p, q, d);
 }
 
 

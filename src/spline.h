@@ -710,7 +710,7 @@ SPL_API spl_code spl_blend (double u, double h, int order, double F[4]);
 ** segment's exact box (spl_bounds), then the union of each eight, up to
 ** one root (a tree over index ranges: a curve's neighbouring segments are
 ** neighbours in space), with a record per segment of what solving it
-** needs. spl_bvh_size(n, d) doubles (about (6.3 d + 6) n); 0 when
+** needs. spl_bvh_size(n, d) doubles (about (6.3 d + 7) n); 0 when
 ** n < 2, d < 1, d > 64 or on overflow. spl_bvh_build fills it in O(n).
 ** A hierarchy records the n and d it was built for and is refused by a
 ** spline of another shape; after any edit of the spline (a moved point

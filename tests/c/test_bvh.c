@@ -360,6 +360,65 @@ static void long_curves (void **state) {
 }
 
 
+/* Curves and queries scaled by 2^-480 .. 2^480: the same nearest points
+** (distances scaled, relative 1e-9), through the solver that needs no
+** scaling (coefficients within 1e-64 .. 1e64) and past it (the scaled
+** quintic's roots), with and without the hierarchy and a hint. */
+static void nearest_points_at_every_scale (void **state) {
+  static const int shifts[] = {-480, -240, -200, -100, 0, 100, 200, 240, 480};
+  int kind, i, sh;
+  (void)state;
+  for (kind = 2; kind < 4; kind++) {
+    curve c = random_curve(kind, 12, SPL_RULE_C2);
+    const size_t n = spl_count(c.s), d = spl_dim(c.s);
+    double p[12 * 3], qs[20][3], want[20];
+    spl_fit_opts o = spl_fit_opts_default();
+    size_t k, j;
+    for (k = 0; k < n; k++) eval_ok(c.s, spl_knots(c.s)[k], 0, p + k * d);
+    for (i = 0; i < 20; i++) {
+      double t;
+      random_query(c.s, qs[i]);
+      assert_int_equal(spl_closest_opts(c.s, c.bvh, qs[i], NULL, &t, want + i,
+                                        NULL, NULL), SPL_OK);
+    }
+    if (kind == 3) o.first.kind = o.last.kind = SPL_END_PERIODIC;
+    o.param = SPL_PARAM_CENTRIPETAL;
+    for (sh = 0; sh < (int)(sizeof shifts / sizeof shifts[0]); sh++) {
+      const double f = ldexp(1.0, shifts[sh]);
+      double sp[12 * 3], *bvh;
+      spl_spline *s;
+      for (k = 0; k < n * d; k++) sp[k] = p[k] * f;
+      s = fit_ok(sp, n, d, &o);
+      bvh = (double *)malloc(spl_bvh_size(n, d) * sizeof(double));
+      assert_non_null(bvh);
+      assert_int_equal(spl_bvh_build(s, bvh, NULL), SPL_OK);
+      for (i = 0; i < 20; i++) {
+        spl_near_opts no;
+        double q[3], t, dist, t2, dist2, pt[3];
+        for (j = 0; j < d; j++) q[j] = qs[i][j] * f;
+        assert_int_equal(spl_closest_opts(s, bvh, q, NULL, &t, &dist, pt,
+                                          NULL), SPL_OK);
+        assert_true(fabs(dist / f - want[i]) <= 1e-9 * (1.0 + want[i]));
+        assert_int_equal(spl_closest_opts(s, NULL, q, NULL, &t2, &dist2, NULL,
+                                          NULL), SPL_OK);
+        assert_true(fabs(dist2 - dist) <= 1e-14 * dist);
+        memset(&no, 0, sizeof no);
+        no.hint = &t2;
+        assert_int_equal(spl_closest_opts(s, bvh, q, &no, &t2, &dist2, NULL,
+                                          NULL), SPL_OK);
+        assert_true(fabs(dist2 - dist) <= 1e-14 * dist);
+        for (j = 0; j < d; j++) pt[j] = (pt[j] - q[j]) / f;
+        assert_near(sqrt(pt[0] * pt[0] + pt[1] * pt[1] + pt[2] * pt[2]),
+                    want[i], 1e-9 * (1.0 + want[i]));
+      }
+      free(bvh);
+      spl_free(s);
+    }
+    free_curve(&c);
+  }
+}
+
+
 /* Queries moving along a closed loop, each hinted with the answer before:
 ** the hint's shortcut (its segment, its window, its clearance) gives the
 ** unpruned answer, with and without ranges, across the closing point. */
@@ -633,6 +692,7 @@ int main (void) {
     cmocka_unit_test(figure_eight_with_a_range),
     cmocka_unit_test(the_hierarchy_follows_edits),
     cmocka_unit_test(long_curves),
+    cmocka_unit_test(nearest_points_at_every_scale),
     cmocka_unit_test(hinted_queries_on_a_loop),
     cmocka_unit_test(many_at_once),
     cmocka_unit_test(closest_refuses_bad_input),
