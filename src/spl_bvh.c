@@ -17,7 +17,7 @@
 ** children are tested in one pass over a few cache lines; and each
 ** segment has a record with what solving it needs (its u-form
 ** coefficients, its knots, how far it strays from its chord, its
-** clearance) side by side, so a query reads no array of the spline but
+** clearances, its convexity bound) side by side, so a query reads no array of the spline but
 ** the knots, to find a hint's segment.
 **
 ** A nearest-point query searches the children of a node nearest box
