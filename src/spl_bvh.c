@@ -546,6 +546,23 @@ INLINE static double distance (const double *p, const double *q, size_t d) {
 }
 
 
+/* P(u) of a segment (u-form coefficients C) into p. */
+INLINE static void point_at (const double *C, size_t d, double u, double *p) {
+  size_t j;
+  UNROLL
+  for (j = 0; j < d; j++) p[j] = spl__ucubic(C + j, d, 0, u);
+}
+
+
+/* |P(u) - q|. */
+INLINE static double distance_at (const double *C, size_t d, const double *q,
+                                  double u) {
+  double p[SPL__GEOM_MAX_D];
+  point_at(C, d, u, p);
+  return distance(p, q, d);
+}
+
+
 /* a(u), a'(u), a''(u) of one coordinate's cubic c1 + a[d] u + a[2d] u^2 +
 ** a[3d] u^3 (its constant term apart: the segment's, less q's). */
 #define CUBIC3(c1, a, d, u, x, x1, x2) do { \
@@ -629,7 +646,7 @@ INLINE static double halley_on (const double *a0, const double *A, size_t d,
 ** coefficient (which moves no root). *u and its distance. */
 static double roots_on (const double *C, size_t d, const double *q,
                         double ua, double ub, double *u_best) {
-  double a[4 * SPL__GEOM_MAX_D], p[SPL__GEOM_MAX_D], c[6] = {0, 0, 0, 0, 0, 0};
+  double a[4 * SPL__GEOM_MAX_D], c[6] = {0, 0, 0, 0, 0, 0};
   double u[7], scale = 0.0, best = INFINITY;
   size_t j;
   int r, nr;
@@ -642,8 +659,7 @@ static double roots_on (const double *C, size_t d, const double *q,
   for (j = 0; j < 4 * d; j++) if (fabs(a[j]) > scale) scale = fabs(a[j]);
   if (!(scale > 0.0) || !(scale < INFINITY)) {  /* q on a still segment */
     *u_best = ua;
-    for (j = 0; j < d; j++) p[j] = spl__ucubic(C + j, d, 0, ua);
-    return distance(p, q, d);
+    return distance_at(C, d, q, ua);
   }
   {
     const double is = 1.0 / scale;
@@ -663,9 +679,7 @@ static double roots_on (const double *C, size_t d, const double *q,
   u[1] = ub;
   nr = spl__poly_roots(c, 5, ua, ub, u + 2);
   for (r = 0; r < 2 + nr; r++) {
-    double dist;
-    for (j = 0; j < d; j++) p[j] = spl__ucubic(C + j, d, 0, u[r]);
-    dist = distance(p, q, d);
+    const double dist = distance_at(C, d, q, u[r]);
     if (dist < best) { best = dist; *u_best = u[r]; }
   }
   return best;
@@ -683,7 +697,7 @@ static double roots_on (const double *C, size_t d, const double *q,
 INLINE static double nearest_on (const double *C, size_t d, const double *q,
                                   double ua, double ub, double u0,
                                   double *u_best) {
-  double a0[SPL__GEOM_MAX_D], p[SPL__GEOM_MAX_D], sum = 0.0, u;
+  double a0[SPL__GEOM_MAX_D], sum = 0.0;
   size_t j;
   UNROLL
   for (j = 0; j < d; j++) {
@@ -691,10 +705,8 @@ INLINE static double nearest_on (const double *C, size_t d, const double *q,
     sum += fabs(a0[j]);
   }
   if (!(sum < C[REC_CONVEX(d)])) return roots_on(C, d, q, ua, ub, u_best);
-  *u_best = u = halley_on(a0, C, d, ua, ub, u0);
-  UNROLL
-  for (j = 0; j < d; j++) p[j] = spl__ucubic(C + j, d, 0, u);
-  return distance(p, q, d);
+  *u_best = halley_on(a0, C, d, ua, ub, u0);
+  return distance_at(C, d, q, *u_best);
 }
 
 
@@ -1023,10 +1035,9 @@ static void finish_query (const query *Q, double *t, double *dist,
   if (point != NULL) {  /* the record's coefficients, when there is one */
     double own[4 * SPL__GEOM_MAX_D];
     const double *C = own;
-    size_t j;
     if (Q->bvh != NULL) C = record(Q, Q->bk);
     else spl__ucoeffs(Q->s, Q->bk, own, NULL);
-    for (j = 0; j < Q->d; j++) point[j] = spl__ucubic(C + j, Q->d, 0, Q->bu);
+    point_at(C, Q->d, Q->bu, point);
   }
 }
 

@@ -67,6 +67,16 @@ static double brute (const spl_spline *s, const double *q, double a, double b,
 }
 
 
+/* A hierarchy for s, built (free it). */
+static double *built_bvh (const spl_spline *s) {
+  double *bvh = (double *)malloc(spl_bvh_size(spl_count(s), spl_dim(s))
+                                 * sizeof(double));
+  assert_non_null(bvh);
+  assert_int_equal(spl_bvh_build(s, bvh, NULL), SPL_OK);
+  return bvh;
+}
+
+
 typedef struct curve {
   spl_spline *s;
   double *bvh;
@@ -90,9 +100,7 @@ static curve random_curve (int kind, size_t n, spl_rule r) {
   o.rule = r;
   o.param = SPL_PARAM_CENTRIPETAL;
   c.s = fit_ok(p, n, d, &o);
-  c.bvh = (double *)malloc(spl_bvh_size(n, d) * sizeof(double));
-  assert_non_null(c.bvh);
-  assert_int_equal(spl_bvh_build(c.s, c.bvh, NULL), SPL_OK);
+  c.bvh = built_bvh(c.s);
   return c;
 }
 
@@ -250,9 +258,7 @@ static void figure_eight_with_a_range (void **state) {
   p[2 * (N - 1) + 1] = p[1];
   o.first.kind = o.last.kind = SPL_END_PERIODIC;
   s = fit_ok(p, N, 2, &o);
-  bvh = (double *)malloc(spl_bvh_size(N, 2) * sizeof(double));
-  assert_non_null(bvh);
-  assert_int_equal(spl_bvh_build(s, bvh, NULL), SPL_OK);
+  bvh = built_bvh(s);
   spl_domain(s, &t0, &t1);
   memset(&no, 0, sizeof no);
   no.range = range;
@@ -339,9 +345,7 @@ static void long_curves (void **state) {
     p[3 * i + 2] = 0.05 * a;
   }
   s = fit_ok(p, N, 3, NULL);
-  bvh = (double *)malloc(spl_bvh_size(N, 3) * sizeof(double));
-  assert_non_null(bvh);
-  assert_int_equal(spl_bvh_build(s, bvh, NULL), SPL_OK);
+  bvh = built_bvh(s);
   memset(&o, 0, sizeof o);
   for (i = 0; i < 300; i++) {
     double q[3], t, dist, t2, dist2;
@@ -389,9 +393,7 @@ static void nearest_points_at_every_scale (void **state) {
       spl_spline *s;
       for (k = 0; k < n * d; k++) sp[k] = p[k] * f;
       s = fit_ok(sp, n, d, &o);
-      bvh = (double *)malloc(spl_bvh_size(n, d) * sizeof(double));
-      assert_non_null(bvh);
-      assert_int_equal(spl_bvh_build(s, bvh, NULL), SPL_OK);
+      bvh = built_bvh(s);
       for (i = 0; i < 20; i++) {
         spl_near_opts no;
         double q[3], t, dist, t2, dist2, pt[3];
@@ -438,9 +440,7 @@ static void hinted_queries_on_a_loop (void **state) {
   }
   fo.first.kind = fo.last.kind = SPL_END_PERIODIC;
   s = fit_ok(p, N, 2, &fo);
-  bvh = (double *)malloc(spl_bvh_size(N, 2) * sizeof(double));
-  assert_non_null(bvh);
-  assert_int_equal(spl_bvh_build(s, bvh, NULL), SPL_OK);
+  bvh = built_bvh(s);
   spl_domain(s, &t0, &t1);
   memset(&o, 0, sizeof o);
   for (i = 0; i < 3000; i++) {
@@ -629,9 +629,7 @@ static void crossings_at_knots_planes_and_closings (void **state) {
   o.first.kind = o.last.kind = SPL_END_PERIODIC;
   o.param = SPL_PARAM_UNIFORM;
   s = fit_ok(sq, 5, 2, &o);
-  bvh = (double *)malloc(spl_bvh_size(5, 2) * sizeof(double));
-  assert_non_null(bvh);
-  assert_int_equal(spl_bvh_build(s, bvh, NULL), SPL_OK);
+  bvh = built_bvh(s);
   /* y = 0 through the closing point (0, 0) at t = 0 and t = 4: once */
   assert_int_equal(spl_crossings(s, bvh, ny, 0.0, ts, 16, &count, NULL),
                    SPL_OK);
