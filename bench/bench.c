@@ -296,9 +296,22 @@ static void closest_benches (void) {
          "near the curve, warm (hierarchy built and queried once before)\n");
   closest_pair("closest_1e5_vs_1e3", &large, 0, &small, 0);
   closest_pair("closest_hint", &moving, 1, &moving, 0);
-  free_track(&small);
   free_track(&large);
   free_track(&moving);
+  {  /* the rest of the sizes the issue names (1e4 to 1e6 points): how
+     ** the cost grows as the hierarchy outgrows the caches (1e4: 2 MB,
+     ** 1e5: 21 MB, 1e6: 207 MB), one track alive at a time */
+    static const size_t sizes[] = { 10000, 1000000 };
+    static const char *const names[] = { "closest_1e4_vs_1e3",
+                                         "closest_1e6_vs_1e3" };
+    size_t z;
+    for (z = 0; z < 2; z++) {
+      make_track(&large, sizes[z], 20000, 0);
+      closest_pair(names[z], &large, 0, &small, 0);
+      free_track(&large);
+    }
+  }
+  free_track(&small);
 }
 
 
