@@ -816,14 +816,16 @@ static spl_code check_weights (smoother *S, spl_status *st) {
   if (w != NULL) {
     S->neff = 0;
     for (i = 0; i < S->n; i++) {
-      const spl__where at = spl__at_value(SPL_FIELD_WEIGHTS, SPL_ITEM_POINT,
-                                          i, SPL_NO_COORD, w[i]);
-      snprintf(name, sizeof name, "weight %zu", i + 1);
-      if (!isfinite(w[i]))
-        return spl__fail(st, SPL_ENONFINITE, at, name, " is not finite (%g)",
-                         w[i]);
-      if (w[i] < 0.0)
+      if (!isfinite(w[i]) || w[i] < 0.0) {  /* named only when refused */
+        const spl__where at = spl__at_value(SPL_FIELD_WEIGHTS,
+                                            SPL_ITEM_POINT, i, SPL_NO_COORD,
+                                            w[i]);
+        snprintf(name, sizeof name, "weight %zu", i + 1);
+        if (!isfinite(w[i]))
+          return spl__fail(st, SPL_ENONFINITE, at, name,
+                           " is not finite (%g)", w[i]);
         return spl__fail(st, SPL_EARG, at, name, " is negative (%g)", w[i]);
+      }
       if (i < S->m && w[i] > 0.0) S->neff++;
     }
     if (S->per && w[S->n - 1] != w[0])
