@@ -102,6 +102,15 @@ extern const char *const *const lspl_fit_keys;
 extern const char *const *const lspl_smooth_keys;
 void lspl_read_opts (lua_State *L, const lspl_who *who, size_t n, size_t d,
                      spl_fit_opts *fo, const char *const keys[]);
+/* opts.key (the options table at index o) as n numbers, errors naming
+** "opts.key has <count> <items>, expected n<note>"; the array left on the
+** stack; NULL when absent. */
+const double *lspl_opt_numbers (lua_State *L, const lspl_who *who, int o,
+                                const char *key, size_t n, const char *items,
+                                const char *note);
+/* opts.key as a number into *v; 0 (and *v untouched) when absent. */
+int lspl_opt_number (lua_State *L, const lspl_who *who, int o,
+                     const char *key, double *v);
 void lspl_set_label (lua_State *L, int obj, const spl_fit_opts *fo);
 int lspl_fit_error (lua_State *L, const lspl_who *who,
                     const spl_status *st);

@@ -7,6 +7,7 @@
 ** the stack until the fit is done.
 */
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "lua_binding.h"
@@ -100,25 +101,49 @@ static void read_param (lua_State *L, const lspl_who *who, int o, size_t n,
 }
 
 
+const double *lspl_opt_numbers (lua_State *L, const lspl_who *who, int o,
+                                const char *key, size_t n, const char *items,
+                                const char *note) {
+  char name[48];
+  double *v;
+  size_t i;
+  if (lspl_rawfield(L, o, key) == LUA_TNIL) { lua_pop(L, 1); return NULL; }
+  snprintf(name, sizeof name, "opts.%s", key);
+  if (!lua_istable(L, -1))
+    lspl_argfail(L, who->opts, who->fname, "%s: array of numbers expected, "
+                 "got %s", name, luaL_typename(L, -1));
+  if (lua_rawlen(L, -1) != n)
+    lspl_argfail(L, who->opts, who->fname, "%s has %d %s, expected %d%s",
+                 name, (int)lua_rawlen(L, -1), items, (int)n, note);
+  v = lspl_scratch(L, n);
+  for (i = 0; i < n; i++)
+    v[i] = lspl_number_at(L, -2, (lua_Integer)i + 1, who->opts, who->fname,
+                          name);
+  lua_insert(L, -2);  /* the array below the table, which goes */
+  lua_pop(L, 1);
+  return v;
+}
+
+
+int lspl_opt_number (lua_State *L, const lspl_who *who, int o,
+                     const char *key, double *v) {
+  const int t = lspl_rawfield(L, o, key);
+  if (t != LUA_TNIL && t != LUA_TNUMBER)
+    lspl_argfail(L, who->opts, who->fname, "opts.%s: number expected, got %s",
+                 key, luaL_typename(L, -1));
+  if (t != LUA_TNIL) *v = (double)lua_tonumber(L, -1);
+  lua_pop(L, 1);
+  return t != LUA_TNIL;
+}
+
+
 /* opts.knots: n strictly increasing numbers (the core checks the order). */
 static void read_knots (lua_State *L, const lspl_who *who, int o, size_t n,
                         spl_fit_opts *fo) {
-  double *k;
-  size_t i;
-  if (lspl_rawfield(L, o, "knots") == LUA_TNIL) { lua_pop(L, 1); return; }
-  if (!lua_istable(L, -1))
-    lspl_argfail(L, who->opts, who->fname, "opts.knots: array of numbers expected, got %s",
-            luaL_typename(L, -1));
-  if (lua_rawlen(L, -1) != n)
-    lspl_argfail(L, who->opts, who->fname, "opts.knots has %d knots, expected %d",
-            (int)lua_rawlen(L, -1), (int)n);
-  k = lspl_scratch(L, n);
-  for (i = 0; i < n; i++)
-    k[i] = lspl_number_at(L, -2, (lua_Integer)i + 1, who->opts, who->fname, "opts.knots");
+  const double *k = lspl_opt_numbers(L, who, o, "knots", n, "knots", "");
+  if (k == NULL) return;
   fo->param = SPL_PARAM_KNOTS;
   fo->knots = k;
-  lua_insert(L, -2);
-  lua_pop(L, 1);
 }
 
 
@@ -249,15 +274,7 @@ static void read_rule (lua_State *L, const lspl_who *who, int o, size_t n,
   dst[0] = &fo->tension;
   dst[1] = &fo->continuity;
   dst[2] = &fo->bias;
-  for (i = 0; i < 3; i++) {
-    if (lspl_rawfield(L, o, tcb[i]) != LUA_TNIL) {
-      if (lua_type(L, -1) != LUA_TNUMBER)
-        lspl_argfail(L, who->opts, who->fname, "opts.%s: number expected, got %s", tcb[i],
-                luaL_typename(L, -1));
-      *dst[i] = (double)lua_tonumber(L, -1);
-    }
-    lua_pop(L, 1);
-  }
+  for (i = 0; i < 3; i++) lspl_opt_number(L, who, o, tcb[i], dst[i]);
   t = lspl_rawfield(L, o, "tangents");
   if (t == LUA_TSTRING) {
     const spl_rule r = lspl_rule_named(lua_tostring(L, -1));

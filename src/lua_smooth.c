@@ -13,54 +13,17 @@
 #include "lua_binding.h"
 
 
-/* opts.weights: n numbers (the core checks their values), or NULL. The
-** array stays on the stack below the table. */
-static const double *read_weights (lua_State *L, const lspl_who *who,
-                                   size_t n) {
-  double *w;
-  size_t i;
-  if (lspl_rawfield(L, who->opts, "weights") == LUA_TNIL) {
-    lua_pop(L, 1);
-    return NULL;
-  }
-  if (!lua_istable(L, -1))
-    lspl_argfail(L, who->opts, who->fname, "opts.weights: array of numbers "
-                 "expected, got %s", luaL_typename(L, -1));
-  if (lua_rawlen(L, -1) != n)
-    lspl_argfail(L, who->opts, who->fname, "opts.weights has %d weights, "
-                 "expected %d (one per point)", (int)lua_rawlen(L, -1),
-                 (int)n);
-  w = lspl_scratch(L, n);
-  for (i = 0; i < n; i++)
-    w[i] = lspl_number_at(L, -2, (lua_Integer)i + 1, who->opts, who->fname,
-                          "opts.weights");
-  lua_insert(L, -2);
-  lua_pop(L, 1);
-  return w;
-}
-
-
-/* opts.key: a number, or absent (0). */
-static int read_number (lua_State *L, const lspl_who *who, const char *key,
-                        double *v) {
-  const int t = lspl_rawfield(L, who->opts, key);
-  if (t != LUA_TNIL && t != LUA_TNUMBER)
-    lspl_argfail(L, who->opts, who->fname, "opts.%s: number expected, got %s",
-                 key, luaL_typename(L, -1));
-  *v = (double)lua_tonumber(L, -1);
-  lua_pop(L, 1);
-  return t != LUA_TNIL;
-}
-
-
 static void read_smooth_opts (lua_State *L, const lspl_who *who, size_t n,
                               spl_smooth_opts *so) {
   int lam, res;
   *so = spl_smooth_opts_default();
   if (lua_isnoneornil(L, who->opts)) return;
-  so->weights = read_weights(L, who, n);
-  lam = read_number(L, who, "lambda", &so->lambda);
-  res = read_number(L, who, "residual", &so->residual);
+  /* opts.weights: n numbers (the core checks their values), kept on the
+  ** stack */
+  so->weights = lspl_opt_numbers(L, who, who->opts, "weights", n, "weights",
+                                 " (one per point)");
+  lam = lspl_opt_number(L, who, who->opts, "lambda", &so->lambda);
+  res = lspl_opt_number(L, who, who->opts, "residual", &so->residual);
   if (lam && res)
     lspl_argfail(L, who->opts, who->fname, "opts.lambda and opts.residual "
                  "exclude each other (give one, or neither for GCV)");
