@@ -17,8 +17,8 @@
 ** children are tested in one pass over a few cache lines; and each
 ** segment has a record with what solving it needs (its u-form
 ** coefficients, its knots, how far it strays from its chord, its
-** clearances, its convexity bound) side by side, so a query reads no array of the spline but
-** the knots, to find a hint's segment.
+** clearances, its convexity bound) side by side, so a query reads no
+** array of the spline but the knots, to find a hint's segment.
 **
 ** A nearest-point query searches the children of a node nearest box
 ** first, skipping every one whose box is farther than the best distance
@@ -331,11 +331,10 @@ static void set_clearances (double *bvh, int closed, size_t m, size_t d,
   int side;
   for (o = NEAR_WINDOW + 1; o <= WINDOW; o++)
     for (side = 0; side < 2; side++) {
-      size_t j, gap;
-      if (!neighbour(k, o, side, m, closed, &j)) continue;
-      gap = j > k ? j - k : k - j;
-      if (closed && m - gap < gap) gap = m - gap;
-      if (gap > NEAR_WINDOW)  /* not inside the near window after all */
+      size_t j;
+      /* unless a short closed curve brings it back into the near window */
+      if (neighbour(k, o, side, m, closed, &j)
+          && !in_window(j, j, k, m, closed, NEAR_WINDOW))
         near = fmin(near, boxes_d2(box, bvh + box_at(Y, 0, j), d));
     }
   r[REC_CLEAR(d)] = sqrt(wide) * (1.0 - 1e-12);
