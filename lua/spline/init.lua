@@ -198,8 +198,8 @@ local function build(points, opts, who)
   local function knots_of()
     if not knots then
       knots = blame.call(core.knots, points,
-                        { param = spec.param, knots = spec.knots }, as,
-                        as and who.opts)
+                         { param = spec.param, knots = spec.knots }, as,
+                         as and who.opts)
     end
     return knots
   end
