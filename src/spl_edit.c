@@ -175,6 +175,11 @@ static spl_code check_insert (const spl_spline *src, size_t k,
       return spl__fail(st, SPL_EKNOTS, at, NULL,
                        "the inserted knot (%g) must lie strictly between its "
                        "neighbours' knots", knot);
+    if (!isfinite(k == 0 ? T[n - 1] - knot : knot - T[0]))
+      return spl__fail(st, SPL_EKNOTS, at, NULL,
+                       "the inserted knot (%g) would make the knots span more "
+                       "than the largest double (%g to %g)", knot,
+                       k == 0 ? knot : T[0], k == 0 ? T[n - 1] : knot);
   }
   return SPL_OK;
 }

@@ -56,6 +56,18 @@ static spl_code check_points (const double *p, size_t n, size_t d,
 }
 
 
+/* Evaluation, periodic wrapping and the smoother's scaling all use the
+** domain T_n - T_1 as a number: knots whose every segment is finite can
+** still span more than the largest double. */
+static spl_code check_domain (const double *knots, size_t n, spl_field field,
+                              spl_status *st) {
+  if (isfinite(knots[n - 1] - knots[0])) return SPL_OK;
+  return spl__fail(st, SPL_ENONFINITE, spl__at(field, SPL_ITEM_NONE, 0), NULL,
+                   "the knots span more than the largest double (%g to %g)",
+                   knots[0], knots[n - 1]);
+}
+
+
 static spl_code given_knots (const double *k, size_t n, double *knots,
                              spl_status *st) {
   size_t i;
@@ -79,7 +91,7 @@ static spl_code given_knots (const double *k, size_t n, double *knots,
                        i, k[i - 1], k[i]);
     knots[i] = k[i];
   }
-  return SPL_OK;
+  return check_domain(knots, n, SPL_FIELD_KNOTS, st);
 }
 
 
@@ -189,7 +201,7 @@ static spl_code sum_knots (const double *points, size_t n, size_t d,
     }
     before = old_next;
   }
-  return SPL_OK;
+  return check_domain(knots, n, from, st);
 }
 
 

@@ -27,7 +27,9 @@
 ** Everything is scaled first by powers of two (exact): the knots to a
 ** domain of length in [1/2, 1), the weights to at most 1, the coordinates
 ** (less the middle of their range) to at most 1; lambda scales with them
-** as lambda / (W L^3).
+** as lambda / (W L^3). Residuals and GCV are compared in those units, so
+** the same data at any scale, subnormal included, choose the same lambda
+** (docs/math.md, "Smoothing splines").
 */
 #include <float.h>
 #include <math.h>
@@ -128,9 +130,11 @@ typedef struct smoother {
   size_t neff;           /* those of nonzero weight */
   int per;
   const double *w;       /* the user's weights, or NULL */
-  double wscale;         /* 1 / W, W the power of 2 just above the weights */
-  double tscale;         /* 1 / L, L the power of 2 just above the domain */
-  double yscale;         /* the power of 2 that takes coordinates to <= 1 */
+  /* The solve sees weights, knots and coordinates times powers of 2 (as
+  ** factors: scale_by): 1 / W, W the power of 2 just above the weights;
+  ** 1 / L, L that above the domain; the one that takes coordinates to
+  ** <= 1. Residuals and GCV stay in these units until reported. */
+  double ws[2], ts[2], ys[2];
   int ew, et;            /* W = 2^ew, L = 2^et */
   double *off;           /* d offsets: the middle of each coordinate */
   double *row;           /* d doubles: a row's right-hand side */
@@ -138,11 +142,35 @@ typedef struct smoother {
   spl__lsq A;
 } smoother;
 
-/* What one lambda gives, in the caller's units. */
+/* What one lambda gives, in the solve's units (user_rss converts). */
 typedef struct outcome {
   double rss_w, rss_u;   /* weighted and unweighted residual sums */
   double dof, rdof;      /* tr A, and n - tr A summed from each 1 - A_ii */
 } outcome;
+
+
+/* 2^k as two finite factors, the second 1 unless 2^k is out of range (k
+** < -1022 when the weights, the domain or the coordinates are subnormal):
+** then x 2^k is exact where x 2^k in one factor would overflow. */
+static void set_factors (double f[2], int k) {
+  const int half = k < -1022 || k > 1023 ? k / 2 : k;
+  f[0] = ldexp(1.0, half);
+  f[1] = ldexp(1.0, k - half);
+}
+
+static double scale_by (double x, const double f[2]) {
+  return x * f[0] * f[1];
+}
+
+static double unscale_by (double x, const double f[2]) {
+  return x / f[0] / f[1];
+}
+
+/* A residual sum in the caller's units (weighted: the weights' too). */
+static double user_rss (const smoother *S, double r, int weighted) {
+  r = unscale_by(unscale_by(r, S->ys), S->ys);
+  return weighted ? unscale_by(r, S->ws) : r;
+}
 
 
 /* The scaled length of segment j (from T_j), cyclic when closed, 0 past
@@ -152,7 +180,7 @@ static double seg (const smoother *S, ptrdiff_t j) {
   const ptrdiff_t m = (ptrdiff_t)S->m;
   if (S->per) j = ((j % m) + m) % m;
   else if (j < 0 || j >= m - 1) return 0.0;
-  return (T[j + 1] - T[j]) * S->tscale;
+  return scale_by(T[j + 1] - T[j], S->ts);
 }
 
 static double weight (const smoother *S, size_t j) {
@@ -241,7 +269,7 @@ static void border_at (const smoother *S, size_t j, double b[3]) {
   if (S->per) b[2] = 1.0;
   else {
     b[0] = 1.0;
-    b[1] = (SPL__KNOTS(S->s)[j] - SPL__KNOTS(S->s)[0]) * S->tscale;
+    b[1] = scale_by(SPL__KNOTS(S->s)[j] - SPL__KNOTS(S->s)[0], S->ts);
   }
 }
 
@@ -252,8 +280,8 @@ static void data_row (smoother *S, size_t j, const knot *k, double a) {
   double b[3];
   size_t c;
   border_at(S, j, b);
-  for (c = 0; c < S->d; c++) S->row[c] = (P[c] - S->off[c]) * S->yscale;
-  add_row(S, j, a * weight(S, j) * S->wscale, k->v, 3, b, S->row);
+  for (c = 0; c < S->d; c++) S->row[c] = scale_by(P[c] - S->off[c], S->ys);
+  add_row(S, j, a * scale_by(weight(S, j), S->ws), k->v, 3, b, S->row);
 }
 
 
@@ -365,7 +393,7 @@ static spl_code solve_at (smoother *S, double lam, int want_dof, int write,
   window_at(S, 0, &W);
   for (j = 0; j < S->m; j++) {
     double *P = SPL__POINTS(S->s) + j * d, e2 = 0.0, x[5];
-    const double w = weight(S, j);
+    const double w = scale_by(weight(S, j), S->ws);
     size_t col[5], k = 0;
     knot_at(W.h, &kn);
     border_at(S, j, bv);
@@ -377,8 +405,8 @@ static spl_code solve_at (smoother *S, double lam, int want_dof, int write,
       double e;
       g = 0.0;
       for (i = 0; i < k; i++) g += x[i] * S->A.rhs[col[i] * d + c];
-      e = (P[c] - S->off[c]) * S->yscale - g;
-      g = S->off[c] + g / S->yscale;
+      e = scale_by(P[c] - S->off[c], S->ys) - g;
+      g = S->off[c] + unscale_by(g, S->ys);
       if (w > 0.0) e2 += e * e;
       if (write) P[c] = g;
     }
@@ -387,7 +415,7 @@ static spl_code solve_at (smoother *S, double lam, int want_dof, int write,
       o->rss_w += w * e2;
       if (want_dof) {
         double mag;
-        const double f = a * w * S->wscale;
+        const double f = a * w;
         const double lev = f * spl__lsq_quad(&S->A, col, x, k, &mag);
         o->dof += lev;
         o->rdof += 1.0 - lev;
@@ -414,8 +442,6 @@ static spl_code solve_at (smoother *S, double lam, int want_dof, int write,
     o->dof = fmin(fmax(o->dof, lo), n);
     o->rdof = fmin(fmax(o->rdof, 0.0), n - lo);
   }
-  o->rss_u = o->rss_u / S->yscale / S->yscale;  /* summed scaled: no */
-  o->rss_w = o->rss_w / S->yscale / S->yscale;  /* overflow on the way */
   return SPL_OK;
 }
 
@@ -431,43 +457,41 @@ static void line_at (smoother *S, int write, outcome *o) {
   size_t j, c;
   memset(mean, 0, 2 * d * sizeof(double));
   for (j = 0; j < S->m; j++) {
-    const double w = weight(S, j) * S->wscale;
+    const double w = scale_by(weight(S, j), S->ws);
     const double *P = SPL__POINTS(S->s) + j * d;
     sw += w;
-    su += w * (T[j] - T[0]) * S->tscale;
-    for (c = 0; c < d; c++) mean[c] += w * (P[c] - S->off[c]) * S->yscale;
+    su += w * scale_by(T[j] - T[0], S->ts);
+    for (c = 0; c < d; c++) mean[c] += w * scale_by(P[c] - S->off[c], S->ys);
   }
   ubar = su / sw;
   for (c = 0; c < d; c++) mean[c] /= sw;
   if (!S->per) {
     for (j = 0; j < S->m; j++) {
-      const double w = weight(S, j) * S->wscale;
-      const double u = (T[j] - T[0]) * S->tscale - ubar;
+      const double w = scale_by(weight(S, j), S->ws);
+      const double u = scale_by(T[j] - T[0], S->ts) - ubar;
       const double *P = SPL__POINTS(S->s) + j * d;
       suu += w * u * u;
       for (c = 0; c < d; c++)
-        slope[c] += w * u * ((P[c] - S->off[c]) * S->yscale - mean[c]);
+        slope[c] += w * u * (scale_by(P[c] - S->off[c], S->ys) - mean[c]);
     }
     for (c = 0; c < d; c++) slope[c] /= suu;
   }
   memset(o, 0, sizeof *o);
   for (j = 0; j < S->m; j++) {
-    const double w = weight(S, j);
-    const double u = (T[j] - T[0]) * S->tscale - ubar;
+    const double w = scale_by(weight(S, j), S->ws);
+    const double u = scale_by(T[j] - T[0], S->ts) - ubar;
     double *P = SPL__POINTS(S->s) + j * d, e2 = 0.0;
     for (c = 0; c < d; c++) {
       const double g = mean[c] + (S->per ? 0.0 : slope[c] * u);
-      const double e = (P[c] - S->off[c]) * S->yscale - g;
+      const double e = scale_by(P[c] - S->off[c], S->ys) - g;
       e2 += e * e;
-      if (write) P[c] = S->off[c] + g / S->yscale;
+      if (write) P[c] = S->off[c] + unscale_by(g, S->ys);
     }
     if (w > 0.0) {
       o->rss_u += e2;
       o->rss_w += w * e2;
     }
   }
-  o->rss_u = o->rss_u / S->yscale / S->yscale;
-  o->rss_w = o->rss_w / S->yscale / S->yscale;
   o->dof = S->per ? 1.0 : 2.0;
   o->rdof = (double)S->neff - o->dof;
 }
@@ -503,6 +527,8 @@ static spl_code outcome_at (smoother *S, double lam, int want_dof, int write,
 ** =======================================================
 */
 
+/* GCV in the solve's units: the caller's times a power of 2, so the same
+** minimiser, with no underflow for coordinates near 1e-160. */
 static double gcv_of (const smoother *S, const outcome *o) {
   return (double)S->neff * o->rss_u / (o->rdof * o->rdof);
 }
@@ -528,10 +554,10 @@ static spl_code gcv_at (smoother *S, double x, double *f, spl_status *st) {
 static void grid_ends (const smoother *S, double *lo, double *hi) {
   const double *T = SPL__KNOTS(S->s);
   const size_t nseg = S->per ? S->m : S->m - 1;
-  const double h = (T[S->n - 1] - T[0]) * S->tscale / (double)nseg;
+  const double h = scale_by(T[S->n - 1] - T[0], S->ts) / (double)nseg;
   double sw = 0.0;
   size_t j;
-  for (j = 0; j < S->m; j++) sw += weight(S, j) * S->wscale;
+  for (j = 0; j < S->m; j++) sw += scale_by(weight(S, j), S->ws);
   *lo = log(sw / (double)S->neff * h * h * h) - 2.0 * LN10;
   *hi = log(sw) + LN10;
 }
@@ -667,10 +693,10 @@ static spl_code residual_at (smoother *S, double x, double target, double *f,
 }
 
 
-/* The scaled lambda at which the weighted residual is target (0 < target
-** < that of the line): bracket it over x = log(lambda) in steps of two
-** decades, then Brent's root finder ("zeroin"). The residual grows with
-** lambda, from 0 to the line's. */
+/* The scaled lambda at which the weighted residual (in the solve's units)
+** is target (0 < target < that of the line): bracket it over x =
+** log(lambda) in steps of two decades, then Brent's root finder
+** ("zeroin"). The residual grows with lambda, from 0 to the line's. */
 static spl_code choose_residual (smoother *S, double target, double *lam,
                                  spl_status *st) {
   const double xmax = log(LAMBDA_INF), xmin = log(S->lam0);
@@ -873,9 +899,9 @@ static void set_scales (smoother *S) {
   for (j = 0; j < S->m; j++)
     if (weight(S, j) > wmax) wmax = weight(S, j);
   (void)frexp(wmax, &S->ew);
-  S->wscale = ldexp(1.0, -S->ew);
+  set_factors(S->ws, -S->ew);
   (void)frexp(T[S->n - 1] - T[0], &S->et);
-  S->tscale = ldexp(1.0, -S->et);
+  set_factors(S->ts, -S->et);
   for (c = 0; c < d; c++) lo[c] = hi[c] = P[c];
   for (j = 0; j < S->m; j++)
     for (c = 0; c < d; c++) {
@@ -888,11 +914,11 @@ static void set_scales (smoother *S) {
     if (half > ymax) ymax = half;
   }
   (void)frexp(ymax, &e);
-  S->yscale = ymax > 0.0 ? ldexp(1.0, -e) : 1.0;
+  set_factors(S->ys, ymax > 0.0 ? -e : 0);
   {
     double hmin = HUGE_VAL, wmin = HUGE_VAL;
     for (j = 0; j < S->m; j++) {
-      const double w = weight(S, j) * S->wscale;
+      const double w = scale_by(weight(S, j), S->ws);
       if (w > 0.0 && w < wmin) wmin = w;
       if ((S->per || j + 1 < S->m) && seg(S, (ptrdiff_t)j) < hmin)
         hmin = seg(S, (ptrdiff_t)j);
@@ -935,7 +961,7 @@ static spl_code set_memory (smoother *S, void *scratch, size_t bytes,
 
 static spl_code smooth (smoother *S, const spl_smooth_opts *so,
                         spl_smooth_info *info, spl_status *st) {
-  double lam;
+  double lam, target;
   outcome o;
   spl_code rc;
   switch (so->mode) {
@@ -944,17 +970,20 @@ static spl_code smooth (smoother *S, const spl_smooth_opts *so,
       break;
     case SPL_SMOOTH_RESIDUAL:
       line_at(S, 0, &o);
-      if (so->residual > o.rss_w * (1.0 + 64.0 * DBL_EPSILON))
+      target = scale_by(scale_by(scale_by(so->residual, S->ws), S->ys),
+                        S->ys);
+      if (target > o.rss_w * (1.0 + 64.0 * DBL_EPSILON))
         return spl__fail(st, SPL_EARG,
                          spl__at_value(SPL_FIELD_RESIDUAL, SPL_ITEM_NONE, 0,
                                        SPL_NO_COORD, so->residual),
                          "residual", " %g is above %g, that of the weighted "
                          "%s (the most any lambda leaves)", so->residual,
-                         o.rss_w, S->per ? "mean" : "straight line");
-      if (so->residual == 0.0) lam = 0.0;
-      else if (so->residual >= o.rss_w * (1.0 - 64.0 * DBL_EPSILON))
+                         user_rss(S, o.rss_w, 1),
+                         S->per ? "mean" : "straight line");
+      if (target == 0.0) lam = 0.0;  /* 0, or below the solve's range */
+      else if (target >= o.rss_w * (1.0 - 64.0 * DBL_EPSILON))
         lam = HUGE_VAL;  /* the line, to rounding */
-      else if ((rc = choose_residual(S, so->residual, &lam, st)) != SPL_OK)
+      else if ((rc = choose_residual(S, target, &lam, st)) != SPL_OK)
         return rc;
       break;
     default:
@@ -967,8 +996,8 @@ static spl_code smooth (smoother *S, const spl_smooth_opts *so,
                  : lam >= LAMBDA_INF ? HUGE_VAL
                  : lam < S->lam0 ? 0.0 : ldexp(lam, S->ew + 3 * S->et);
     info->dof = o.dof;
-    info->residual = o.rss_w;
-    info->gcv = lam < S->lam0 ? NAN : gcv_of(S, &o);
+    info->residual = user_rss(S, o.rss_w, 1);
+    info->gcv = lam < S->lam0 ? NAN : user_rss(S, gcv_of(S, &o), 0);
   }
   return SPL_OK;
 }

@@ -153,7 +153,8 @@ typedef enum spl_param {
   SPL_PARAM_CENTRIPETAL,   /* |P_{k+1} - P_k|^(1/2)                      */
   SPL_PARAM_POWER,         /* |P_{k+1} - P_k|^alpha, alpha >= 0          */
   SPL_PARAM_LENGTHS,       /* opts.lengths: n-1 positive lengths         */
-  SPL_PARAM_KNOTS          /* opts.knots: n strictly increasing knots    */
+  SPL_PARAM_KNOTS          /* opts.knots: n strictly increasing knots,
+                              T_n - T_1 finite (every param's knots) */
 } spl_param;
 
 /* End conditions (docs/math.md, "End rows"). Each non-cyclic one is a row
@@ -643,7 +644,9 @@ typedef struct spl_smooth_opts {
 ** nonzero weight (on a closed curve the closing point is point 1). */
 typedef struct spl_smooth_info {
   double lambda;    /* the lambda used; HUGE_VAL for the straight-line
-                       (periodic: weighted-mean) limit */
+                       (periodic: weighted-mean) limit; 0 also where it
+                       is below the doubles (it scales as w T^3: knots
+                       spanning 1e-110, say), dof then says how smooth */
   double gcv;       /* n RSS / (n - dof)^2, RSS = sum_i |P_i - S(T_i)|^2
                        unweighted; NaN (0 / 0) where the spline
                        interpolates to working precision: lambda = 0, or

@@ -78,6 +78,72 @@ static void overflow_is_an_error_not_infinity (void **state) {
 }
 
 
+/* Knots whose every segment is finite but whose domain T_n - T_1 exceeds
+** the largest double: refused by the fit, the smoother (whose GCV search
+** spans the domain) and an insertion at either end, the way a baked copy
+** with such knots is refused. */
+static void a_domain_wider_than_the_largest_double (void **state) {
+  static const double y[] = {0, 1, -1, 2};
+  static const double wide[] = {-1.5e308, -0.5e308, 0.5e308, 1.5e308};
+  static const double right[] = {-1.5e308, -0.5e308, 0.0};
+  static const double left[] = {0.0, 0.5e308, 1.5e308};
+  static const double five[] = {0, 1, -1, 2, 0};
+  static const double steps[] = {5e307, 5e307, 5e307, 5e307};
+  spl_fit_opts o = spl_fit_opts_default();
+  spl_smooth_opts so = spl_smooth_opts_default();
+  spl_smooth_info info;
+  double p[1] = {3.0};
+  spl_spline *s;
+  spl_status st;
+  (void)state;
+  o.param = SPL_PARAM_KNOTS;
+  o.knots = wide;
+  assert_fails(spl_fit(y, 4, 1, &o, NULL, NULL, &s, &st), st, SPL_ENONFINITE,
+               "the knots span more than the largest double (-1.5e+308 to "
+               "1.5e+308)");
+  assert_int_equal(st.field, SPL_FIELD_KNOTS);
+  assert_null(s);
+  assert_fails(spl_smooth(y, 4, 1, &o, &so, NULL, NULL, &s, &info, &st), st,
+               SPL_ENONFINITE, "the knots span more than the largest double");
+  assert_null(s);
+  so.mode = SPL_SMOOTH_LAMBDA;
+  so.lambda = 1.0;
+  assert_fails(spl_smooth(y, 4, 1, &o, &so, NULL, NULL, &s, &info, &st), st,
+               SPL_ENONFINITE, "the knots span more than the largest double");
+  /* summed lengths from t0 = -1.7e308: four of 5e307 end at 3e307, each
+  ** knot finite, the domain 2e308; three (1.5e308) fit */
+  o = spl_fit_opts_default();
+  o.param = SPL_PARAM_LENGTHS;
+  o.lengths = steps;
+  o.t0 = -1.7e308;
+  assert_fails(spl_fit(five, 5, 1, &o, NULL, NULL, &s, &st), st,
+               SPL_ENONFINITE, "the knots span more than the largest double "
+               "(-1.7e+308 to 3e+307)");
+  assert_int_equal(st.field, SPL_FIELD_LENGTHS);
+  s = fit_ok(five, 4, 1, &o);
+  assert_near(spl_knots(s)[3] - spl_knots(s)[0], 1.5e308, 1e-15);
+  spl_free(s);
+  /* the caller's knots, one more point at either end */
+  o = spl_fit_opts_default();
+  o.param = SPL_PARAM_KNOTS;
+  o.knots = right;
+  s = fit_ok(y, 3, 1, &o);
+  assert_fails(spl_insert(&s, 3, p, 0.5e308, NULL, &st), st, SPL_EKNOTS,
+               "the inserted knot (5e+307) would make the knots span more "
+               "than the largest double (-1.5e+308 to 5e+307)");
+  assert_int_equal(spl_count(s), 3);
+  assert_int_equal(spl_insert(&s, 3, p, 0.25e308, NULL, &st), SPL_OK);
+  spl_free(s);
+  o.knots = left;
+  s = fit_ok(y, 3, 1, &o);
+  assert_fails(spl_insert(&s, 0, p, -0.5e308, NULL, &st), st, SPL_EKNOTS,
+               "would make the knots span more than the largest double "
+               "(-5e+307 to 1.5e+308)");
+  assert_int_equal(spl_count(s), 3);
+  spl_free(s);
+}
+
+
 static void mixed_scales (void **state) {
   /* x of order 1e8 and y of order 1e-8 in one curve */
   static const double p[] = {0, 0, 1e8, 2e-8, 3e8, 1e-8, 4e8, 3e-8};
@@ -173,6 +239,7 @@ int main (void) {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(huge_tiny_and_subnormal_coordinates),
     cmocka_unit_test(overflow_is_an_error_not_infinity),
+    cmocka_unit_test(a_domain_wider_than_the_largest_double),
     cmocka_unit_test(mixed_scales),
     cmocka_unit_test(timestamps_as_knots),
     cmocka_unit_test(near_duplicate_points),

@@ -5,7 +5,8 @@
 ** interpolating spline) and lambda -> infinity (the weighted least-squares
 ** line, periodic: the weighted mean), the residual target, closed curves
 ** and rotating their start, vector data as per-coordinate smoothing, points
-** of weight 0, memory, and every bad input. References from
+** of weight 0, exactness under powers of two down to the subnormals,
+** memory, and every bad input. References from
 ** tests/tools/scipy_smoothing.py.
 */
 #include <float.h>
@@ -462,6 +463,59 @@ typedef struct counter {
   int calls, live, fail_at;
 } counter;
 
+/* The smoother works in powers of 2 of the domain, the weights and the
+** coordinates; below the normal range (a domain of 1e-310, weights of
+** 1e-318) the scales stop at 2^1023 and the data stay in range. Dyadic
+** data scale exactly, so the smoothing of 2^-1040 T, 2^-1040 P is 2^-1040
+** times the smoothing of T, P, and weights of 2^-1060 give the spline of
+** weights 1 (GCV is the same function of lambda / w), up to the tolerance
+** of GCV's search. */
+static void subnormal_domain_weights_and_points (void **state) {
+  enum { N = 40 };
+  const double tiny = ldexp(1.0, -1040);
+  double x[N], y[N], xs[N], ys[N], w[N], a[1], b[1];
+  spl_fit_opts o, os;
+  spl_smooth_opts so = spl_smooth_opts_default();
+  spl_smooth_info i1, i2, i3;
+  spl_spline *s1, *s2, *s3;
+  size_t i;
+  (void)state;
+  for (i = 0; i < N; i++) {
+    x[i] = (double)i + (double)(i % 3) / 4.0;
+    y[i] = floor(64.0 * (4.0 * sin(x[i] / 3.0)
+                         + (double)((int)(i * 37 % 17) - 8) / 16.0)) / 64.0;
+    xs[i] = x[i] * tiny;
+    ys[i] = y[i] * tiny;
+    w[i] = ldexp(1.0, -1060);
+    assert_true(xs[i] / tiny == x[i] && ys[i] / tiny == y[i]);
+  }
+  o = knots_opts(x, 0);
+  os = knots_opts(xs, 0);
+  s1 = smooth_ok(y, N, 1, &o, &so, &i1);
+  s2 = smooth_ok(ys, N, 1, &os, &so, &i2);
+  so.weights = w;
+  s3 = smooth_ok(y, N, 1, &o, &so, &i3);
+  assert_true(i1.dof > 10.0 && i1.dof < 30.0);  /* neither limit */
+  /* the same solve: GCV chose the same scaled lambda */
+  assert_true(i2.dof == i1.dof && i3.dof == i1.dof);
+  assert_true(i3.lambda == ldexp(i1.lambda, -1060));
+  assert_true(i3.gcv == i1.gcv && i3.residual == ldexp(i1.residual, -1060));
+  /* lambda scales as w T^3: 2^-3120 is below the doubles, so it reads 0;
+  ** GCV and the residual scale as P^2 and underflow too */
+  assert_true(i2.lambda == 0.0 && i2.gcv == 0.0 && i2.residual == 0.0);
+  for (i = 0; i < N; i++) {
+    eval_ok(s1, x[i], 0, a);
+    eval_ok(s2, xs[i], 0, b);
+    assert_near(b[0] / tiny, a[0], 1e-9);  /* 2^-1074: 34 bits left */
+    eval_ok(s3, x[i], 0, b);
+    assert_true(b[0] == a[0]);
+  }
+  spl_free(s1);
+  spl_free(s2);
+  spl_free(s3);
+}
+
+
 static void *count_alloc (void *ud, void *ptr, size_t osize, size_t nsize) {
   counter *c = (counter *)ud;
   (void)osize;
@@ -633,6 +687,7 @@ int main (void) {
     cmocka_unit_test(vector_is_per_coordinate),
     cmocka_unit_test(zero_weights_are_knots_only),
     cmocka_unit_test(recipe_and_placement),
+    cmocka_unit_test(subnormal_domain_weights_and_points),
     cmocka_unit_test(memory_through_the_hook),
     cmocka_unit_test(bad_input),
     cmocka_unit_test(bad_closed_input),
