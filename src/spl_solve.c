@@ -188,14 +188,17 @@ static spl_code check_tangents (const spl_spline *s, size_t lo, size_t hi,
   const double *to = SPL__TOUT(s), *ti = SPL__TIN(s);
   size_t i;
   for (i = lo * s->d; i < (hi + 1) * s->d; i++)
-    if (!isfinite(to[i]) || !isfinite(ti[i]))
+    if (!isfinite(to[i]) || !isfinite(ti[i])) {
+      const double v = isfinite(to[i]) ? ti[i] : to[i];
+      /* NaN where overflowed terms met (inf - inf): nothing to print */
       return spl__fail(st, SPL_ENONFINITE,
                        spl__at_value(SPL_FIELD_POINTS, SPL_ITEM_POINT,
-                                     i / s->d, i % s->d,
-                                     isfinite(to[i]) ? ti[i] : to[i]), NULL,
-                       "the tangent at point %zu overflows (%g): the "
+                                     i / s->d, i % s->d, v), NULL,
+                       "the tangent at point %zu overflows%s: the "
                        "coordinates are too large for these segment lengths",
-                       i / s->d + 1, isfinite(to[i]) ? ti[i] : to[i]);
+                       i / s->d + 1, isnan(v) ? "" : v > 0 ? " (to inf)"
+                                                           : " (to -inf)");
+    }
   for (i = lo > 0 ? lo - 1 : 0; i <= hi && i + 1 < s->n; i++)
     if (!spl__segment_bounded(s, i))
       return spl__fail(st, SPL_ENONFINITE,

@@ -54,6 +54,9 @@ static void overflow_is_an_error_not_infinity (void **state) {
   static const double near_max[] = {0, 1e307, -1e307};
   static const double large[] = {0, 5e305, -5e305};
   static const double far[] = {0, 0, 1e307, 0, 0, 1e307, 1e307, 1e307};
+  static const double zigzag[] = {0, 1, -1, 2, 0.5};
+  static const double steep[] = {0, 1e300, 0}, steep_t[] = {0, 1e-10, 2e-10};
+  double tight[5];
   spl_fit_opts o = spl_fit_opts_default();
   spl_spline *s;
   spl_status st;
@@ -71,6 +74,21 @@ static void overflow_is_an_error_not_infinity (void **state) {
   for (i = 0; i <= 20; i++)
     assert_true(isfinite(eval_ok(s, 0.1 * (double)i, 0, out)[0]));
   spl_free(s);
+  /* unit steps over knots 2^-1050 apart: slopes of 2^1050, which the
+  ** solve meets as inf - inf; a quotient alone is inf itself */
+  for (i = 0; i < 5; i++) tight[i] = ldexp((double)i, -1050);
+  o.param = SPL_PARAM_KNOTS;
+  o.knots = tight;
+  assert_fails(spl_fit(zigzag, 5, 1, &o, NULL, NULL, &s, &st), st,
+               SPL_ENONFINITE, "the tangent at point 1 overflows: the "
+               "coordinates are too large for these segment lengths");
+  assert_int_equal(st.index, 0);
+  o.knots = steep_t;
+  o.rule = SPL_RULE_PCHIP;
+  assert_fails(spl_fit(steep, 3, 1, &o, NULL, NULL, &s, &st), st,
+               SPL_ENONFINITE, "the tangent at point 1 overflows (to inf): ");
+  assert_true(st.value == HUGE_VAL);
+  o = spl_fit_opts_default();
   o.param = SPL_PARAM_CHORD;  /* the knots themselves overflow */
   o.t0 = 1.7e308;
   assert_fails(spl_fit(far, 4, 2, &o, NULL, NULL, &s, &st), st,
