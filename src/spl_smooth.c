@@ -187,6 +187,17 @@ static double weight (const smoother *S, size_t j) {
   return S->w ? S->w[j] : 1.0;
 }
 
+/* Point j's weight, and its knot's offset T_j - T_1, in the solve's units
+** (what every sum over the points uses once the scales are set). */
+static double scaled_weight (const smoother *S, size_t j) {
+  return scale_by(weight(S, j), S->ws);
+}
+
+static double scaled_offset (const smoother *S, size_t j) {
+  const double *T = SPL__KNOTS(S->s);
+  return scale_by(T[j] - T[0], S->ts);
+}
+
 
 /* The lengths around knot j: h[0..4] = h_{j-2} .. h_{j+2}. */
 typedef struct window {
@@ -269,7 +280,7 @@ static void border_at (const smoother *S, size_t j, double b[3]) {
   if (S->per) b[2] = 1.0;
   else {
     b[0] = 1.0;
-    b[1] = scale_by(SPL__KNOTS(S->s)[j] - SPL__KNOTS(S->s)[0], S->ts);
+    b[1] = scaled_offset(S, j);
   }
 }
 
@@ -281,7 +292,7 @@ static void data_row (smoother *S, size_t j, const knot *k, double a) {
   size_t c;
   border_at(S, j, b);
   for (c = 0; c < S->d; c++) S->row[c] = scale_by(P[c] - S->off[c], S->ys);
-  add_row(S, j, a * scale_by(weight(S, j), S->ws), k->v, 3, b, S->row);
+  add_row(S, j, a * scaled_weight(S, j), k->v, 3, b, S->row);
 }
 
 
@@ -393,7 +404,7 @@ static spl_code solve_at (smoother *S, double lam, int want_dof, int write,
   window_at(S, 0, &W);
   for (j = 0; j < S->m; j++) {
     double *P = SPL__POINTS(S->s) + j * d, e2 = 0.0, x[5];
-    const double w = scale_by(weight(S, j), S->ws);
+    const double w = scaled_weight(S, j);
     size_t col[5], k = 0;
     knot_at(W.h, &kn);
     border_at(S, j, bv);
@@ -450,25 +461,24 @@ static spl_code solve_at (smoother *S, double lam, int want_dof, int write,
 ** t (closed: the weighted mean), in scaled units. Uses the right-hand
 ** sides as scratch. */
 static void line_at (smoother *S, int write, outcome *o) {
-  const double *T = SPL__KNOTS(S->s);
   const size_t d = S->d;
   double *mean = S->A.rhs, *slope = S->A.rhs + d;
   double sw = 0.0, su = 0.0, suu = 0.0, ubar;
   size_t j, c;
   memset(mean, 0, 2 * d * sizeof(double));
   for (j = 0; j < S->m; j++) {
-    const double w = scale_by(weight(S, j), S->ws);
+    const double w = scaled_weight(S, j);
     const double *P = SPL__POINTS(S->s) + j * d;
     sw += w;
-    su += w * scale_by(T[j] - T[0], S->ts);
+    su += w * scaled_offset(S, j);
     for (c = 0; c < d; c++) mean[c] += w * scale_by(P[c] - S->off[c], S->ys);
   }
   ubar = su / sw;
   for (c = 0; c < d; c++) mean[c] /= sw;
   if (!S->per) {
     for (j = 0; j < S->m; j++) {
-      const double w = scale_by(weight(S, j), S->ws);
-      const double u = scale_by(T[j] - T[0], S->ts) - ubar;
+      const double w = scaled_weight(S, j);
+      const double u = scaled_offset(S, j) - ubar;
       const double *P = SPL__POINTS(S->s) + j * d;
       suu += w * u * u;
       for (c = 0; c < d; c++)
@@ -478,8 +488,8 @@ static void line_at (smoother *S, int write, outcome *o) {
   }
   memset(o, 0, sizeof *o);
   for (j = 0; j < S->m; j++) {
-    const double w = scale_by(weight(S, j), S->ws);
-    const double u = scale_by(T[j] - T[0], S->ts) - ubar;
+    const double w = scaled_weight(S, j);
+    const double u = scaled_offset(S, j) - ubar;
     double *P = SPL__POINTS(S->s) + j * d, e2 = 0.0;
     for (c = 0; c < d; c++) {
       const double g = mean[c] + (S->per ? 0.0 : slope[c] * u);
@@ -552,12 +562,11 @@ static spl_code gcv_at (smoother *S, double x, double *f, spl_status *st) {
 ** smoothed at all (w h^3 for the mean spacing h) to far above that at
 ** which the curve is straight (the sum of the weights). */
 static void grid_ends (const smoother *S, double *lo, double *hi) {
-  const double *T = SPL__KNOTS(S->s);
   const size_t nseg = S->per ? S->m : S->m - 1;
-  const double h = scale_by(T[S->n - 1] - T[0], S->ts) / (double)nseg;
+  const double h = scaled_offset(S, S->n - 1) / (double)nseg;
   double sw = 0.0;
   size_t j;
-  for (j = 0; j < S->m; j++) sw += scale_by(weight(S, j), S->ws);
+  for (j = 0; j < S->m; j++) sw += scaled_weight(S, j);
   *lo = log(sw / (double)S->neff * h * h * h) - 2.0 * LN10;
   *hi = log(sw) + LN10;
 }
@@ -918,7 +927,7 @@ static void set_scales (smoother *S) {
   {
     double hmin = HUGE_VAL, wmin = HUGE_VAL;
     for (j = 0; j < S->m; j++) {
-      const double w = scale_by(weight(S, j), S->ws);
+      const double w = scaled_weight(S, j);
       if (w > 0.0 && w < wmin) wmin = w;
       if ((S->per || j + 1 < S->m) && seg(S, (ptrdiff_t)j) < hmin)
         hmin = seg(S, (ptrdiff_t)j);
