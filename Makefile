@@ -51,9 +51,12 @@ TEST_PKGS = gcc g++ make pkg-config lua5.4 liblua5.4-dev libcmocka-dev \
 DEMO_PKGS = gcc make lua5.4 liblua5.4-dev
 
 B = build
-CORE_SRC = $(wildcard src/spl_*.c)
-CORE_OBJ = $(CORE_SRC:src/%.c=$(B)/obj/%.o)
-CORE_HDR = src/spline.h $(wildcard src/spl_*.h)
+# The two halves: the core (src/core, no Lua) and the binding (src/lua);
+# what uses only the core is built with -Isrc/core alone.
+INC = -Isrc/core -Isrc/lua
+CORE_SRC = $(wildcard src/core/spl_*.c)
+CORE_OBJ = $(CORE_SRC:src/core/%.c=$(B)/obj/%.o)
+CORE_HDR = $(wildcard src/core/*.h)
 C_TESTS = scipy identities eval errors memory blend rules edit index numbers \
           threads big geometry attach semantics null energy length bvh frames \
           tess paths smooth
@@ -72,20 +75,21 @@ lib: $(B)/libspline.a $(B)/libspline.so
 module: $(B)/spline/core.so
 hostlib: $(B)/lib$(LUALIB).a $(B)/lib$(LUALIB).so
 
-$(B)/obj/%.o: src/%.c $(CORE_HDR)
+$(B)/obj/spl_%.o: src/core/spl_%.c $(CORE_HDR)
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) -c $< -o $@
 
 # The binding's files are the only ones that see a Lua header.
-LUA_SRC = $(wildcard src/lua_*.c)
+LUA_SRC = $(wildcard src/lua/lua_*.c)
+LUA_HDR = $(wildcard src/lua/*.h)
 LUA_MODS = $(wildcard lua/spline/*.lua)
 CLI_MODS = $(wildcard lua/spline/cli/*.lua)
-LUA_OBJ = $(LUA_SRC:src/%.c=$(B)/obj/%.o)
+DRAW_MODS = $(wildcard lua/spline/draw/*.lua)
+LUA_OBJ = $(LUA_SRC:src/lua/%.c=$(B)/obj/%.o)
 
-$(B)/obj/lua_%.o: src/lua_%.c src/lua_binding.h src/lua_compat.h src/spline.h \
-                  src/spline_lua.h
+$(B)/obj/lua_%.o: src/lua/lua_%.c $(LUA_HDR) src/core/spline.h
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) -I$(LUA_INCDIR) -c $< -o $@
+	$(CC) $(ALL_CFLAGS) -Isrc/core -I$(LUA_INCDIR) -c $< -o $@
 
 $(B)/libspline.a: $(CORE_OBJ)
 	@rm -f $@
@@ -99,7 +103,7 @@ $(B)/spline/core.so: $(LUA_OBJ) $(CORE_OBJ)
 	@mkdir -p $(@D)
 	$(CC) $(LIBFLAG) $^ -lm -o $@
 
-# The binding as a library for C hosts (src/spline_lua.h, pkg-config
+# The binding as a library for C hosts (src/lua/spline_lua.h, pkg-config
 # spline-lua5.4): the module's objects on the shared core; Lua is the
 # host's own.
 
@@ -112,23 +116,25 @@ $(B)/lib$(LUALIB).so: $(LUA_OBJ) $(B)/libspline.so
 	  -l:libspline.so -lm -o $@
 
 $(B)/test_%: tests/c/test_%.c tests/c/helpers.h tests/c/scipy_ref.h tests/c/scipy_rules.h tests/c/scipy_geom.h tests/c/scipy_smooth.h $(B)/libspline.a
-	$(CC) $(ALL_CFLAGS) -Isrc $< $(B)/libspline.a -lcmocka -lm -lpthread -o $@
+	$(CC) $(ALL_CFLAGS) -Isrc/core $< $(B)/libspline.a -lcmocka -lm -lpthread -o $@
 
 # The module under a failing allocator, in a C host (tests/c/test_lua_oom.c).
-$(B)/test_lua_oom: tests/c/test_lua_oom.c tests/c/helpers.h src/spline_lua.h \
+$(B)/test_lua_oom: tests/c/test_lua_oom.c tests/c/helpers.h src/lua/spline_lua.h \
                    $(LUA_OBJ) $(B)/libspline.a
-	$(CC) $(ALL_CFLAGS) -Isrc -I$(LUA_INCDIR) $< $(LUA_OBJ) $(B)/libspline.a \
+	$(CC) $(ALL_CFLAGS) $(INC) -I$(LUA_INCDIR) $< $(LUA_OBJ) $(B)/libspline.a \
 	  -llua$(LUA_VERSION) -lcmocka -lm -o $@
 
-# The host API (src/spline_lua.h), linked as a host links it.
-$(B)/test_lua_host: tests/c/test_lua_host.c tests/c/helpers.h src/spline_lua.h \
+# The host API (src/lua/spline_lua.h), linked as a host links it.
+$(B)/test_lua_host: tests/c/test_lua_host.c tests/c/helpers.h src/lua/spline_lua.h \
                     $(B)/lib$(LUALIB).a $(B)/libspline.a
-	$(CC) $(ALL_CFLAGS) -Isrc -I$(LUA_INCDIR) $< $(B)/lib$(LUALIB).a \
+	$(CC) $(ALL_CFLAGS) $(INC) -I$(LUA_INCDIR) $< $(B)/lib$(LUALIB).a \
 	  $(B)/libspline.a -llua$(LUA_VERSION) -lcmocka -lm -o $@
 
-# The layers (src/LAYERS): every object's dependencies run down them.
+# The layers (src/LAYERS), per part: every object's dependencies run down
+# them; the core alone, then the binding on top of it.
 layers-check: $(CORE_OBJ) $(LUA_OBJ)
-	@sh tools/check-layers.sh src/LAYERS $(CORE_OBJ) $(LUA_OBJ)
+	@LAYERS_PART=core sh tools/check-layers.sh src/LAYERS $(CORE_OBJ)
+	@LAYERS_PART=lua sh tools/check-layers.sh src/LAYERS $(CORE_OBJ) $(LUA_OBJ)
 
 # An evaluate-only program linked from the evaluation layers alone: a block
 # baked by the whole library must evaluate the same, bit for bit.
@@ -137,10 +143,10 @@ EVAL_ONLY_OBJ = $(addprefix $(B)/obj/,spl_status.o spl_kinds.o spl_block.o \
                   spl_segment.o spl_index.o spl_eval.o spl_attach.o)
 
 $(B)/eval_only: tests/c/eval_only.c $(EVAL_ONLY_OBJ)
-	$(CC) $(ALL_CFLAGS) -Isrc $< $(EVAL_ONLY_OBJ) -lm -o $@
+	$(CC) $(ALL_CFLAGS) -Isrc/core $< $(EVAL_ONLY_OBJ) -lm -o $@
 
 $(B)/bake: tests/c/bake.c $(B)/libspline.a
-	$(CC) $(ALL_CFLAGS) -Isrc $< $(B)/libspline.a -lm -o $@
+	$(CC) $(ALL_CFLAGS) -Isrc/core $< $(B)/libspline.a -lm -o $@
 
 eval-only-check: $(B)/eval_only $(B)/bake
 	@./$(B)/bake $(B)/baked.block $(B)/baked.values
@@ -177,7 +183,7 @@ test-lua: module
 # The rockspec, built offline from a copy of the sources (luarocks' builtin
 # backend compiles in place) into a scratch tree, then required from there.
 test-rock:
-	@for f in $(CORE_SRC) $(LUA_SRC) $(LUA_MODS) $(CLI_MODS) bin/spline; do \
+	@for f in $(CORE_SRC) $(LUA_SRC) $(LUA_MODS) $(CLI_MODS) $(DRAW_MODS) bin/spline; do \
 	  grep -q "\"$$f\"" rockspec/spline-scm-1.rockspec \
 	    || { echo "rockspec: $$f is not listed"; exit 1; }; done
 	@rm -rf $(B)/rocksrc $(B)/rocktree && mkdir -p $(B)/rocksrc
@@ -199,10 +205,9 @@ LUAJIT ?= luajit
 LUAJIT_INCDIR ?= /usr/include/luajit-2.1
 JIT_PKGS = luajit libluajit-5.1-dev
 
-$(B)/jit/spline/core.so: $(LUA_SRC) $(CORE_SRC) $(CORE_HDR) src/lua_binding.h \
-                         src/lua_compat.h src/spline_lua.h
+$(B)/jit/spline/core.so: $(LUA_SRC) $(CORE_SRC) $(CORE_HDR) $(LUA_HDR)
 	@mkdir -p $(@D)
-	$(CC) -std=c99 $(CWARNS) $(CFLAGS) -fPIC $(LIBFLAG) -Isrc \
+	$(CC) -std=c99 $(CWARNS) $(CFLAGS) -fPIC $(LIBFLAG) $(INC) \
 	  -I$(LUAJIT_INCDIR) $(LUA_SRC) $(CORE_SRC) -lm -o $@
 
 # The LÖVE example (examples/love) on the LuaJIT module: `make love` runs
@@ -223,7 +228,7 @@ test-love: $(B)/jit/spline/core.so
 	  --selftest $(CURDIR)/$(B)/love/selftest.png
 
 # make test-compat: the module built against Lua 5.3, 5.1 and LuaJIT 2.1
-# (src/lua_compat.h), and the busted specs under each.
+# (src/lua/lua_compat.h), and the busted specs under each.
 COMPAT_PKGS = lua5.3 liblua5.3-dev lua5.1 liblua5.1-0-dev luajit \
               libluajit-5.1-dev lua-busted
 COMPAT = 5.3:lua5.3:/usr/include/lua5.3 5.1:lua5.1:/usr/include/lua5.1 \
@@ -234,7 +239,7 @@ test-compat:
 	@for c in $(COMPAT); do \
 	  v=$${c%%:*}; rest=$${c#*:}; lua=$${rest%%:*}; inc=$${rest#*:}; \
 	  mkdir -p $(B)/compat-$$v/spline; \
-	  $(CC) -std=c99 $(CWARNS) -O2 -fPIC $(LIBFLAG) -Isrc -I$$inc \
+	  $(CC) -std=c99 $(CWARNS) -O2 -fPIC $(LIBFLAG) $(INC) -I$$inc \
 	    $(LUA_SRC) $(CORE_SRC) -lm -o $(B)/compat-$$v/spline/core.so || exit 1; \
 	done
 	@sh tools/run-tests.sh $(foreach c,$(COMPAT),"$(word 2,$(subst :, ,$(c))) -e 'print(\"compat: \" .. (jit and jit.version or _VERSION))' && $(BUSTED) --lua=$(word 2,$(subst :, ,$(c))) --cpath='./$(B)/compat-$(word 1,$(subst :, ,$(c)))/?.so' tests/spec")
@@ -295,7 +300,7 @@ fuzz:
 	@sh tools/ensure-deps.sh clang libclang-rt-14-dev
 	@mkdir -p $(B)/fuzz-corpus
 	$(FUZZ_CC) -std=c99 -g -O1 -fsanitize=fuzzer,address,undefined \
-	  -fno-sanitize-recover=all -Isrc fuzz/fuzz_spline.c $(CORE_SRC) -lm \
+	  -fno-sanitize-recover=all -Isrc/core fuzz/fuzz_spline.c $(CORE_SRC) -lm \
 	  -o $(B)/fuzz_spline
 	@cp fuzz/corpus/* $(B)/fuzz-corpus/
 	./$(B)/fuzz_spline -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 \
@@ -327,16 +332,16 @@ run-demo: all $(B)/quickstart_c
 	@./$(B)/quickstart_c
 
 $(B)/quickstart_c: examples/quickstart.c $(B)/libspline.a
-	$(CC) $(ALL_CFLAGS) -Isrc $< $(B)/libspline.a -lm -o $@
+	$(CC) $(ALL_CFLAGS) -Isrc/core $< $(B)/libspline.a -lm -o $@
 
 # The embedding example: Lua and the binding (the host library) linked in
 # statically; the host evaluates the script's spline in C and checks its
 # values against the script's.
 LUA_STATIC ?= /usr/lib/x86_64-linux-gnu/liblua$(LUA_VERSION).a
 
-$(B)/embed_host: examples/embed/host.c src/spline_lua.h $(B)/lib$(LUALIB).a \
+$(B)/embed_host: examples/embed/host.c src/lua/spline_lua.h $(B)/lib$(LUALIB).a \
                  $(B)/libspline.a
-	$(CC) $(ALL_CFLAGS) -Isrc -I$(LUA_INCDIR) $< $(B)/lib$(LUALIB).a \
+	$(CC) $(ALL_CFLAGS) $(INC) -I$(LUA_INCDIR) $< $(B)/lib$(LUALIB).a \
 	  $(B)/libspline.a $(LUA_STATIC) -lm -ldl -o $@
 
 embed: $(B)/embed_host
@@ -371,11 +376,11 @@ pictures: module
 # benchmark only; without it the GSL columns say "skipped".
 bench: lib
 	@if [ -f /usr/include/gsl/gsl_spline.h ]; then \
-	  $(CC) -std=c99 -O2 -DHAVE_GSL -Isrc bench/bench.c $(B)/libspline.a \
+	  $(CC) -std=c99 -O2 -DHAVE_GSL -Isrc/core bench/bench.c $(B)/libspline.a \
 	    -lgsl -lgslcblas -lm -o $(B)/bench; \
 	else \
 	  echo "bench: libgsl-dev not installed (apt-get install libgsl-dev)"; \
-	  $(CC) -std=c99 -O2 -Isrc bench/bench.c $(B)/libspline.a -lm \
+	  $(CC) -std=c99 -O2 -Isrc/core bench/bench.c $(B)/libspline.a -lm \
 	    -o $(B)/bench; \
 	fi
 	@./$(B)/bench
@@ -386,7 +391,7 @@ bench: lib
 # and LuaJIT's FFI path against plain Lua compiled by the same LuaJIT.
 bench-lua: module $(B)/jit/spline/core.so
 	@mkdir -p $(B)/benchlua
-	@$(CC) -std=c99 $(CWARNS) -O2 -fPIC $(LIBFLAG) -Isrc -I$(LUA_INCDIR) \
+	@$(CC) -std=c99 $(CWARNS) -O2 -fPIC $(LIBFLAG) $(INC) -I$(LUA_INCDIR) \
 	  bench/floor.c -ldl -o $(B)/benchlua/floor.so
 	@$(LUA) bench/bench.lua
 	@$(LUAJIT) bench/jit.lua
@@ -395,7 +400,7 @@ bench-lua: module $(B)/jit/spline/core.so
 
 PC_SUBST = -e 's|@PREFIX@|$(PREFIX)|' -e 's|@LIBDIR@|$(LIBDIR)|' \
   -e 's|@INCDIR@|$(INCDIR)|' -e 's|@LUA_VERSION@|$(LUA_VERSION)|g' \
-  -e "s|@VERSION@|$$(sed -n 's/^\#define SPL_VERSION \"\(.*\)\"/\1/p' src/spline.h)|"
+  -e "s|@VERSION@|$$(sed -n 's/^\#define SPL_VERSION \"\(.*\)\"/\1/p' src/core/spline.h)|"
 
 install: all
 	install -d $(DESTDIR)$(LIBDIR)/pkgconfig
@@ -407,8 +412,8 @@ install: all
 	install -m 644 $(B)/libspline.a $(DESTDIR)$(LIBDIR)/libspline.a
 	install -m 755 $(B)/libspline.so $(DESTDIR)$(LIBDIR)/libspline.so.0
 	ln -sf libspline.so.0 $(DESTDIR)$(LIBDIR)/libspline.so
-	install -m 644 src/spline.h $(DESTDIR)$(INCDIR)/spline.h
-	install -m 644 src/spline_lua.h $(DESTDIR)$(INCDIR)/spline_lua.h
+	install -m 644 src/core/spline.h $(DESTDIR)$(INCDIR)/spline.h
+	install -m 644 src/lua/spline_lua.h $(DESTDIR)$(INCDIR)/spline_lua.h
 	install -m 644 $(B)/lib$(LUALIB).a $(DESTDIR)$(LIBDIR)/lib$(LUALIB).a
 	install -m 755 $(B)/lib$(LUALIB).so $(DESTDIR)$(LIBDIR)/lib$(LUALIB).so.0
 	ln -sf lib$(LUALIB).so.0 $(DESTDIR)$(LIBDIR)/lib$(LUALIB).so
@@ -416,6 +421,8 @@ install: all
 	install -m 644 $(LUA_MODS) $(DESTDIR)$(LUA_MODDIR)/spline/
 	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(LUA_MODDIR)/spline/cli
 	install -m 644 $(CLI_MODS) $(DESTDIR)$(LUA_MODDIR)/spline/cli/
+	install -d $(DESTDIR)$(LUA_MODDIR)/spline/draw
+	install -m 644 $(DRAW_MODS) $(DESTDIR)$(LUA_MODDIR)/spline/draw/
 	install -m 755 bin/spline $(DESTDIR)$(BINDIR)/spline
 
 uninstall:
@@ -428,6 +435,7 @@ uninstall:
 	  $(DESTDIR)$(LUA_CMODDIR)/spline/core.so \
 	  $(LUA_MODS:lua/spline/%=$(DESTDIR)$(LUA_MODDIR)/spline/%) \
 	  $(CLI_MODS:lua/spline/cli/%=$(DESTDIR)$(LUA_MODDIR)/spline/cli/%) \
+	  $(DRAW_MODS:lua/spline/draw/%=$(DESTDIR)$(LUA_MODDIR)/spline/draw/%) \
 	  $(DESTDIR)$(BINDIR)/spline
 
 clean:

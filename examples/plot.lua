@@ -1,13 +1,13 @@
 -- plot.lua: SVG pictures (no dependency) of the same points under
 -- different parameterisations, end conditions and tangent rules, with
--- knots marked and tangents drawn as arrows, drawn by lua/spline/svg.lua
+-- knots marked and tangents drawn as arrows, drawn by lua/spline/draw/svg.lua
 -- (the drawing code the `spline` command uses too). Writes
 -- docs/img/*.svg; `rsvg-convert` (Debian's librsvg2-bin) turns them into
 -- the PNGs the README shows.
 --   LUA_PATH="./lua/?.lua;./lua/?/init.lua" LUA_CPATH="./build/?.so" \
 --     lua5.4 examples/plot.lua [dir]
 local spline = require "spline"
-local svg = require "spline.svg"
+local svg = require "spline.draw.svg"
 
 local dir = arg and arg[1] or "docs/img"
 

@@ -1,5 +1,5 @@
 /* quickstart.c: fit a 2-D path in C, evaluate it, and say why a bad input
-** fails. Build: make demo (or cc -Isrc examples/quickstart.c
+** fails. Build: make demo (or cc -Isrc/core examples/quickstart.c
 ** build/libspline.a -lm). */
 #include <stdio.h>
 

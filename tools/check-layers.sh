@@ -3,7 +3,8 @@
 # undefined symbol of one that another defines, read with nm) must run
 # down the layers that LAYERS declares; none may run sideways or up, and
 # none may close a cycle. Prints each offending dependency with the
-# symbols behind it, then "layers: N passed, M failed".
+# symbols behind it, then "layers: N passed, M failed" (with LAYERS_PART
+# set, "layers (PART): ...", naming the part of src/LAYERS checked).
 layers=$1
 shift
 tmp=$(mktemp -d)
@@ -14,7 +15,7 @@ for o in "$@"; do
     >>"$tmp/defs"
   nm -u "$o" | awk -v f="$b" '{ print $NF, f }' >>"$tmp/uses"
 done
-awk -v layers="$layers" -v verbose="${VERBOSE:-}" '
+awk -v layers="$layers" -v verbose="${VERBOSE:-}" -v part="${LAYERS_PART:+ ($LAYERS_PART)}" '
   BEGIN {
     while ((getline line < layers) > 0) {
       if (line ~ /^#/ || line !~ /:/) continue
@@ -53,7 +54,7 @@ awk -v layers="$layers" -v verbose="${VERBOSE:-}" '
       start = from[i]
       if (state[start] == "") visit(start)
     }
-    printf "layers: %d passed, %d failed\n", bad + cycles ? 0 : 1, bad + cycles ? 1 : 0
+    printf "layers%s: %d passed, %d failed\n", part, bad + cycles ? 0 : 1, bad + cycles ? 1 : 0
     exit (bad + cycles) ? 1 : 0
   }
   function visit(v,    k, m, nb, w) {

@@ -13,6 +13,6 @@ awk '/^```c$/ { on = 1; next } /^```$/ { on = 0 } on' README.md > $out.body
   echo '  return 0;'
   echo '}'
 } > $out.c
-$1 $2 -Isrc $out.c $3 -lm -o $out
+$1 $2 -Isrc/core $out.c $3 -lm -o $out
 ./$out
 echo "readme C example: 1 passed, 0 failed"

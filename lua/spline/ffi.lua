@@ -22,7 +22,7 @@ local function fail(who, arg, msg, ...)
 end
 
 -- What this file reads of the module, under names of its own. The object
--- is src/lua_binding.h's lspline; an array is lspl_array's header.
+-- is src/lua/lua_binding.h's lspline; an array is lspl_array's header.
 local CDEF = [[
 typedef struct spline_ffi_object {
   void *s;

@@ -1,6 +1,6 @@
 --- The Frenet frame at a point (d = 3). Rotation-minimising frames along
 -- the curve, with roll, up and closing, are the C methods s:frames and
--- s:frame (src/spl_frames.c, src/lua_rail.c).
+-- s:frame (src/core/spl_frames.c, src/lua/lua_rail.c).
 local blame = require "spline.blame"
 
 local frames = {}

@@ -12,7 +12,7 @@ local frames = require "spline.frames"
 local recipe = require "spline.recipe"
 local edit = require "spline.edit"
 local blame = require "spline.blame"
-local by_length = require "spline.view"
+local by_length = require "spline.by_length"
 local smooth = require "spline.smooth"
 
 local spline = {

@@ -1,6 +1,6 @@
 /*
 ** test_length.c -- arc length against truths computed here, apart from
-** src/spl_length.c: in 1-D the exact total variation (|x| differences
+** src/core/spl_length.c: in 1-D the exact total variation (|x| differences
 ** between the roots of x', found by the quadratic formula from
 ** spl_coeffs), in d >= 2 composite Gauss-Legendre in long double, split
 ** where the speed has extrema (roots found here by isolation and

@@ -6,7 +6,7 @@
 -- get it), and that bad data and bad options give the documented
 -- messages and exit statuses.
 local spline = require "spline"
-local graph = require "spline.graph"
+local graph = require "spline.draw.graph"
 local support = require "support"
 local near = support.near
 

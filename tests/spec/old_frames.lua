@@ -1,5 +1,5 @@
 --- The reference for the specs: the Lua implementation of s:frames that
--- the C one (src/spl_frames.c) replaced, kept as it was (lua/spline/
+-- the C one (src/core/spl_frames.c) replaced, kept as it was (lua/spline/
 -- frames.lua before issue 13), so that rail_spec.lua can check that the
 -- frames are the same within 1e-12 where the options are the same.
 -- Rotation-minimising frames by double reflection (W. Wang, B. Juttler,

@@ -4,7 +4,7 @@
 -- command's (fail.data at the data's line for the points, fail.usage
 -- naming the flag for the options).
 local spline = require "spline"
-local svg = require "spline.svg"
+local svg = require "spline.draw.svg"
 local fail = require "spline.cli.fail"
 local data = require "spline.cli.data"
 local fitopts = require "spline.cli.fitopts"

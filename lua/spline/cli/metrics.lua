@@ -1,7 +1,7 @@
 --- The metrics of one fit, for comparing variants: every one comes from
 -- the module's own methods (C), but the largest turn, which is a loop
 -- over samples the module evaluates. A 1-D spline y(t) is measured as its
--- graph (t, y(t)) (lua/spline/graph.lua), whose energy is its own.
+-- graph (t, y(t)) (lua/spline/draw/graph.lua), whose energy is its own.
 --   length          the arc length (s:length)
 --   energy          the bending energy, integral of |P''(t)|^2 dt (s:energy)
 --   max_curvature   the largest curvature (s:max_curvature, located to
@@ -15,7 +15,7 @@
 --                   segment, evenly in t, every knot included (on a closed
 --                   curve also across the joint)
 local spline = require "spline"
-local graph = require "spline.graph"
+local graph = require "spline.draw.graph"
 
 local metrics = {}
 

@@ -4,7 +4,7 @@
 -- a straight line with its own slope), so the 2-D curve with the same
 -- knots and these tangents is the graph itself: its length, bounds,
 -- curvature and flattening are the graph's, from the module's own
--- methods. Used by the drawing code (lua/spline/svg.lua) and the command
+-- methods. Used by the drawing code (lua/spline/draw/svg.lua) and the command
 -- line's metrics.
 local graph = {}
 

@@ -13,7 +13,7 @@
 --     panels = { { title = { "line 1", "line 2" },
 --                  curves = { { spline = s, label = "c2", points = true,
 --                               arrows = 20, knots = true } } } } }
-local graph = require "spline.graph"
+local graph = require "spline.draw.graph"
 
 local svg = {}
 
