@@ -1,8 +1,8 @@
 /*
 ** spl_bvh.c -- a bounding-volume hierarchy over a spline's segments, the
 ** nearest point through it (with a range and a hint), many nearest points,
-** plane crossings; and the older box-list API (spl_boxes, spl_closest)
-** on the same segment solver.
+** plane crossings; and the box list (spl_boxes) that spl_closest, the
+** short form of the same query, prunes with.
 **
 ** The hierarchy is a tree over index ranges: level 0 has a node per
 ** segment (its exact box), level L + 1 one per ARITY nodes of level L
@@ -727,6 +727,7 @@ static double u_in (const double *T, double t) {
 typedef struct query {
   const spl_spline *s;
   const double *bvh, *q;
+  const double *boxes;         /* spl_boxes' list, without a hierarchy */
   size_t d, ka, kb;            /* the segments the range touches */
   int ranged;                  /* a range narrower than the domain */
   double ta, tb;               /* the range */
@@ -886,6 +887,32 @@ static void scan (query *Q) {
 }
 
 
+/* Every segment, solved unless the box list rules it out: the nearest
+** group first, then the others in turn, a group or a segment skipped when
+** its box is farther than the best so far. */
+static void scan_boxes (query *Q) {
+  const size_t d = Q->d, m = Q->s->n - 1, groups = (m + GROUP - 1) / GROUP;
+  const double *boxes = Q->boxes, *group = boxes + 2 * d * m;
+  size_t near = 0, g, k;
+  double nd = INFINITY;
+  for (g = 0; g < groups; g++) {  /* start in the nearest group */
+    const double dg = box_d2(group + 2 * d * g, group + 2 * d * g + d, 1,
+                             Q->q, d);
+    if (dg < nd) { nd = dg; near = g; }
+  }
+  for (g = 0; g < groups; g++) {
+    const size_t gg = (near + g) % groups;
+    const double *glo = group + 2 * d * gg;
+    if (box_d2(glo, glo + d, 1, Q->q, d) > Q->best2) continue;
+    for (k = gg * GROUP; k < m && k < (gg + 1) * GROUP; k++) {
+      const double *lo = boxes + 2 * d * k;
+      if (box_d2(lo, lo + d, 1, Q->q, d) > Q->best2) continue;
+      visit_leaf(Q, k, 1);
+    }
+  }
+}
+
+
 /* The query's range and hint checked and set up in Q. */
 static spl_code start_query (query *Q, const spl_spline *s, const double *bvh,
                              const double *q, const spl_near_opts *o,
@@ -894,6 +921,7 @@ static spl_code start_query (query *Q, const spl_spline *s, const double *bvh,
   size_t j;
   Q->s = s;
   Q->bvh = bvh;
+  Q->boxes = NULL;
   Q->q = q;
   Q->d = s->d;
   Q->ta = T[0];
@@ -998,7 +1026,11 @@ static int certified (query *Q, size_t k) {
 
 /* The query, set up: from the hint's segment up, or from the root. */
 static void run_query (query *Q, const double *hint) {
-  if (Q->bvh == NULL) { scan(Q); return; }
+  if (Q->bvh == NULL) {
+    if (Q->boxes != NULL) scan_boxes(Q);
+    else scan(Q);
+    return;
+  }
   if (hint != NULL) {
     const spl_spline *s = Q->s;
     const double *T = SPL__KNOTS(s);
@@ -1041,10 +1073,12 @@ static void finish_query (const query *Q, double *t, double *dist,
 }
 
 
-spl_code spl_closest_opts (const spl_spline *s, const double *bvh,
-                           const double *q, const spl_near_opts *o,
-                           double *t, double *dist, double *point,
-                           spl_status *st) {
+/* The one nearest-point query: through the hierarchy bvh, or the box list
+** boxes (spl_closest), or neither (every segment solved). */
+static spl_code closest (const spl_spline *s, const double *bvh,
+                         const double *boxes, const double *q,
+                         const spl_near_opts *o, double *t, double *dist,
+                         double *point, spl_status *st) {
   query Q;
   spl_code rc;
   if ((rc = spl__check_geometry(s, st)) != SPL_OK
@@ -1054,9 +1088,18 @@ spl_code spl_closest_opts (const spl_spline *s, const double *bvh,
     return rc;
   if (bvh != NULL && (rc = check_bvh(s, bvh, st)) != SPL_OK) return rc;
   if ((rc = start_query(&Q, s, bvh, q, o, st)) != SPL_OK) return rc;
+  Q.boxes = boxes;
   run_query(&Q, o ? o->hint : NULL);
   finish_query(&Q, t, dist, point);
   return SPL_OK;
+}
+
+
+spl_code spl_closest_opts (const spl_spline *s, const double *bvh,
+                           const double *q, const spl_near_opts *o,
+                           double *t, double *dist, double *point,
+                           spl_status *st) {
+  return closest(s, bvh, NULL, q, o, t, dist, point, st);
 }
 
 
@@ -1099,7 +1142,7 @@ spl_code spl_closest_many (const spl_spline *s, const double *bvh,
 
 /*
 ** {======================================================
-** The box list and the nearest point through it (the older API)
+** The box list, and the query's short form
 ** =======================================================
 */
 
@@ -1134,43 +1177,12 @@ spl_code spl_boxes (const spl_spline *s, double *boxes, spl_status *st) {
 }
 
 
+/* spl_closest_opts without a hierarchy, a range or a hint (the same
+** query: the box list only prunes). */
 spl_code spl_closest (const spl_spline *s, const double *q,
                       const double *boxes, double *t, double *dist,
                       spl_status *st) {
-  const size_t d = s ? s->d : 0, m = s ? s->n - 1 : 0;
-  const size_t groups = (m + GROUP - 1) / GROUP;
-  query Q;
-  size_t k, g;
-  spl_code rc;
-  if ((rc = spl__check_geometry(s, st)) != SPL_OK
-      || (rc = need(q, SPL_FIELD_QUERY, "q", st)) != SPL_OK
-      || (rc = need(t, SPL_FIELD_OUTPUT, "t", st)) != SPL_OK
-      || (rc = need(dist, SPL_FIELD_OUTPUT, "dist", st)) != SPL_OK
-      || (rc = start_query(&Q, s, NULL, q, NULL, st)) != SPL_OK)
-    return rc;
-  if (boxes == NULL) scan(&Q);
-  else {
-    const double *group = boxes + 2 * d * m;
-    size_t near = 0;
-    double nd = INFINITY;
-    for (g = 0; g < groups; g++) {  /* start in the nearest group */
-      const double dg = box_d2(group + 2 * d * g, group + 2 * d * g + d, 1,
-                               q, d);
-      if (dg < nd) { nd = dg; near = g; }
-    }
-    for (g = 0; g < groups; g++) {
-      const size_t gg = (near + g) % groups;
-      const double *glo = group + 2 * d * gg;
-      if (box_d2(glo, glo + d, 1, q, d) > Q.best2) continue;
-      for (k = gg * GROUP; k < m && k < (gg + 1) * GROUP; k++) {
-        const double *lo = boxes + 2 * d * k;
-        if (box_d2(lo, lo + d, 1, q, d) > Q.best2) continue;
-        visit_leaf(&Q, k, 1);
-      }
-    }
-  }
-  finish_query(&Q, t, dist, NULL);
-  return SPL_OK;
+  return closest(s, NULL, boxes, q, NULL, t, dist, NULL, st);
 }
 
 /* }====================================================== */

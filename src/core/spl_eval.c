@@ -495,6 +495,7 @@ spl_code spl_eval_many_cur (const spl_spline *s, const double *ts, size_t m,
 }
 
 
+/* The short form, without a cursor. */
 spl_code spl_eval_many (const spl_spline *s, const double *ts, size_t m,
                         int order, double *out, spl_status *st) {
   return spl_eval_many_cur(s, ts, m, order, out, NULL, st);

@@ -435,18 +435,18 @@ SPL_API spl_code spl_eval_upto (const spl_spline *s, double t, int maxorder,
                                 double *out, spl_cursor *cur,
                                 spl_status *st);
 
-/* spl_eval at m parameters ts[0..m-1] into out[0..m*d-1]. Fastest when ts
-** is sorted. On error st->index names the parameter. */
-SPL_API spl_code spl_eval_many (const spl_spline *s, const double *ts,
-                                size_t m, int order, double *out,
-                                spl_status *st);
-
-/* spl_eval_many with the caller's cursor (may be NULL): a sweep that goes
-** on where the last one stopped, say the next frame's, starts at the
-** right segment. The values are spl_eval_many's. */
+/* spl_eval at m parameters ts[0..m-1] into out[0..m*d-1], with the
+** caller's cursor (may be NULL): a sweep that goes on where the last one
+** stopped, say the next frame's, starts at the right segment. Fastest
+** when ts is sorted. On error st->index names the parameter. */
 SPL_API spl_code spl_eval_many_cur (const spl_spline *s, const double *ts,
                                     size_t m, int order, double *out,
                                     spl_cursor *cur, spl_status *st);
+
+/* spl_eval_many_cur without a cursor (cur = NULL): the same values. */
+SPL_API spl_code spl_eval_many (const spl_spline *s, const double *ts,
+                                size_t m, int order, double *out,
+                                spl_status *st);
 
 /* spl_eval_many into floats, for the buffers engines upload: point i's d
 ** values, each computed in double and rounded to float, go to
@@ -505,20 +505,21 @@ SPL_API spl_code spl_at_length (const spl_spline *s, const double *cum,
 SPL_API spl_code spl_bounds (const spl_spline *s, size_t k, double *lo,
                              double *hi, spl_status *st);
 
-/* The point of the curve (over its domain) nearest to q[d]: the global
-** minimum, from every root of (P(u) - q) . P'(u) per segment. boxes is
-** NULL (every segment is solved) or what spl_boxes filled: then groups and
-** segments whose box is farther than the best so far are skipped, so a
-** query on a long curve solves few segments. spl_closest_opts with a
-** hierarchy (below) is faster on long curves and takes a range and a hint.
-** @return SPL_OK, SPL_EARG, SPL_ENONFINITE (q) */
+/* The nearest point without a hierarchy: spl_closest_opts(s, NULL, q,
+** NULL, t, dist, NULL, st), the same query and the same answer, kept as
+** the short form. boxes is NULL (every segment is solved) or what
+** spl_boxes filled: then groups and segments whose box is farther than the
+** best so far are skipped, which changes the work, not the answer. For
+** long curves, a range or a hint: spl_closest_opts with a hierarchy.
+** @return as spl_closest_opts */
 SPL_API spl_code spl_closest (const spl_spline *s, const double *q,
                               const double *boxes, double *t, double *dist,
                               spl_status *st);
 
 /* Every segment's box (lo[d] then hi[d]), then one box per group of 32
-** segments, into boxes[spl_boxes_size(n, d)]: what spl_closest prunes
-** with. */
+** segments, into boxes[spl_boxes_size(n, d)]: the box list spl_closest
+** prunes with (a flat list, O(n) per query; spl_bvh_build's hierarchy is
+** the O(log n) one). */
 SPL_API size_t spl_boxes_size (size_t n, size_t d);
 SPL_API spl_code spl_boxes (const spl_spline *s, double *boxes,
                             spl_status *st);
@@ -736,7 +737,9 @@ typedef struct spl_near_opts {
                            hinted with the answer before it */
 } spl_near_opts;
 
-/* The point of the curve nearest to q[d], over the domain or o->range:
+/* The nearest-point query (spl_closest is its short form, without a
+** hierarchy or options). The point of the curve nearest to q[d], over the
+** domain or o->range:
 ** its t, its distance and (point not NULL) the point itself, d doubles.
 ** The global minimum, exact up to rounding: bvh (from spl_bvh_build, or
 ** NULL to solve every segment) prunes every node whose box is farther
