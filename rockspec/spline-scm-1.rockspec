@@ -42,6 +42,7 @@ build = {
         "src/core/spl_bounds.c",
         "src/core/spl_bvh.c",
         "src/core/spl_c2.c",
+        "src/core/spl_cross.c",
         "src/core/spl_edit.c",
         "src/core/spl_eval.c",
         "src/core/spl_frames.c",

@@ -1,8 +1,9 @@
 /*
-** spl_bvh.c -- a bounding-volume hierarchy over a spline's segments, the
-** nearest point through it (with a range and a hint), many nearest points,
-** plane crossings; and the box list (spl_boxes) that spl_closest, the
-** short form of the same query, prunes with.
+** spl_bvh.c -- a bounding-volume hierarchy over a spline's segments (its
+** layout in spl_bvh.h), the nearest point through it (with a range and a
+** hint), many nearest points; and the box list (spl_boxes) that
+** spl_closest, the short form of the same query, prunes with. The
+** crossings of a plane, which read the hierarchy too, are spl_cross.c.
 **
 ** The hierarchy is a tree over index ranges: level 0 has a node per
 ** segment (its exact box), level L + 1 one per ARITY nodes of level L
@@ -33,17 +34,13 @@
 #include <math.h>
 #include <string.h>
 
-#include "spl_geometry.h"
+#include "spl_bvh.h"
 #include "spl_index.h"
 #include "spl_knots.h"
 #include "spl_poly.h"
 #include "spl_segment.h"
 
 #define GROUP 32          /* segments per group box (spl_boxes) */
-#define ARITY 8           /* children per node */
-#define BVH_MAGIC 1651928675.0  /* the first double of a hierarchy */
-#define BVH_HEAD 4        /* magic, n, d, levels */
-#define MAX_LEVELS 66     /* more than any size_t count of segments needs */
 #if defined(__GNUC__)
 #define INLINE __attribute__((always_inline)) inline
 #else
@@ -62,25 +59,6 @@
 #endif
 #define WINDOW 2          /* a hint's neighbours: segments k-2 .. k+2 */
 #define NEAR_WINDOW 1     /* tried first: k-1 .. k+1 */
-
-/* A segment's record, in doubles: C_1..C_4 (4d), T_k, T_{k+1}, its stray
-** from the chord, its clearances outside WINDOW and NEAR_WINDOW, 1 /
-** |chord|^2 (a division saved per visit), its convexity bound (the part
-** of the convexity test that does not depend on the query). */
-#define REC_T(d) (4 * (d))
-#define REC_STRAY(d) (4 * (d) + 2)
-#define REC_CLEAR(d) (4 * (d) + 3)
-#define REC_NEAR(d) (4 * (d) + 4)
-#define REC_INV(d) (4 * (d) + 5)
-#define REC_CONVEX(d) (4 * (d) + 6)
-#define REC_DOUBLES(d) (4 * (d) + 7)
-
-/* A group of ARITY sibling boxes: lo_1 of each, ..., lo_d, hi_1, ...,
-** hi_d. A box is a pointer to its lo_1 and coordinate j is at j ARITY. */
-#define GROUP_DOUBLES(d) (2 * (d) * ARITY)
-
-/* A block of ARITY segments: their group of boxes, then their records. */
-#define BLOCK_DOUBLES(d) (GROUP_DOUBLES(d) + ARITY * REC_DOUBLES(d))
 
 
 /* spl__need with its test inline (checked per query). */
@@ -105,24 +83,6 @@ static double vnorm (const double *v, size_t d) {
 }
 
 
-/* How many groups of ARITY cnt nodes make (the last one partly full). */
-static size_t groups (size_t cnt) {
-  return cnt / ARITY + (cnt % ARITY != 0);
-}
-
-
-/* The node counts of each level for m segments, into cnt[]; the levels. */
-static int level_counts (size_t m, size_t *cnt) {
-  int L = 0;
-  cnt[0] = m;
-  while (cnt[L] > 1) {
-    cnt[L + 1] = groups(cnt[L]);
-    L++;
-  }
-  return L + 1;
-}
-
-
 /* The segments first..last that node i of level L covers (last may lie
 ** past the curve's last segment). */
 static void node_span (int L, size_t i, size_t *first, size_t *last) {
@@ -135,34 +95,8 @@ static void node_span (int L, size_t i, size_t *first, size_t *last) {
 }
 
 
-/* Where everything is, in doubles from bvh: the header, the blocks of
-** the segments, then each level's groups of boxes (one group per node of
-** the level above; the root's alone). */
-typedef struct layout {
-  size_t cnt[MAX_LEVELS];    /* nodes of each level */
-  size_t start[MAX_LEVELS];  /* where each level's groups start */
-  size_t step[MAX_LEVELS];   /* from one group to the next */
-  int levels;
-} layout;
-
-static void layout_of (size_t m, size_t d, layout *Y) {
-  int L;
-  Y->levels = level_counts(m, Y->cnt);
-  Y->start[0] = BVH_HEAD;
-  Y->step[0] = BLOCK_DOUBLES(d);
-  for (L = 1; L < Y->levels; L++) {
-    Y->start[L] = Y->start[L - 1] + Y->step[L - 1] * groups(Y->cnt[L - 1]);
-    Y->step[L] = GROUP_DOUBLES(d);
-  }
-}
-
-
-/* Where the box of node i of level L is, in doubles from bvh; segment k's
-** box and record (no layout needed). */
-static size_t box_at (const layout *Y, int L, size_t i) {
-  return Y->start[L] + Y->step[L] * (i / ARITY) + i % ARITY;
-}
-
+/* Where segment k's box and record are, in doubles from bvh (no layout
+** needed). */
 static size_t leaf_box (size_t d, size_t k) {
   return BVH_HEAD + BLOCK_DOUBLES(d) * (k / ARITY) + k % ARITY;
 }
@@ -451,18 +385,6 @@ spl_code spl_bvh_build (const spl_spline *s, double *bvh, spl_status *st) {
 }
 
 
-/* SPL_OK if bvh was built for a spline of s's shape. */
-static spl_code check_bvh (const spl_spline *s, const double *bvh,
-                           spl_status *st) {
-  spl_code rc;
-  if ((rc = need(bvh, SPL_FIELD_BVH, "bvh", st)) != SPL_OK) return rc;
-  if (bvh[0] != BVH_MAGIC || bvh[1] != (double)s->n || bvh[2] != (double)s->d)
-    return spl__fail(st, SPL_EARG, spl__at(SPL_FIELD_BVH, SPL_ITEM_NONE, 0),
-                     NULL, "the bvh was not built for this spline (%zu "
-                     "points of dimension %zu): build it with spl_bvh_build",
-                     s->n, s->d);
-  return SPL_OK;
-}
 
 /* }====================================================== */
 
@@ -1188,147 +1110,3 @@ spl_code spl_closest (const spl_spline *s, const double *q,
 /* }====================================================== */
 
 
-/*
-** {======================================================
-** Crossings of a plane
-** =======================================================
-*/
-
-typedef struct cross {
-  const spl_spline *s;
-  const double *bvh, *nv;
-  double c, tol;
-  double *ts;
-  size_t cap, count;
-  double first, last; /* the first and last t reported */
-  int flat;           /* the segment before lay in the plane */
-  layout Y;
-} cross;
-
-
-static void report (cross *X, double t) {
-  if (X->count > 0 && t == X->last) return;  /* a knot, once */
-  if (X->count == 0) X->first = t;
-  if (X->count < X->cap) X->ts[X->count] = t;
-  X->count++;  /* counted beyond cap too: the caller learns the size */
-  X->last = t;
-}
-
-
-/* The roots of n . P(u) - c on segment k, in order. */
-static void cross_segment (cross *X, size_t k) {
-  const spl_spline *s = X->s;
-  const size_t d = s->d;
-  const double *T = SPL__KNOTS(s);
-  double C[4 * SPL__GEOM_MAX_D], h[4], mag[4], u[3];
-  size_t j;
-  int i, r, nr, flat = 1, after_flat = X->flat;
-  spl__ucoeffs(s, k, C, NULL);
-  for (i = 0; i < 4; i++) {
-    h[i] = i == 0 ? -X->c : 0.0;
-    mag[i] = i == 0 ? fabs(X->c) : 0.0;
-    for (j = 0; j < d; j++) {
-      h[i] += X->nv[j] * C[i * d + j];
-      mag[i] += fabs(X->nv[j] * C[i * d + j]);
-    }
-    if (fabs(h[i]) > 16.0 * DBL_EPSILON * mag[i]) flat = 0;
-  }
-  if (flat) {  /* the segment lies in the plane: its start stands for it */
-    if (!X->flat) report(X, T[k]);
-    X->flat = 1;
-    return;
-  }
-  X->flat = 0;
-  nr = spl__poly_roots(h, 3, 0.0, 1.0, u);
-  for (r = 0; r < nr; r++) {
-    if (after_flat && u[r] == 0.0) continue;  /* the stretch's end */
-    report(X, u[r] == 1.0 ? T[k + 1] : T[k] + u[r] * (T[k + 1] - T[k]));
-  }
-}
-
-
-/* 1 if the plane may meet node i of level L: c within the range of n . x
-** over its box (widened by the rounding of the dot products). */
-static int may_cross (const cross *X, int L, size_t i) {
-  const size_t d = X->s->d;
-  const double *box = X->bvh + box_at(&X->Y, L, i);
-  double mn = 0.0, mx = 0.0, mag = fabs(X->c);
-  size_t j;
-  for (j = 0; j < d; j++) {
-    double a, b;
-    if (X->nv[j] == 0.0) continue;  /* not 0 times an infinite float */
-    a = X->nv[j] * box[j * ARITY];
-    b = X->nv[j] * box[(d + j) * ARITY];
-    mn += fmin(a, b);
-    mx += fmax(a, b);
-    mag += fmax(fabs(a), fabs(b));
-  }
-  mag *= 8.0 * DBL_EPSILON;
-  return !(X->c < mn - mag || X->c > mx + mag);
-}
-
-
-/* Left to right from node i of level L, skipping what cannot cross. */
-static void cross_node (cross *X, int L, size_t i) {
-  size_t c;
-  if (!may_cross(X, L, i)) { X->flat = 0; return; }
-  if (L == 0) { cross_segment(X, i); return; }
-  for (c = ARITY * i; c < ARITY * (i + 1) && c < X->Y.cnt[L - 1]; c++)
-    cross_node(X, L - 1, c);
-}
-
-
-spl_code spl_crossings (const spl_spline *s, const double *bvh,
-                        const double *normal, double c, double *ts,
-                        size_t cap, size_t *count, spl_status *st) {
-  cross X;
-  double nn = 0.0;
-  size_t j, k;
-  spl_code rc;
-  if ((rc = spl__check_geometry(s, st)) != SPL_OK
-      || (rc = need(normal, SPL_FIELD_NORMAL, "normal", st)) != SPL_OK
-      || (rc = need(count, SPL_FIELD_OUTPUT, "count", st)) != SPL_OK
-      || (cap > 0
-          && (rc = need(ts, SPL_FIELD_OUTPUT, "ts", st)) != SPL_OK))
-    return rc;
-  if (bvh != NULL && (rc = check_bvh(s, bvh, st)) != SPL_OK) return rc;
-  for (j = 0; j < s->d; j++) {
-    if (!isfinite(normal[j]))
-      return spl__fail(st, SPL_ENONFINITE,
-                       spl__at_value(SPL_FIELD_NORMAL, SPL_ITEM_NONE, 0, j,
-                                     normal[j]), NULL,
-                       "normal: coordinate %zu is not finite (%g)", j + 1,
-                       spl__shown(normal[j]));
-    nn += fabs(normal[j]);
-  }
-  if (nn == 0.0)
-    return spl__fail(st, SPL_EARG, spl__at(SPL_FIELD_NORMAL, SPL_ITEM_NONE, 0),
-                     NULL, "normal: the zero vector has no direction");
-  if (!isfinite(c))
-    return spl__fail(st, SPL_ENONFINITE,
-                     spl__at_value(SPL_FIELD_QUERY, SPL_ITEM_NONE, 0,
-                                   SPL_NO_COORD, c), NULL,
-                     "c is not finite (%g)", spl__shown(c));
-  X.s = s;
-  X.bvh = bvh;
-  X.nv = normal;
-  X.c = c;
-  X.ts = ts;
-  X.cap = cap;
-  X.count = 0;
-  X.first = X.last = NAN;
-  X.flat = 0;
-  if (bvh != NULL) {
-    layout_of(s->n - 1, s->d, &X.Y);
-    cross_node(&X, X.Y.levels - 1, 0);
-  }
-  else
-    for (k = 0; k + 1 < s->n; k++) cross_segment(&X, k);
-  if (s->wrap > 0 && X.count > 1 && X.last == SPL__KNOTS(s)[s->n - 1]
-      && X.first == SPL__KNOTS(s)[0])
-    X.count--;  /* the closing point is the first: once */
-  *count = X.count;
-  return SPL_OK;
-}
-
-/* }====================================================== */
