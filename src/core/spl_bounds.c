@@ -14,6 +14,7 @@
 #include "spl_knots.h"
 #include "spl_poly.h"
 #include "spl_segment.h"
+#include "spl_vec.h"
 
 
 /* Segment k's box, merged into lo/hi (which the caller initialised). */
@@ -61,9 +62,9 @@ spl_code spl_bounds (const spl_spline *s, size_t k, double *lo, double *hi,
 
 spl_code spl_curvature (const spl_spline *s, double t, double *k,
                         double *signed_k, spl_status *st) {
-  double D[3 * SPL__GEOM_MAX_D], sp, vv = 0.0, aa = 0.0, va = 0.0, cross;
+  double D[3 * SPL__GEOM_MAX_D], sp, vv, cross;
   const double *v = D + (s ? s->d : 0), *a = v + (s ? s->d : 0);
-  size_t j, d;
+  size_t d;
   spl_code rc;
   if ((rc = spl__check_geometry(s, st)) != SPL_OK
       || (rc = spl__need(k, SPL_FIELD_OUTPUT, "k", st)) != SPL_OK)
@@ -73,24 +74,23 @@ spl_code spl_curvature (const spl_spline *s, double t, double *k,
     return spl__fail(st, SPL_EARG, spl__at(SPL_FIELD_SHAPE, SPL_ITEM_NONE, 0),
                      NULL, "curvature needs d >= 2 (got 1)");
   if ((rc = spl_eval_upto(s, t, 2, D, NULL, st)) != SPL_OK) return rc;
-  for (j = 0; j < d; j++) {
-    vv += v[j] * v[j];
-    aa += a[j] * a[j];
-    va += v[j] * a[j];
-  }
+  vv = spl__dot(v, v, d);
   sp = sqrt(vv);
   if (!(sp > 0.0))
     return spl__fail(st, SPL_EDOMAIN,
                      spl__at_value(SPL_FIELD_T, SPL_ITEM_NONE, 0,
                                    SPL_NO_COORD, t), NULL,
                      "the tangent vanishes at t = %g: no curvature there", t);
-  if (d == 2) cross = v[0] * a[1] - v[1] * a[0];
+  if (d == 2) cross = spl__cross2(v, a);
   else if (d == 3) {
-    const double c0 = v[1] * a[2] - v[2] * a[1], c1 = v[2] * a[0] - v[0] * a[2];
-    const double c2 = v[0] * a[1] - v[1] * a[0];
-    cross = sqrt(c0 * c0 + c1 * c1 + c2 * c2);
+    double c[3];
+    spl__cross3(v, a, c);
+    cross = sqrt(spl__dot3(c, c));
   }
-  else cross = sqrt(fmax(0.0, vv * aa - va * va));  /* Lagrange's identity */
+  else {  /* Lagrange's identity */
+    const double aa = spl__dot(a, a, d), va = spl__dot(v, a, d);
+    cross = sqrt(fmax(0.0, vv * aa - va * va));
+  }
   *k = fabs(cross) / (sp * sp * sp);
   if (signed_k) *signed_k = d == 2 ? cross / (sp * sp * sp) : *k;
   return SPL_OK;

@@ -39,6 +39,7 @@
 #include "spl_knots.h"
 #include "spl_poly.h"
 #include "spl_segment.h"
+#include "spl_vec.h"
 
 #define GROUP 32          /* segments per group box (spl_boxes) */
 #if defined(__GNUC__)
@@ -73,15 +74,6 @@ INLINE static spl_code need (const void *p, spl_field field,
 ** Building
 ** =======================================================
 */
-
-/* |v| for d coordinates. */
-static double vnorm (const double *v, size_t d) {
-  double ss = 0.0;
-  size_t j;
-  for (j = 0; j < d; j++) ss += v[j] * v[j];
-  return sqrt(ss);
-}
-
 
 /* The segments first..last that node i of level L covers (last may lie
 ** past the curve's last segment). */
@@ -152,8 +144,8 @@ static double chord_stray (const double *C, size_t d) {
   }
   /* rounding in the control points, in the chord's end (a few units of
   ** the coefficients' last place) and in the query's chord distance */
-  mag = vnorm(b, d);
-  for (i = 0; i < 4; i++) mag += vnorm(C + i * d, d);
+  mag = sqrt(spl__dot(b, b, d));
+  for (i = 0; i < 4; i++) mag += sqrt(spl__dot(C + i * d, C + i * d, d));
   return e * (1.0 + 1e-12) + 1e-15 * mag;
 }
 

@@ -21,6 +21,7 @@
 #include "spl_geometry.h"
 #include "spl_poly.h"
 #include "spl_segment.h"
+#include "spl_vec.h"
 
 #define GRID 32          /* intervals of the candidate grid, per segment */
 #define T_TOL 1e-9       /* how closely a maximum is located, in t */
@@ -68,7 +69,7 @@ static double wedge_dot (const double *a, const double *b, const double *c,
                          const double *e, size_t D) {
   size_t i, j;
   double s = 0.0;
-  if (D == 2) return (a[0] * b[1] - a[1] * b[0]) * (c[0] * e[1] - c[1] * e[0]);
+  if (D == 2) return spl__cross2(a, b) * spl__cross2(c, e);
   if (D == 3) {
     for (i = 0; i < 3; i++) {
       const size_t i1 = (i + 1) % 3, i2 = (i + 2) % 3;
@@ -89,21 +90,13 @@ static double wedge_dot (const double *a, const double *b, const double *c,
 }
 
 
-static double dot (const double *a, const double *b, size_t D) {
-  double s = 0.0;
-  size_t j;
-  for (j = 0; j < D; j++) s += a[j] * b[j];
-  return s;
-}
-
-
 /* The curvature at u. */
 static double kappa (const curve *c, double u) {
   double q[3 * (SPL__GEOM_MAX_D + 1)], A, B;
   size_t D;
   const double m = derivs(c, u, q, &D);
   if (m == 0.0) return INFINITY;  /* no speed: a cusp */
-  B = dot(q, q, D);
+  B = spl__dot(q, q, D);
   if (B == 0.0) return INFINITY;
   A = wedge_dot(q, q + D, q, q + D, D);
   if (A < 0.0) A = 0.0;
@@ -124,9 +117,9 @@ static double slope (const curve *c, double u) {
   double A, B, dA, dB;
   if (m == 0.0) return 0.0;
   A = wedge_dot(q1, q2, q1, q2, D);
-  B = dot(q1, q1, D);
+  B = spl__dot(q1, q1, D);
   dA = 2.0 * wedge_dot(q1, q2, q1, q3, D);
-  dB = 2.0 * dot(q1, q2, D);
+  dB = 2.0 * spl__dot(q1, q2, D);
   return dA * B - 3.0 * A * dB;
 }
 

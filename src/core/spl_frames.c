@@ -29,51 +29,13 @@
 #include "spl_frames.h"
 #include "spl_geometry.h"
 #include "spl_index.h"
+#include "spl_vec.h"
 
 #define SPL__UP_MIN 1e-6     /* |up - (up . T) T| / |up| below this: parallel */
 #define TABLE_MAGIC 1179797069.0  /* the first double of a frame table */
 #define TABLE_HEAD 4              /* magic, n, phi, closing */
 #define STEP_TURN 0.01            /* the table's tangent turn per step */
 #define MAX_STEPS 1024.0          /* the table's most steps per segment */
-
-
-/*
-** {======================================================
-** Vectors of 3
-** =======================================================
-*/
-
-static double dot3 (const double *a, const double *b) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-static void cross3 (const double *a, const double *b, double *c) {
-  const double c0 = a[1] * b[2] - a[2] * b[1];
-  const double c1 = a[2] * b[0] - a[0] * b[2];
-  const double c2 = a[0] * b[1] - a[1] * b[0];
-  c[0] = c0; c[1] = c1; c[2] = c2;
-}
-
-/* y + a x into r (r may be y). */
-static void axpy3 (const double *y, double a, const double *x, double *r) {
-  r[0] = y[0] + a * x[0];
-  r[1] = y[1] + a * x[1];
-  r[2] = y[2] + a * x[2];
-}
-
-/* a / |a| into r, scaled first so that no square overflows or
-** underflows; returns |a|, 0 (r untouched) when a is zero. */
-static double unit3 (const double *a, double *r) {
-  const double m = fmax(fabs(a[0]), fmax(fabs(a[1]), fabs(a[2])));
-  double b[3], n;
-  if (!(m > 0.0) || !(m < INFINITY)) return 0.0;
-  b[0] = a[0] / m; b[1] = a[1] / m; b[2] = a[2] / m;
-  n = sqrt(dot3(b, b));
-  r[0] = b[0] / n; r[1] = b[1] / n; r[2] = b[2] / n;
-  return n * m;
-}
-
-/* }====================================================== */
 
 
 /*
@@ -100,7 +62,7 @@ static void base_at (const spl_spline *s, double t, const double *prev,
     v[0] = D[o * d];
     v[1] = D[o * d + 1];
     v[2] = d == 3 ? D[o * d + 2] : 0.0;
-    if (unit3(v, f->tangent) > 0.0) return;
+    if (spl__unit3(v, f->tangent) > 0.0) return;
   }
   if (prev != NULL) memcpy(f->tangent, prev, sizeof f->tangent);
   else f->tangent[0] = 1.0;
@@ -114,17 +76,17 @@ static void default_normal (const spl_spline *s, const spl_pose *f,
                             double *r) {
   double D[3 * 3], b[3], B[3] = {0.0, 0.0, 1.0};
   spl_eval_upto(s, f->t, 2, D, NULL, NULL);
-  cross3(D + 3, D + 6, b);
-  if (unit3(D + 3, B) > 0.0 && unit3(b, B) > 0.0) {
-    cross3(B, f->tangent, r);
+  spl__cross3(D + 3, D + 6, b);
+  if (spl__unit3(D + 3, B) > 0.0 && spl__unit3(b, B) > 0.0) {
+    spl__cross3(B, f->tangent, r);
     return;
   }
   {
     const double *t = f->tangent;
     double e[3] = {0.0, 0.0, 0.0};
     if (fabs(t[0]) < 0.9) e[0] = 1.0; else e[1] = 1.0;
-    axpy3(e, -dot3(e, t), t, e);
-    unit3(e, r);
+    spl__axpy3(e, -spl__dot3(e, t), t, e);
+    spl__unit3(e, r);
   }
 }
 
@@ -132,17 +94,17 @@ static void default_normal (const spl_spline *s, const spl_pose *f,
 /* The double reflection: the normal r at frame a carried to frame b. */
 static void reflect (const spl_pose *a, const spl_pose *b, double *r) {
   double v1[3], rL[3], tL[3], v2[3], c1, c2;
-  axpy3(b->point, -1.0, a->point, v1);
-  c1 = dot3(v1, v1);
+  spl__axpy3(b->point, -1.0, a->point, v1);
+  c1 = spl__dot3(v1, v1);
   memcpy(rL, r, sizeof rL);
   memcpy(tL, a->tangent, sizeof tL);
   if (c1 > 0.0) {
-    axpy3(r, -2.0 / c1 * dot3(v1, r), v1, rL);
-    axpy3(a->tangent, -2.0 / c1 * dot3(v1, a->tangent), v1, tL);
+    spl__axpy3(r, -2.0 / c1 * spl__dot3(v1, r), v1, rL);
+    spl__axpy3(a->tangent, -2.0 / c1 * spl__dot3(v1, a->tangent), v1, tL);
   }
-  axpy3(b->tangent, -1.0, tL, v2);
-  c2 = dot3(v2, v2);
-  if (c2 > 0.0) axpy3(rL, -2.0 / c2 * dot3(v2, rL), v2, r);
+  spl__axpy3(b->tangent, -1.0, tL, v2);
+  c2 = spl__dot3(v2, v2);
+  if (c2 > 0.0) spl__axpy3(rL, -2.0 / c2 * spl__dot3(v2, rL), v2, r);
   else memcpy(r, rL, sizeof rL);
 }
 
@@ -151,9 +113,10 @@ static void reflect (const spl_pose *a, const spl_pose *b, double *r) {
 ** up (nothing usable left). */
 static int up_normal (const double *up, const double *T, double *r) {
   double p[3];
-  axpy3(up, -dot3(up, T), T, p);
-  if (!(sqrt(dot3(p, p)) >= SPL__UP_MIN * sqrt(dot3(up, up)))) return 0;
-  unit3(p, r);
+  spl__axpy3(up, -spl__dot3(up, T), T, p);
+  if (!(sqrt(spl__dot3(p, p)) >= SPL__UP_MIN * sqrt(spl__dot3(up, up))))
+    return 0;
+  spl__unit3(p, r);
   return 1;
 }
 
@@ -161,13 +124,13 @@ static int up_normal (const double *up, const double *T, double *r) {
 /* f's normal r turned by a about its tangent; then its binormal. */
 static void finish (spl_pose *f, const double *r, double a) {
   double B[3];
-  cross3(f->tangent, r, B);
+  spl__cross3(f->tangent, r, B);
   if (a != 0.0) {
     const double c = cos(a), sn = sin(a);
     f->normal[0] = c * r[0] + sn * B[0];
     f->normal[1] = c * r[1] + sn * B[1];
     f->normal[2] = c * r[2] + sn * B[2];
-    cross3(f->tangent, f->normal, f->binormal);
+    spl__cross3(f->tangent, f->normal, f->binormal);
   }
   else {
     memcpy(f->normal, r, sizeof f->normal);
@@ -181,14 +144,14 @@ static void finish (spl_pose *f, const double *r, double a) {
 static double mismatch (const double *n, const double *T1, const double *n0,
                         const double *T0) {
   double m[3], c[3], w[3];
-  const double k = 1.0 + dot3(T1, T0);
+  const double k = 1.0 + spl__dot3(T1, T0);
   memcpy(m, n, sizeof m);
   if (k > 1e-12) {  /* Rodrigues' minimal rotation from T1 to T0 */
-    axpy3(T1, 1.0, T0, w);
-    axpy3(m, -dot3(n, T0) / k, w, m);
+    spl__axpy3(T1, 1.0, T0, w);
+    spl__axpy3(m, -spl__dot3(n, T0) / k, w, m);
   }
-  cross3(m, n0, c);
-  return atan2(dot3(T0, c), dot3(m, n0));
+  spl__cross3(m, n0, c);
+  return atan2(spl__dot3(T0, c), spl__dot3(m, n0));
 }
 
 /* }====================================================== */
@@ -328,13 +291,13 @@ static spl_code first_normal (const spl_spline *s, const spl_frame_opts *o,
   double ref;
   if (o->normal) memcpy(r, o->normal, 3 * sizeof(double));
   else default_normal(s, f, r);
-  ref = dot3(r, r);
-  axpy3(r, -dot3(r, f->tangent), f->tangent, r);
-  if (dot3(r, r) <= 1e-24 * ref)
+  ref = spl__dot3(r, r);
+  spl__axpy3(r, -spl__dot3(r, f->tangent), f->tangent, r);
+  if (spl__dot3(r, r) <= 1e-24 * ref)
     return spl__fail(st, SPL_EARG, spl__at(SPL_FIELD_NORMAL, SPL_ITEM_NONE, 0),
                      NULL, "normal: parallel to the tangent at the start: no "
                      "normal direction left");
-  unit3(r, r);
+  spl__unit3(r, r);
   return SPL_OK;
 }
 
@@ -448,7 +411,7 @@ static double segment_steps (const spl_spline *s, size_t k) {
     const double t = j == 8 ? T[k + 1] : T[k] + (double)j / 8.0 * (T[k + 1] - T[k]);
     double c;
     base_at(s, t, a.tangent, &b, NULL);
-    c = dot3(a.tangent, b.tangent);
+    c = spl__dot3(a.tangent, b.tangent);
     turn += acos(c > 1.0 ? 1.0 : c < -1.0 ? -1.0 : c);
     a = b;
   }

@@ -9,29 +9,7 @@
 #include <string.h>
 
 #include "spl_knots.h"
-
-
-double spl__norm (const double *v, const double *w, size_t d) {
-  double ss = 0.0, m = 0.0, r = 0.0;
-  size_t j;
-  for (j = 0; j < d; j++) {
-    const double x = v[j] - w[j];
-    ss += x * x;
-  }
-  if (ss > 1e-280 && ss < 1e280)
-    return sqrt(ss);  /* the common case: no overflow, no underflow */
-  /* scale by the largest component so the squares stay representable */
-  for (j = 0; j < d; j++) {
-    const double x = fabs(v[j] - w[j]);
-    if (x > m) m = x;
-  }
-  if (m == 0.0 || !isfinite(m)) return m;
-  for (j = 0; j < d; j++) {
-    const double x = (v[j] - w[j]) / m;
-    r += x * x;
-  }
-  return m * sqrt(r);
-}
+#include "spl_vec.h"
 
 
 static spl_code check_points (const double *p, size_t n, size_t d,

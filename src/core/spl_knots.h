@@ -7,10 +7,6 @@
 
 #include "spl_block.h"
 
-/* |v - w| for vectors of dimension d, without overflow or underflow in the
-** squares. */
-double spl__norm (const double *v, const double *w, size_t d);
-
 /* The points checked (finite, within SPL__MAX_COORD), then the knots that
 ** o's parameterisation gives them, into knots[n]. */
 spl_code spl__make_knots (const double *points, size_t n, size_t d,

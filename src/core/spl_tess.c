@@ -16,9 +16,9 @@
 
 #include "spl_geometry.h"
 #include "spl_index.h"
-#include "spl_knots.h"
 #include "spl_segment.h"
 #include "spl_solve.h"
+#include "spl_vec.h"
 
 #define FLOOR 1e-10   /* the smallest tolerance, relative to the box's diagonal */
 #define DEPTH 40      /* the deepest subdivision of a segment */
