@@ -1,28 +1,38 @@
 /*
 ** spl_kinds.c -- one row per end kind, parameterisation and extrapolation:
 ** its name (as the Lua module and the recipe format spell it) and its
-** properties. Indexed by the enums of spline.h.
+** properties. Each row sits at its enum value of spline.h (designated
+** initialisers), and names its columns.
 */
 #include "spl_kinds.h"
 
-/* SPL_END_NATURAL .. SPL_END_ANTICYCLIC */
+/* One row per end kind, at its value of spl_end_kind. */
 static const spl_end_info end_table[] = {
-  {"natural", NULL, 0},
-  {"tangent", "tangent", 0},
-  {"second", "second", 0},
-  {"notaknot", NULL, 0},
-  {"row", "r", 0},
-  {"periodic", NULL, 1},
-  {"anticyclic", NULL, 1}
+  [SPL_END_NATURAL] = {.name = "natural", .key = NULL, .both = 0},
+  [SPL_END_CLAMPED] = {.name = "tangent", .key = "tangent", .both = 0},
+  [SPL_END_SECOND] = {.name = "second", .key = "second", .both = 0},
+  [SPL_END_NOTAKNOT] = {.name = "notaknot", .key = NULL, .both = 0},
+  [SPL_END_ROW] = {.name = "row", .key = "r", .both = 0},
+  [SPL_END_PERIODIC] = {.name = "periodic", .key = NULL, .both = 1},
+  [SPL_END_ANTICYCLIC] = {.name = "anticyclic", .key = NULL, .both = 1}
 };
 
-/* SPL_PARAM_CHORD .. SPL_PARAM_KNOTS */
-static const char *const param_table[] = {"chord", "uniform", "centripetal",
-                                          "alpha", "lengths", "knots"};
+static const char *const param_table[] = {
+  [SPL_PARAM_CHORD] = "chord",
+  [SPL_PARAM_UNIFORM] = "uniform",
+  [SPL_PARAM_CENTRIPETAL] = "centripetal",
+  [SPL_PARAM_POWER] = "alpha",
+  [SPL_PARAM_LENGTHS] = "lengths",
+  [SPL_PARAM_KNOTS] = "knots"
+};
 
-/* SPL_EXTRAP_CUBIC .. SPL_EXTRAP_ERROR */
-static const char *const extrap_table[] = {"cubic", "linear", "clamp", "nan",
-                                           "error"};
+static const char *const extrap_table[] = {
+  [SPL_EXTRAP_CUBIC] = "cubic",
+  [SPL_EXTRAP_LINEAR] = "linear",
+  [SPL_EXTRAP_CLAMP] = "clamp",
+  [SPL_EXTRAP_NAN] = "nan",
+  [SPL_EXTRAP_ERROR] = "error"
+};
 
 #define COUNT(a) (sizeof(a) / sizeof((a)[0]))
 

@@ -243,21 +243,47 @@ static void akima_at (spl_spline *s, size_t i) {
 
 /*
 ** {======================================================
-** The table: one row per rule, in the order of spl_rule
+** The table: one row per rule, at its value of spl_rule
 ** =======================================================
 */
 
 static const spl__rule rule_table[] = {
-  /* name, local, reach, min_points, own_ends, anticyclic, split */
-  {{"c2", 0, 0, 2, 0, 1, 0}, NULL, NULL},
-  {{"catmullrom", 1, 1, 2, 0, 0, 0}, kb_at, kb_end},
-  {{"cardinal", 1, 1, 2, 0, 0, 0}, kb_at, kb_end},
-  {{"kb", 1, 1, 2, 0, 0, 1}, kb_at, kb_end},
-  {{"akima", 1, 2, 2, 1, 0, 0}, akima_at, NULL},
-  {{"makima", 1, 2, 2, 1, 0, 0}, akima_at, NULL},
-  {{"pchip", 1, 1, 2, 1, 0, 0}, pchip_at, pchip_end},
-  {{"given", 1, 0, 2, 1, 0, 1}, NULL, NULL},
-  {{"finitediff", 1, 1, 2, 0, 0, 0}, finitediff_at, kb_end}
+  [SPL_RULE_C2] = {
+    .info = {.name = "c2", .local = 0, .reach = 0, .min_points = 2,
+             .own_ends = 0, .anticyclic = 1, .split = 0},
+    .at = NULL, .end = NULL},
+  [SPL_RULE_CATMULLROM] = {
+    .info = {.name = "catmullrom", .local = 1, .reach = 1, .min_points = 2,
+             .own_ends = 0, .anticyclic = 0, .split = 0},
+    .at = kb_at, .end = kb_end},
+  [SPL_RULE_CARDINAL] = {
+    .info = {.name = "cardinal", .local = 1, .reach = 1, .min_points = 2,
+             .own_ends = 0, .anticyclic = 0, .split = 0},
+    .at = kb_at, .end = kb_end},
+  [SPL_RULE_KB] = {
+    .info = {.name = "kb", .local = 1, .reach = 1, .min_points = 2,
+             .own_ends = 0, .anticyclic = 0, .split = 1},
+    .at = kb_at, .end = kb_end},
+  [SPL_RULE_AKIMA] = {
+    .info = {.name = "akima", .local = 1, .reach = 2, .min_points = 2,
+             .own_ends = 1, .anticyclic = 0, .split = 0},
+    .at = akima_at, .end = NULL},
+  [SPL_RULE_MAKIMA] = {
+    .info = {.name = "makima", .local = 1, .reach = 2, .min_points = 2,
+             .own_ends = 1, .anticyclic = 0, .split = 0},
+    .at = akima_at, .end = NULL},
+  [SPL_RULE_PCHIP] = {
+    .info = {.name = "pchip", .local = 1, .reach = 1, .min_points = 2,
+             .own_ends = 1, .anticyclic = 0, .split = 0},
+    .at = pchip_at, .end = pchip_end},
+  [SPL_RULE_GIVEN] = {
+    .info = {.name = "given", .local = 1, .reach = 0, .min_points = 2,
+             .own_ends = 1, .anticyclic = 0, .split = 1},
+    .at = NULL, .end = NULL},
+  [SPL_RULE_FINITEDIFF] = {
+    .info = {.name = "finitediff", .local = 1, .reach = 1, .min_points = 2,
+             .own_ends = 0, .anticyclic = 0, .split = 0},
+    .at = finitediff_at, .end = kb_end}
 };
 
 

@@ -2,7 +2,8 @@
 ** test_surface.c -- the 1.0 surface: each short form gives its full
 ** entry's answer bit for bit (spl_closest and spl_closest_opts without a
 ** hierarchy, spl_eval_many and spl_eval_many_cur, both against
-** independent truth too: dense sampling, spl_eval per t).
+** independent truth too: dense sampling, spl_eval per t); the descriptor
+** tables row by row.
 */
 #include <stdlib.h>
 
@@ -193,12 +194,76 @@ static void eval_many_fails_as_eval_many_cur (void **state) {
 }
 
 
+/* The descriptor tables, row by row as spline.h describes them: each at
+** its enum value, every column where it belongs, none left out. */
+static void descriptors_sit_at_their_values (void **state) {
+  static const struct {
+    spl_rule r;
+    const char *name;
+    int local;
+    size_t reach, min_points;
+    int own_ends, anticyclic, split;
+  } rules[] = {
+    {SPL_RULE_C2, "c2", 0, 0, 2, 0, 1, 0},
+    {SPL_RULE_CATMULLROM, "catmullrom", 1, 1, 2, 0, 0, 0},
+    {SPL_RULE_CARDINAL, "cardinal", 1, 1, 2, 0, 0, 0},
+    {SPL_RULE_KB, "kb", 1, 1, 2, 0, 0, 1},
+    {SPL_RULE_AKIMA, "akima", 1, 2, 2, 1, 0, 0},
+    {SPL_RULE_MAKIMA, "makima", 1, 2, 2, 1, 0, 0},
+    {SPL_RULE_PCHIP, "pchip", 1, 1, 2, 1, 0, 0},
+    {SPL_RULE_GIVEN, "given", 1, 0, 2, 1, 0, 1},
+    {SPL_RULE_FINITEDIFF, "finitediff", 1, 1, 2, 0, 0, 0}};
+  static const struct {
+    spl_end_kind k;
+    const char *name, *key;
+    int both;
+  } ends[] = {
+    {SPL_END_NATURAL, "natural", NULL, 0},
+    {SPL_END_CLAMPED, "tangent", "tangent", 0},
+    {SPL_END_SECOND, "second", "second", 0},
+    {SPL_END_NOTAKNOT, "notaknot", NULL, 0},
+    {SPL_END_ROW, "row", "r", 0},
+    {SPL_END_PERIODIC, "periodic", NULL, 1},
+    {SPL_END_ANTICYCLIC, "anticyclic", NULL, 1}};
+  size_t i;
+  (void)state;
+  for (i = 0; i < sizeof rules / sizeof rules[0]; i++) {
+    const spl_rule_info *r = spl_rule_info_of(rules[i].r);
+    assert_non_null(r);
+    assert_string_equal(r->name, rules[i].name);
+    assert_int_equal(r->local, rules[i].local);
+    assert_int_equal(r->reach, rules[i].reach);
+    assert_int_equal(r->min_points, rules[i].min_points);
+    assert_int_equal(r->own_ends, rules[i].own_ends);
+    assert_int_equal(r->anticyclic, rules[i].anticyclic);
+    assert_int_equal(r->split, rules[i].split);
+  }
+  assert_null(spl_rule_info_of((spl_rule)i));
+  for (i = 0; i < sizeof ends / sizeof ends[0]; i++) {
+    const spl_end_info *e = spl_end_info_of(ends[i].k);
+    assert_non_null(e);
+    assert_string_equal(e->name, ends[i].name);
+    if (ends[i].key == NULL) assert_null(e->key);
+    else assert_string_equal(e->key, ends[i].key);
+    assert_int_equal(e->both, ends[i].both);
+  }
+  assert_null(spl_end_info_of((spl_end_kind)i));
+  assert_string_equal(spl_param_name(SPL_PARAM_POWER), "alpha");
+  assert_string_equal(spl_param_name(SPL_PARAM_KNOTS), "knots");
+  assert_null(spl_param_name((spl_param)(SPL_PARAM_KNOTS + 1)));
+  assert_string_equal(spl_extrap_name(SPL_EXTRAP_CLAMP), "clamp");
+  assert_string_equal(spl_extrap_name(SPL_EXTRAP_ERROR), "error");
+  assert_null(spl_extrap_name((spl_extrap)(SPL_EXTRAP_ERROR + 1)));
+}
+
+
 int main (void) {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(closest_is_closest_opts_without_a_hierarchy),
     cmocka_unit_test(closest_fails_as_closest_opts),
     cmocka_unit_test(eval_many_is_eval_many_cur_without_a_cursor),
     cmocka_unit_test(eval_many_fails_as_eval_many_cur),
+    cmocka_unit_test(descriptors_sit_at_their_values),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
