@@ -13,12 +13,6 @@
 
 #define SPL__GEOM_MAX_D 64
 
-/* x as a message shows it: a NaN of either sign as "nan" (printf writes
-** "-nan" for the NaN that 0/0 makes). */
-static inline double spl__shown (double x) {
-  return x != x ? fabs(x) : x;
-}
-
 /* SPL_OK if s can take a geometric query: solved, d <= SPL__GEOM_MAX_D. */
 static inline spl_code spl__check_geometry (const spl_spline *s,
                                             spl_status *st) {

@@ -49,15 +49,11 @@ spl_code spl_ribbon (const spl_spline *s, const double *cum, double width,
   spl_code rc;
   if (o == NULL) { memset(&none, 0, sizeof none); o = &none; }
   if ((rc = spl__check_frame_opts(s, o, cum, 1, st)) != SPL_OK
-      || (rc = spl__need(count, SPL_FIELD_OUTPUT, "count", st)) != SPL_OK)
+      || (rc = spl__need(count, SPL_FIELD_OUTPUT, "count", st)) != SPL_OK
+      || (rc = spl__need_positive(width, SPL_FIELD_WIDTH, "width", st))
+         != SPL_OK
+      || (rc = spl_flatten(s, tol, NULL, NULL, 0, &m, st)) != SPL_OK)
     return rc;
-  if (!(width > 0.0) || !(width < INFINITY))
-    return spl__fail(st, SPL_EARG,
-                     spl__at_value(SPL_FIELD_WIDTH, SPL_ITEM_NONE, 0,
-                                   SPL_NO_COORD, width), NULL,
-                     "width must be a positive number, got %g",
-                     spl__shown(width));
-  if ((rc = spl_flatten(s, tol, NULL, NULL, 0, &m, st)) != SPL_OK) return rc;
   *count = m;
   if (m > cap) return SPL_OK;  /* the size, for the caller to make room */
   if ((rc = spl__need(ts, SPL_FIELD_OUTPUT, "ts", st)) != SPL_OK

@@ -53,6 +53,16 @@ spl_code spl__need (const void *p, spl_field field, const char *what,
 }
 
 
+spl_code spl__need_positive (double x, spl_field field, const char *what,
+                             spl_status *st) {
+  if (x > 0.0 && x < INFINITY) return SPL_OK;
+  return spl__fail(st, SPL_EARG,
+                   spl__at_value(field, SPL_ITEM_NONE, 0, SPL_NO_COORD, x),
+                   NULL, "%s must be a positive number, got %g", what,
+                   spl__shown(x));
+}
+
+
 const char *spl__end_subject (int e) {
   return e ? "last end" : "first end";
 }

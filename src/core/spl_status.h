@@ -6,6 +6,7 @@
 #define SPL_STATUS_H
 
 #include <float.h>
+#include <math.h>
 #include <stddef.h>
 
 #include "spline.h"
@@ -39,6 +40,17 @@ spl_code spl__fail (spl_status *st, spl_code code, spl__where at,
 ** field (an array or output the call needs). */
 spl_code spl__need (const void *p, spl_field field, const char *what,
                     spl_status *st);
+
+/* SPL_OK if x is a positive finite number, else SPL_EARG about field
+** (value x): "<what> must be a positive number, got <x>". */
+spl_code spl__need_positive (double x, spl_field field, const char *what,
+                             spl_status *st);
+
+/* x as a message shows it: a NaN of either sign as "nan" (printf writes
+** "-nan" for the NaN that 0/0 makes). */
+static inline double spl__shown (double x) {
+  return x != x ? fabs(x) : x;
+}
 
 /* "first end" or "last end": the subject of a failure about end e. */
 const char *spl__end_subject (int e);

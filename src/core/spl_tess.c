@@ -123,13 +123,10 @@ static spl_code check_tolerance (const spl_spline *s, double tol,
                                  spl_status *st) {
   double lo[SPL__GEOM_MAX_D], hi[SPL__GEOM_MAX_D], size;
   spl_code rc;
-  if ((rc = spl__check_geometry(s, st)) != SPL_OK) return rc;
-  if (!(tol > 0.0) || !(tol < INFINITY))
-    return spl__fail(st, SPL_EARG,
-                     spl__at_value(SPL_FIELD_TOLERANCE, SPL_ITEM_NONE, 0,
-                                   SPL_NO_COORD, tol), NULL,
-                     "tolerance must be a positive number, got %g",
-                     spl__shown(tol));
+  if ((rc = spl__check_geometry(s, st)) != SPL_OK
+      || (rc = spl__need_positive(tol, SPL_FIELD_TOLERANCE, "tolerance", st))
+         != SPL_OK)
+    return rc;
   spl_bounds(s, (size_t)-1, lo, hi, NULL);
   size = spl__norm(lo, hi, s->d);
   if (tol < FLOOR * size)

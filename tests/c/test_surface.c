@@ -3,8 +3,9 @@
 ** entry's answer bit for bit (spl_closest and spl_closest_opts without a
 ** hierarchy, spl_eval_many and spl_eval_many_cur, both against
 ** independent truth too: dense sampling, spl_eval per t); the descriptor
-** tables row by row.
+** tables row by row; the positive-number check's messages.
 */
+#include <stdio.h>
 #include <stdlib.h>
 
 #include "helpers.h"
@@ -257,6 +258,44 @@ static void descriptors_sit_at_their_values (void **state) {
 }
 
 
+/* The one check of "a positive finite number": every bad value named in
+** the message as printf prints it (a NaN of either sign as nan), the
+** field and the value in the status. */
+static void positive_numbers_refused_alike (void **state) {
+  static const double p[] = {0, 0, 1, 1, 2, 0, 3, 1};
+  const double zero = 0.0, bad[] = {0.0, -1.0, -INFINITY, INFINITY,
+                                    zero / zero, -(zero / zero)};
+  static const char *const shown[] = {"0", "-1", "-inf", "inf", "nan",
+                                      "nan"};
+  spl_spline *s = fit_ok(p, 4, 2, NULL);
+  double cum[4];
+  size_t count, i;
+  (void)state;
+  assert_int_equal(spl_length_table(s, cum, NULL), SPL_OK);
+  for (i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+    char want[80];
+    spl_status st;
+    snprintf(want, sizeof want, "width must be a positive number, got %s",
+             shown[i]);
+    assert_int_equal(spl_ribbon(s, cum, bad[i], 0.01, NULL, NULL, NULL,
+                                NULL, 0, &count, &st), SPL_EARG);
+    assert_string_equal(st.message, want);
+    assert_int_equal(st.field, SPL_FIELD_WIDTH);
+    assert_memory_equal(&st.value, &bad[i], sizeof st.value);
+    snprintf(want, sizeof want,
+             "tolerance must be a positive number, got %s", shown[i]);
+    assert_int_equal(spl_flatten(s, bad[i], NULL, NULL, 0, &count, &st),
+                     SPL_EARG);
+    assert_string_equal(st.message, want);
+    assert_int_equal(st.field, SPL_FIELD_TOLERANCE);
+    assert_int_equal(spl_ribbon(s, cum, 1.0, bad[i], NULL, NULL, NULL,
+                                NULL, 0, &count, &st), SPL_EARG);
+    assert_string_equal(st.message, want);
+  }
+  spl_free(s);
+}
+
+
 int main (void) {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(closest_is_closest_opts_without_a_hierarchy),
@@ -264,6 +303,7 @@ int main (void) {
     cmocka_unit_test(eval_many_is_eval_many_cur_without_a_cursor),
     cmocka_unit_test(eval_many_fails_as_eval_many_cur),
     cmocka_unit_test(descriptors_sit_at_their_values),
+    cmocka_unit_test(positive_numbers_refused_alike),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
