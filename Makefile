@@ -51,6 +51,12 @@ TEST_PKGS = gcc g++ make pkg-config lua5.4 liblua5.4-dev libcmocka-dev \
 DEMO_PKGS = gcc make lua5.4 liblua5.4-dev
 
 B = build
+# The version: SPL_VERSION_MAJOR.MINOR.PATCH of src/core/spline.h, which
+# the pkg-config files, spline._VERSION and CHANGELOG.md carry too (make
+# version-check, part of make test).
+VERSION := $(shell awk '/^\#define SPL_VERSION_(MAJOR|MINOR|PATCH) / { v[$$2] = $$3 } \
+  END { print v["SPL_VERSION_MAJOR"] "." v["SPL_VERSION_MINOR"] "." v["SPL_VERSION_PATCH"] }' \
+  src/core/spline.h)
 # The two halves: the core (src/core, no Lua) and the binding (src/lua);
 # what uses only the core is built with -Isrc/core alone.
 INC = -Isrc/core -Isrc/lua
@@ -63,7 +69,7 @@ C_TESTS = scipy identities eval errors memory blend rules edit index numbers \
 C_TEST_BIN = $(C_TESTS:%=$(B)/test_%)
 
 .PHONY: all lib module test check env test-c test-lua test-rock demo run-demo \
-        layers-check eval-only-check \
+        layers-check eval-only-check version-check \
         test-compat sanitize san-check tsan-check memcheck fuzz embed \
         plots-check pictures \
         bench bench-lua install hostlib love test-love \
@@ -152,6 +158,20 @@ eval-only-check: $(B)/eval_only $(B)/bake
 	@./$(B)/bake $(B)/baked.block $(B)/baked.values
 	@./$(B)/eval_only $(B)/baked.block $(B)/baked.values
 
+# The version where it is written down: the pkg-config files as installed,
+# the Lua module's _VERSION, the newest entry of CHANGELOG.md and
+# docs/lua.md's mention, each against spline.h's numbers.
+version-check: module
+	@for f in spline.pc.in spline-lua.pc.in; do sed $(PC_SUBST) $$f \
+	  | grep -qx "Version: $(VERSION)" || { echo "version: $$f"; exit 1; }; done
+	@LUA_CPATH="./$(B)/?.so" \
+	  $(LUA) -e 'assert(require("spline.core")._VERSION == "spline $(VERSION)")'
+	@sed -n 's/^## \([0-9][^ ]*\).*/\1/p' CHANGELOG.md | head -1 \
+	  | grep -qx "$(VERSION)" || { echo "version: CHANGELOG.md"; exit 1; }
+	@grep -q '`"spline $(VERSION)"`' docs/lua.md \
+	  || { echo "version: docs/lua.md"; exit 1; }
+	@echo "version $(VERSION): 1 passed, 0 failed"
+
 # ---------------------------------------------------------------- tests
 
 test:
@@ -163,6 +183,7 @@ check: all $(C_TEST_BIN) $(B)/test_lua_oom $(B)/test_lua_host \
 	@sh tools/run-tests.sh \
 	  "$(MAKE) --no-print-directory layers-check" \
 	  "$(MAKE) --no-print-directory eval-only-check" \
+	  "$(MAKE) --no-print-directory version-check" \
 	  $(C_TEST_BIN:%=./%) ./$(B)/test_lua_oom ./$(B)/test_lua_host \
 	  "$(BUSTED) --lua=$(LUA) tests/spec" \
 	  "$(BUSTED) --lua=$(LUAJIT) --cpath='./$(B)/jit/?.so' tests/spec" \
@@ -194,7 +215,10 @@ test-rock:
 	@cd /tmp && \
 	  LUA_PATH="$(CURDIR)/$(B)/rocktree/share/lua/$(LUA_VERSION)/?.lua;$(CURDIR)/$(B)/rocktree/share/lua/$(LUA_VERSION)/?/init.lua" \
 	  LUA_CPATH="$(CURDIR)/$(B)/rocktree/lib/lua/$(LUA_VERSION)/?.so" \
-	  $(LUA) $(CURDIR)/tests/rock_check.lua
+	  $(LUA) $(CURDIR)/tests/rock_check.lua >$(CURDIR)/$(B)/rock.out; \
+	  rc=$$?; cat $(CURDIR)/$(B)/rock.out; exit $$rc
+	@grep -q "^rock: spline $(VERSION) from " $(B)/rock.out \
+	  || { echo "rock: not version $(VERSION)"; exit 1; }
 	@$(B)/rocktree/bin/spline metrics $(CURDIR)/tests/data/points.csv \
 	  | grep -q "^energy " && echo "rock: the spline command runs"
 
@@ -400,7 +424,7 @@ bench-lua: module $(B)/jit/spline/core.so
 
 PC_SUBST = -e 's|@PREFIX@|$(PREFIX)|' -e 's|@LIBDIR@|$(LIBDIR)|' \
   -e 's|@INCDIR@|$(INCDIR)|' -e 's|@LUA_VERSION@|$(LUA_VERSION)|g' \
-  -e "s|@VERSION@|$$(sed -n 's/^\#define SPL_VERSION \"\(.*\)\"/\1/p' src/core/spline.h)|"
+  -e 's|@VERSION@|$(VERSION)|'
 
 install: all
 	install -d $(DESTDIR)$(LIBDIR)/pkgconfig

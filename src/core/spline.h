@@ -41,7 +41,19 @@ extern "C" {
 #define SPL_API extern
 #endif
 
-#define SPL_VERSION "0.1.0"
+/* The version, MAJOR.MINOR.PATCH (semantic versioning: MINOR and PATCH
+** releases keep every name of this header and its meaning), and
+** SPL_VERSION the same as a string literal, "1.0.0", made from the three
+** numbers so that it cannot disagree with them. CHANGELOG.md lists what
+** each version changed. */
+#define SPL_VERSION_MAJOR 1
+#define SPL_VERSION_MINOR 0
+#define SPL_VERSION_PATCH 0
+#define SPL__STRING(x) #x
+#define SPL__VERSION_OF(a, b, c) SPL__STRING(a) "." SPL__STRING(b) "." \
+                                 SPL__STRING(c)
+#define SPL_VERSION SPL__VERSION_OF(SPL_VERSION_MAJOR, SPL_VERSION_MINOR, \
+                                    SPL_VERSION_PATCH)
 
 /* ------------------------------------------------------------------------
 ** Status

@@ -3,7 +3,8 @@
 ** entry's answer bit for bit (spl_closest and spl_closest_opts without a
 ** hierarchy, spl_eval_many and spl_eval_many_cur, both against
 ** independent truth too: dense sampling, spl_eval per t); the descriptor
-** tables row by row; the positive-number check's messages.
+** tables row by row; the positive-number check's messages; the version
+** macros spell the version string.
 */
 #include <stdio.h>
 #include <stdlib.h>
@@ -296,6 +297,18 @@ static void positive_numbers_refused_alike (void **state) {
 }
 
 
+static void version_macros_spell_the_version (void **state) {
+  char v[64];
+  (void)state;
+  snprintf(v, sizeof v, "%d.%d.%d", SPL_VERSION_MAJOR, SPL_VERSION_MINOR,
+           SPL_VERSION_PATCH);
+  assert_string_equal(v, SPL_VERSION);
+#if SPL_VERSION_MAJOR < 0 || SPL_VERSION_MINOR < 0 || SPL_VERSION_PATCH < 0
+  fail();  /* (they are numbers the preprocessor compares) */
+#endif
+}
+
+
 int main (void) {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(closest_is_closest_opts_without_a_hierarchy),
@@ -304,6 +317,7 @@ int main (void) {
     cmocka_unit_test(eval_many_fails_as_eval_many_cur),
     cmocka_unit_test(descriptors_sit_at_their_values),
     cmocka_unit_test(positive_numbers_refused_alike),
+    cmocka_unit_test(version_macros_spell_the_version),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
