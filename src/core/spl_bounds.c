@@ -11,7 +11,6 @@
 #include <string.h>
 
 #include "spl_geometry.h"
-#include "spl_knots.h"
 #include "spl_poly.h"
 #include "spl_segment.h"
 #include "spl_vec.h"

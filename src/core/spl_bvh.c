@@ -36,7 +36,6 @@
 
 #include "spl_bvh.h"
 #include "spl_index.h"
-#include "spl_knots.h"
 #include "spl_poly.h"
 #include "spl_segment.h"
 #include "spl_vec.h"
