@@ -1,46 +1,81 @@
 --- Errors that point at the user's line: an error found however deep
 -- inside this module (lua/spline/*.lua, or the C functions it calls) is
--- raised at the first function on the stack that is not part of it.
+-- raised at the first function on the stack that is not part of it. Every
+-- error is an error value (docs/lua.md, "Errors"): a table of fields that
+-- the binding's core.error makes one, whose __tostring (in C, the one
+-- place the words are made) reads "file:line: bad argument #n to 'name'
+-- (message)". Errors that are not error values (a user's own function
+-- raised them) pass through unchanged.
+local core = require "spline.core"
+
 local blame = {}
 
 -- Where this module's files are: every chunk named "<dir>...".
 local DIR = debug.getinfo(1, "S").source:match("^(@.*[/\\])[^/\\]*$") or "@"
 
--- The level, counted from the caller of blame's caller, of the first Lua
--- function outside the module; nil if there is none (a C host).
-local function user_level()
-  local level = 3
+-- "file:line: " of the first Lua function on the stack outside the
+-- module, as luaL_where and error(msg, level) write it; "" if there is
+-- none (a C host).
+local function user_where()
+  local level = 2
   while true do
-    local info = debug.getinfo(level, "S")
-    if not info then return nil end
+    local info = debug.getinfo(level, "Sl")
+    if not info then return "" end
     if info.what ~= "C" and info.source:sub(1, #DIR) ~= DIR then
-      return level - 1
+      if info.currentline <= 0 then return "" end
+      return ("%s:%d: "):format(info.short_src, info.currentline)
     end
     level = level + 1
   end
 end
 
---- Raise msg at the user's line.
+--- Whether v is an error value of this module.
+blame.is_error = core.is_error
+
+--- Raise the error value with the fields of t (code, field, item, index,
+-- coordinate, value, subject, message, argument, fname) at the user's
+-- line.
+function blame.error(t)
+  t.code = t.code or "arg"
+  t.where = user_where()
+  error(core.error(t), 0)
+end
+
+--- Raise msg at the user's line: an error value (the binding's, raised
+-- where the module called it) placed there, a message made one.
 function blame.raise(msg)
-  local level = user_level()
-  error(msg, level or 0)
+  if core.is_error(msg) then
+    msg.where = user_where()
+    error(msg, 0)
+  end
+  blame.error { message = msg }
 end
 
 --- Raise "bad argument #n to 'name' (msg)", n who's argument `which`
--- ("points" or "opts"): who = { name =, points =, opts = }.
+-- ("points" or "opts"): who = { name =, points =, opts = }; at, if
+-- given, the error's fields (field, index, subject...).
+function blame.fail_at(who, which, at, msg, ...)
+  local e = {}
+  for k, v in pairs(at or e) do e[k] = v end
+  e.argument, e.fname, e.message = who[which], who.name, msg:format(...)
+  blame.error(e)
+end
+
+--- The same without fields.
 function blame.fail(who, which, msg, ...)
-  local level = user_level()
-  error(("bad argument #%d to '%s' (%s)"):format(who[which], who.name,
-                                                 msg:format(...)),
-        level or 0)
+  blame.fail_at(who, which, nil, msg, ...)
 end
 
 --- f(...), protected: its (first) result, or its error raised again at
 -- the user's line (for core functions whose messages already read as
--- they should).
+-- they should); an error that is not an error value (a user's __index
+-- raised it) goes on as it is.
 function blame.call(f, ...)
   local ok, v = pcall(f, ...)
-  if not ok then blame.raise(v) end
+  if not ok then
+    if core.is_error(v) then blame.raise(v) end
+    error(v, 0)
+  end
   return v
 end
 

@@ -14,9 +14,9 @@ local unpack = table.unpack or unpack
 -- The view's spline, or an error for a view method called with a dot.
 local function spline_of(self, name)
   if getmetatable(self) ~= View then
-    blame.raise(("bad argument #1 to '%s' (a by-length view expected, got "
-                 .. "%s: call it as view:%s(...))"):format(name, type(self),
-                                                         name))
+    blame.fail({ name = name, self = 1 }, "self", "a by-length view "
+               .. "expected, got %s: call it as view:%s(...)", type(self),
+               name)
   end
   return self.s
 end
@@ -26,21 +26,19 @@ local function t_at(s, d, name)
   if type(d) ~= "number" then
     d = tonumber(d)  -- a numeric string, as the C methods take it
     if d == nil then
-      blame.raise(("bad argument #1 to '%s' (distance: number expected)")
-                  :format(name))
+      blame.fail({ name = name, d = 1 }, "d", "distance: number expected")
     end
   end
   if s:closed() then
     local total = s:length()
     if d ~= d or d == math.huge or d == -math.huge then
-      blame.raise(("bad argument #1 to '%s' (distance is not finite (%s))")
-                  :format(name, tostring(d)))
+      blame.fail({ name = name, d = 1 }, "d", "distance is not finite (%s)",
+                 tostring(d))
     end
     d = total > 0 and d % total or 0  -- a curve of no length: its point
   end
-  local ok, t = pcall(s.at_length, s, d)
-  if not ok then blame.raise(t) end
-  return t
+  local t = blame.call(s.at_length, s, d)  -- (no tail call: 5.1 would lose
+  return t                                 -- the user's line)
 end
 
 --- The view's spline's whole length.

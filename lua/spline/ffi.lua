@@ -17,8 +17,7 @@ local M = {}
 
 -- "bad argument #arg to 'name' (msg)" at the user's line.
 local function fail(who, arg, msg, ...)
-  blame.raise(("bad argument #%d to '%s' (%s)"):format(arg, who.name,
-                                                       msg:format(...)))
+  blame.fail({ name = who.name, arg = arg }, "arg", msg, ...)
 end
 
 -- What this file reads of the module, under names of its own. The object
@@ -117,6 +116,7 @@ function M.install(core, methods)
   local q = new("double[32]")     -- closest's query, then its answer
   local r = new("double[2]")      -- at_length's t, closest's t and distance
   local st = new("spline_ffi_status")
+  local SPL_NO_COORD = ffi.cast("size_t", -1)
 
   -- The object's fields, or nil for anything that is not a spline object.
   local function object(s)
@@ -228,9 +228,12 @@ function M.install(core, methods)
     else
       rc = lib.spl_eval_many_float(p.s, ts, m, order, o, stride, p.cur, st)
     end
-    if rc ~= 0 then
-      fail(who, arg0, "ts[%d]: %s", tonumber(st.index) + 1,
-                 ffi.string(st.message))
+    if rc ~= 0 then  -- the error the C method makes of this status
+      blame.call(core.status_error, arg0, who.name,
+                 ("ts[%d]"):format(tonumber(st.index) + 1), st.code, st.field,
+                 st.item, tonumber(st.index),
+                 st.coord == SPL_NO_COORD and -1 or tonumber(st.coord),
+                 st.value, tonumber(st.subject), ffi.string(st.message))
     end
     return o
   end

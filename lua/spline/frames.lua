@@ -23,18 +23,20 @@ local function cross(a, b)
            a[1] * b[2] - a[2] * b[1] }
 end
 
+local FRENET = { name = "frenet", t = 1 }
+
 --- s:frenet(t) -> T, N, B: unit tangent, principal normal, binormal (d = 3).
 function frames.frenet(s, t)
   local d = s:dim()
-  if d ~= 3 then blame.raise(("bad argument #1 to 'frenet' (a curve of "
-    .. "dimension %d has no Frenet frame (d = 3 only))"):format(d)) end
+  if d ~= 3 then blame.fail(FRENET, "t", "a curve of dimension %d has no "
+    .. "Frenet frame (d = 3 only)", d) end
   local v, a = { s:deriv(t, 1) }, { s:deriv(t, 2) }
   local T, speed = unit(v)
-  if speed == 0 then blame.raise(("bad argument #1 to 'frenet' (the tangent "
-    .. "vanishes at t = %g)"):format(t)) end
+  if speed == 0 then blame.fail(FRENET, "t", "the tangent vanishes at t = %g",
+    t) end
   local b = cross(v, a)
-  if dot(b, b) == 0 then blame.raise(("bad argument #1 to 'frenet' (the "
-    .. "curve is straight at t = %g: no principal normal)"):format(t)) end
+  if dot(b, b) == 0 then blame.fail(FRENET, "t", "the curve is straight at "
+    .. "t = %g: no principal normal", t) end
   local B = unit(b)
   return T, cross(B, T), B
 end

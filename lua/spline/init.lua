@@ -71,6 +71,15 @@ local function raw_points(points)
   return c
 end
 
+-- The fields of the errors about options (blame.fail_at).
+local PARAM = { field = "param", subject = "opts.param" }
+local ENDS = { field = "ends", subject = "opts.ends" }
+local TANGENTS = { field = "tangents", subject = "opts.tangents" }
+local function end_at(i)
+  return { field = "ends", item = "end", index = i,
+           subject = "opts.ends[" .. i .. "]" }
+end
+
 --- How a fit's errors read: spline.fit's own arguments, or (for the fresh
 -- fit of a scripted edit) every error as that edit's argument.
 local FIT = { name = "fit", points = 1, opts = 2 }
@@ -81,10 +90,10 @@ local function resolve_param(param, who)
   if type(param) ~= "string" or BUILTIN_PARAM[param] then return param end
   local f = spline.params[param]
   if type(f) ~= "function" then
-    blame.fail(who, "opts", "opts.param: unknown parameterisation '%s' "
-               .. "(chord, uniform, centripetal, a number, an array, a "
-               .. "function, or one of spline.params: %s)", param,
-               names_of(spline.params))
+    blame.fail_at(who, "opts", PARAM, "opts.param: unknown "
+                  .. "parameterisation '%s' (chord, uniform, centripetal, a "
+                  .. "number, an array, a function, or one of spline.params: "
+                  .. "%s)", param, names_of(spline.params))
   end
   return f, param
 end
@@ -95,8 +104,10 @@ local function scripted_lengths(points, f, who)
   for k = 1, #points - 1 do
     local h = f(points[k], points[k + 1], k)
     if type(h) ~= "number" or not (h > 0) or h == math.huge then
-      blame.fail(who, "opts", "opts.param function returned %s for segment "
-                 .. "%d, expected a positive finite number", shown(h), k)
+      blame.fail_at(who, "opts", { field = "param", subject = "opts.param",
+                                   item = "segment", index = k, value = h },
+                    "opts.param function returned %s for segment %d, "
+                    .. "expected a positive finite number", shown(h), k)
     end
     lengths[k] = h
   end
@@ -110,10 +121,10 @@ local function resolve_end(e, i, side, points, lengths_of, who)
   if type(e) == "string" and not BUILTIN_END[e] and not CLOSING_END[e] then
     local f = spline.ends[e]
     if type(f) ~= "function" then
-      blame.fail(who, "opts", "opts.ends[%d]: unknown end condition '%s' "
-                 .. "(natural, notaknot, {tangent = v}, {second = v}, a "
-                 .. "function, or one of spline.ends: %s)", i, e,
-                 names_of(spline.ends))
+      blame.fail_at(who, "opts", end_at(i), "opts.ends[%d]: unknown end "
+                    .. "condition '%s' (natural, notaknot, {tangent = v}, "
+                    .. "{second = v}, a function, or one of spline.ends: %s)",
+                    i, e, names_of(spline.ends))
     end
     e, name = f, e
   end
@@ -121,9 +132,9 @@ local function resolve_end(e, i, side, points, lengths_of, who)
   local a, b, r = e(side, points, lengths_of())
   if type(a) ~= "number" or type(b) ~= "number"
       or (type(r) ~= "number" and type(r) ~= "table") then
-    blame.fail(who, "opts", "opts.ends[%d] function returned %s, %s, %s; "
-               .. "expected numbers a, b and a point r", i, shown(a),
-               shown(b), shown(r))
+    blame.fail_at(who, "opts", end_at(i), "opts.ends[%d] function returned "
+                  .. "%s, %s, %s; expected numbers a, b and a point r", i,
+                  shown(a), shown(b), shown(r))
   end
   return { a = a, b = b, r = r }, name or "function"
 end
@@ -136,12 +147,13 @@ local function scripted_tangents(f, points, n, knots_of, who)
     local t = i == 1 and out or arriving
     if i == 1 or t ~= nil then
       if type(t) ~= "table" then
-        blame.fail(who, "opts", "opts.tangents function returned %s, "
-                   .. "expected an array of %d tangents", shown(t), n)
+        blame.fail_at(who, "opts", TANGENTS, "opts.tangents function "
+                      .. "returned %s, expected an array of %d tangents",
+                      shown(t), n)
       end
       if rawlen(t) ~= n then
-        blame.fail(who, "opts", "opts.tangents function returned %d "
-                   .. "tangents, expected %d", rawlen(t), n)
+        blame.fail_at(who, "opts", TANGENTS, "opts.tangents function "
+                      .. "returned %d tangents, expected %d", rawlen(t), n)
       end
     end
   end
@@ -174,8 +186,8 @@ local function build(points, opts, who)
   opts = arguments(points, opts, who)
   if opts.points ~= nil then  -- s:recipe() given back whole
     if opts.points ~= points then
-      blame.fail(who, "opts", "unknown option 'points' (the points are the "
-                 .. "first argument)")
+      blame.fail_at(who, "opts", { field = "points" }, "unknown option "
+                    .. "'points' (the points are the first argument)")
     end
     opts.points = nil
   end
@@ -212,10 +224,10 @@ local function build(points, opts, who)
   local rule = opts.tangents
   local own = type(rule) ~= "string" or (core.rules[rule] or {}).own_ends
   if rule ~= nil and own and opts.ends ~= nil and opts.ends ~= "periodic" then
-    blame.fail(who, "opts", "opts.ends: the %s rule makes its own end "
-               .. "tangents: only periodic ends apply (got %s)",
-               type(rule) == "string" and rule or "given",
-               type(opts.ends) == "string" and opts.ends or "a table")
+    blame.fail_at(who, "opts", ENDS, "opts.ends: the %s rule makes its own "
+                  .. "end tangents: only periodic ends apply (got %s)",
+                  type(rule) == "string" and rule or "given",
+                  type(opts.ends) == "string" and opts.ends or "a table")
   end
   if type(rule) == "function" then
     spec.tangents, spec.tangents_in = scripted_tangents(rule, points, #raw,
@@ -231,8 +243,8 @@ local function build(points, opts, who)
   if type(ends) == "table" then
     ends = copy(ends)
     if rawlen(ends) ~= 2 then
-      blame.fail(who, "opts", "opts.ends has %d elements, expected 2 "
-                 .. "(first, last)", rawlen(ends))
+      blame.fail_at(who, "opts", ENDS, "opts.ends has %d elements, "
+                    .. "expected 2 (first, last)", rawlen(ends))
     end
     spec.ends = {}
     spec.ends[1], names[2] = resolve_end(ends[1], 1, "first", points,
@@ -255,6 +267,9 @@ end
 
 spline.fit = fit
 edit.build = build
+
+--- Whether v is one of the module's error values (docs/lua.md, "Errors").
+spline.is_error = blame.is_error
 
 --- The smoothing spline of measured points; see docs/lua.md. Its param is
 -- resolved as a fit's (names, presets, functions).

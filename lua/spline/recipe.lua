@@ -17,6 +17,7 @@
 -- Reading never runs code: lines are split into words and numbers go
 -- through tonumber only; anything unexpected is an error naming the line.
 local core = require "spline.core"
+local blame = require "spline.blame"
 
 local recipe = {}
 
@@ -45,9 +46,8 @@ end
 --- The text of s's recipe (s:recipe()).
 function recipe.dump(s)
   if not pcall(core.methods.dim, s) then
-    local blame = require "spline.blame"
-    blame.raise(("bad argument #1 to 'dump' (spline expected, got %s)")
-                :format(type(s)))
+    blame.fail({ name = "dump", s = 1 }, "s", "spline expected, got %s",
+               type(s))
   end
   local r = s:recipe()
   local out = { "spline-recipe " .. VERSION, "dim " .. s:dim() }
@@ -99,14 +99,15 @@ end
 -- error naming the line.
 function recipe.parse(text)
   if type(text) ~= "string" then
-    error(("bad argument #1 to 'load' (string expected, got %s)")
-          :format(type(text)), 3)
+    blame.fail({ name = "load", text = 1 }, "text", "string expected, got %s",
+               type(text))
   end
   local lines = {}
   for line in (text .. "\n"):gmatch("([^\n]*)\n") do lines[#lines + 1] = line end
   local at = 0
   local function fail(msg, ...)
-    error(("spline.load: line %d: " .. msg):format(at, ...), 4)
+    blame.error { field = "text", item = "line", index = at,
+                  message = ("spline.load: line %d: " .. msg):format(at, ...) }
   end
   local function words()
     at = at + 1

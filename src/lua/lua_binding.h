@@ -5,13 +5,13 @@
 **   lua_module.c   luaopen_spline_core: the tables, the descriptors
 **   lua_object.c   fit, the spline object, evaluation, read access
 **   lua_edit.c     set, insert, remove, append, and adopt for the Lua layer
-**   lua_opts.c     option tables into spl_fit_opts; statuses into messages
+**   lua_opts.c     option tables into spl_fit_opts; a fit's status, named
 **   lua_geom.c     the geometry methods
 **   lua_rail.c     frames, ribbons and split (objects on a rail)
 **   lua_recipe.c   s:recipe()
 **   lua_array.c    spline.array
 **   lua_smooth.c   spline.smooth's C half, s:smoothing()
-**   lua_util.c     argument errors, reading and pushing points
+**   lua_util.c     error values, argument errors, reading and pushing points
 **   lua_host.c     spline_lua.h: the API of C hosts that share splines
 */
 #ifndef LUA_BINDING_H
@@ -69,8 +69,40 @@ typedef struct lspl_who {
 lspline *lspl_testspline (lua_State *L, int i);
 lspline *lspl_checkspline (lua_State *L, int i);
 const spl_spline *lspl_hold (lua_State *L);
+
+/* Errors are values (docs/lua.md, "Errors"): a table with the metatable
+** SPLINE_ERROR_T and these fields, which lspl_fail_at raises; its
+** __tostring is "file:line: bad argument #arg to 'fname' (message)".
+** lspl_argfail raises one that names no field. */
+#define SPLINE_ERROR_T "spline.error"
+typedef struct lspl_at {
+  spl_code code;            /* SPL_EARG for the binding's own checks        */
+  const char *field;        /* the input's name: "points", an option's key  */
+  const char *item;         /* what index counts: "point", "segment", ...   */
+  const char *subject;      /* the name the message begins with, or NULL    */
+  lua_Integer index;        /* from 1, as the message counts; 0: none       */
+  lua_Integer coordinate;   /* from 1; 0: none                              */
+  int value;                /* absolute stack index of the offending value;
+                               0: none                                      */
+} lspl_at;
+int lspl_fail_at (lua_State *L, int arg, const char *fname,
+                  const lspl_at *at, const char *fmt, ...);
 int lspl_argfail (lua_State *L, int arg, const char *fname, const char *fmt,
                   ...);
+/* A core status's fields (field NULL: the status's own, by its Lua name;
+** subject the Lua name the message starts with), and the error of it: the
+** message lspl_status_text makes of st and name. */
+const char *lspl_status_text (lua_State *L, const spl_status *st,
+                              const char *name);
+lspl_at lspl_at_status (const spl_status *st, const char *field,
+                        const char *subject);
+int lspl_status_fail (lua_State *L, int arg, const char *fname,
+                      const spl_status *st, const char *field,
+                      const char *name);
+/* The same for a status whose message begins with option key's name */
+int lspl_option_fail (lua_State *L, int arg, const char *fname,
+                      const spl_status *st, const char *key);
+extern const luaL_Reg lspl_error_functions[];  /* core.error, is_error... */
 double lspl_checknumber (lua_State *L, int idx, const char *fname);
 double lspl_optnumber (lua_State *L, int idx, double def, const char *fname);
 lua_Integer lspl_checkinteger (lua_State *L, int idx, const char *fname);
@@ -80,6 +112,13 @@ double lspl_number_at (lua_State *L, int t, lua_Integer i, int arg,
                        const char *fname, const char *what);
 void lspl_read_point (lua_State *L, int v, size_t d, double *out, int arg,
                       const char *fname, const char *what, int idx);
+/* The same, their errors about input field (an option's key, "points") */
+double lspl_number_of (lua_State *L, int t, lua_Integer i, int arg,
+                       const char *fname, const char *what,
+                       const char *field);
+void lspl_read_point_of (lua_State *L, int v, size_t d, double *out, int arg,
+                         const char *fname, const char *what, int idx,
+                         const char *field);
 size_t lspl_points_dim (lua_State *L, const lspl_who *who, size_t *n);
 void lspl_push_point (lua_State *L, const double *p, size_t d);
 void lspl_push_points (lua_State *L, const double *p, size_t m, size_t d);
@@ -114,8 +153,6 @@ int lspl_opt_number (lua_State *L, const lspl_who *who, int o,
 void lspl_set_label (lua_State *L, int obj, const spl_fit_opts *fo);
 int lspl_fit_error (lua_State *L, const lspl_who *who,
                     const spl_status *st);
-const char *lspl_status_text (lua_State *L, const spl_status *st,
-                              const char *name);
 spl_rule lspl_rule_named (const char *name);  /* SPL_RULE_GIVEN: none */
 
 /* lua_object.c: the methods of a spline object that read it */

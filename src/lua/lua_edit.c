@@ -38,7 +38,7 @@ static void edit_range (lua_State *L, const spl_spline *s, spl_edit_op op,
   size_t a, b;
   spl_status st;
   if (spl_edit_range(s, op, &a, &b, &st) != SPL_OK)
-    lspl_argfail(L, arg, fname, "%s", st.message);
+    lspl_status_fail(L, arg, fname, &st, NULL, NULL);
   *lo = (lua_Integer)a + 1;
   *hi = (lua_Integer)b + 1;
 }
@@ -122,7 +122,7 @@ static int edit_error (lua_State *L, const edit_args *a,
   if (st->field == SPL_FIELD_POSITION) arg = a->karg ? a->karg - 1 : 1;
   else if (st->field == SPL_FIELD_KNOT || st->field == SPL_FIELD_TANGENT)
     arg = a->parg;  /* extra */
-  return lspl_argfail(L, arg, a->fname, "%s", st->message);
+  return lspl_status_fail(L, arg, a->fname, st, NULL, NULL);
 }
 
 

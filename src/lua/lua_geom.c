@@ -40,7 +40,7 @@ const double *lspl_cached (lua_State *L, int blk, const spl_spline *s,
     return (const double *)lua_touserdata(L, -1);
   lua_pop(L, 1);
   v = lspl_scratch(L, count);
-  if (fill(s, v, &st) != SPL_OK) lspl_argfail(L, 1, fname, "%s", st.message);
+  if (fill(s, v, &st) != SPL_OK) lspl_status_fail(L, 1, fname, &st, NULL, NULL);
   lua_pushvalue(L, -1);
   lua_setiuservalue(L, blk, slot);
   return v;
@@ -84,7 +84,7 @@ static int m_length (lua_State *L) {
   t0 = lspl_checknumber(L, 2, "length");
   t1 = lspl_optnumber(L, 3, t1, "length");
   if (spl_length(s, t0, t1, &len, &st) != SPL_OK)
-    return lspl_argfail(L, 1, "length", "%s", st.message);
+    return lspl_status_fail(L, 1, "length", &st, NULL, NULL);
   lua_pushnumber(L, len);
   return 1;
 }
@@ -99,7 +99,7 @@ static int m_at_length (lua_State *L) {
   lua_settop(L, 2);
   s = lspl_hold(L);
   if (spl_at_length(s, length_table(L, 3, s), d, &t, &st) != SPL_OK)
-    return lspl_argfail(L, 1, "at_length", "%s", st.message);
+    return lspl_status_fail(L, 1, "at_length", &st, NULL, NULL);
   lua_pushnumber(L, t);
   return 1;
 }
@@ -145,7 +145,7 @@ static int m_sample (lua_State *L) {
     cum = length_table(L, 5, s);
     if (spl_sample_length(s, cum, (size_t)m, NULL, out ? out->v : v, &st)
         != SPL_OK)
-      return lspl_argfail(L, 1, "sample", "%s", st.message);
+      return lspl_status_fail(L, 1, "sample", &st, NULL, NULL);
   }
   else
     for (i = 0; i < (size_t)m; i++) {
@@ -178,7 +178,7 @@ static int m_bounds (lua_State *L) {
   lo = lspl_scratch(L, 2 * d);
   if (spl_bounds(s, k < 1 ? (size_t)-1 : (size_t)k - 1, lo, lo + d, &st)
       != SPL_OK)
-    return lspl_argfail(L, 1, "bounds", "%s", st.message);
+    return lspl_status_fail(L, 1, "bounds", &st, NULL, NULL);
   lspl_push_point(L, lo, d);
   lspl_push_point(L, lo + d, d);
   return 2;
@@ -222,8 +222,9 @@ static void read_near (lua_State *L, int idx, spl_near_opts *o, double *r,
 static int near_error (lua_State *L, int arg, const char *fname,
                        const spl_status *st) {
   if (st->field == SPL_FIELD_RANGE || st->field == SPL_FIELD_HINT)
-    return lspl_argfail(L, arg, fname, "opts.%s", st->message);
-  return lspl_argfail(L, 1, fname, "%s", st->message);
+    return lspl_option_fail(L, arg, fname, st,
+                            st->field == SPL_FIELD_RANGE ? "range" : "hint");
+  return lspl_status_fail(L, 1, fname, st, NULL, NULL);
 }
 
 
@@ -295,8 +296,8 @@ static int m_closest_many (lua_State *L) {
   o.chain = 1;
   if (spl_closest_many(s, hierarchy(L, 4, s, "closest_many"),
                        qa ? qa->v : qs, m, &o, ts, ds, NULL, &st) != SPL_OK)
-    return lspl_argfail(L, 1, "closest_many", "qs[%d]: %s", (int)st.index + 1,
-                        st.message);
+    return lspl_status_fail(L, 1, "closest_many", &st, NULL,
+                            lua_pushfstring(L, "qs[%d]", (int)st.index + 1));
   if (out != NULL) {
     for (i = 0; i < m; i++) {
       ((lspl_array *)out)->v[2 * i] = ts[i];
@@ -325,8 +326,8 @@ static int m_crossings (lua_State *L) {
   c = lspl_checknumber(L, 3, "crossings");
   if (spl_crossings(s, hierarchy(L, 4, s, "crossings"), nv, c, NULL, 0,
                     &count, &st) != SPL_OK)
-    return lspl_argfail(L, st.field == SPL_FIELD_QUERY ? 2 : 1, "crossings",
-                        "%s", st.message);
+    return lspl_status_fail(L, st.field == SPL_FIELD_QUERY ? 2 : 1,
+                            "crossings", &st, NULL, NULL);
   ts = lspl_scratch(L, count);
   spl_crossings(s, hierarchy(L, 4, s, "crossings"), nv, c, ts, count, &count,
                 NULL);
@@ -351,7 +352,7 @@ static int m_flatten (lua_State *L) {
   tol = (double)lua_tonumber(L, 2);
   s = lspl_hold(L);
   if (spl_flatten(s, tol, NULL, NULL, 0, &count, &st) != SPL_OK)
-    return lspl_argfail(L, 1, "flatten", "%s", st.message);
+    return lspl_status_fail(L, 1, "flatten", &st, NULL, NULL);
   p = lspl_scratch(L, count * spl_dim(s));
   spl_flatten(s, tol, NULL, p, count, &count, NULL);
   lspl_push_points(L, p, count, spl_dim(s));
@@ -366,7 +367,7 @@ static int m_curvature (lua_State *L) {
   double k, sk;
   spl_status st;
   if (spl_curvature(s, t, &k, &sk, &st) != SPL_OK)
-    return lspl_argfail(L, 1, "curvature", "%s", st.message);
+    return lspl_status_fail(L, 1, "curvature", &st, NULL, NULL);
   lua_pushnumber(L, k);
   if (spl_dim(s) != 2) return 1;
   lua_pushnumber(L, sk);
@@ -384,7 +385,7 @@ static int m_roots (lua_State *L) {
   lua_settop(L, 2);
   s = lspl_hold(L);
   if (spl_roots(s, y, NULL, 0, &count, &st) != SPL_OK)
-    return lspl_argfail(L, 1, "roots", "%s", st.message);
+    return lspl_status_fail(L, 1, "roots", &st, NULL, NULL);
   ts = lspl_scratch(L, count);
   spl_roots(s, y, ts, count, &count, NULL);
   lspl_push_points(L, ts, count, 1);
@@ -412,7 +413,7 @@ static int range_number (lua_State *L, range_fn f, const char *fname) {
   spl_status st;
   opt_range(L, s, &t0, &t1, fname);
   if (f(s, t0, t1, &v, &st) != SPL_OK)
-    return lspl_argfail(L, 1, fname, "%s", st.message);
+    return lspl_status_fail(L, 1, fname, &st, NULL, NULL);
   lua_pushnumber(L, v);
   return 1;
 }
@@ -437,7 +438,7 @@ static int m_max_curvature (lua_State *L) {
   spl_status st;
   opt_range(L, s, &t0, &t1, "max_curvature");
   if (spl_max_curvature(s, t0, t1, &t, &k, &st) != SPL_OK)
-    return lspl_argfail(L, 1, "max_curvature", "%s", st.message);
+    return lspl_status_fail(L, 1, "max_curvature", &st, NULL, NULL);
   lua_pushnumber(L, k);
   lua_pushnumber(L, t);
   return 2;

@@ -168,8 +168,8 @@ static int eval_at (lua_State *L, int order, const char *fname, int oarg) {
     else
       lua_pushvalue(L, oarg);
     if (spl_eval_many(s, ta->v, ta->m, order, out->v, &st) != SPL_OK)
-      return lspl_argfail(L, 1, fname, "ts[%d]: %s", (int)st.index + 1,
-                          st.message);
+      return lspl_status_fail(L, 1, fname, &st, NULL,
+                              lua_pushfstring(L, "ts[%d]", (int)st.index + 1));
     return 1;
   }
   if (lua_type(L, 2) == LUA_TTABLE) {  /* into out, or a new table */
@@ -187,8 +187,9 @@ static int eval_at (lua_State *L, int order, const char *fname, int oarg) {
       for (i = 0; i < c; i++)
         tb[i] = lspl_number_at(L, 2, (lua_Integer)(i0 + i) + 1, 1, fname, "ts");
       if (spl_eval_many(s, tb, c, order, vb, &st) != SPL_OK)
-        return lspl_argfail(L, 1, fname, "ts[%d]: %s",
-                            (int)(i0 + st.index) + 1, st.message);
+        return lspl_status_fail(L, 1, fname, &st, NULL,
+                                lua_pushfstring(L, "ts[%d]",
+                                                (int)(i0 + st.index) + 1));
       for (i = 0; i < c; i++) {
         const double *v = vb + i * d;
         const lua_Integer at = (lua_Integer)(i0 + i) + 1;
@@ -215,13 +216,13 @@ static int eval_at (lua_State *L, int order, const char *fname, int oarg) {
     if (d <= 16) {  /* the common case: no temporary at all */
       double out[16];
       if (spl_eval(s, t, order, out, NULL, &st) != SPL_OK)
-        return lspl_argfail(L, 1, fname, "%s", st.message);
+        return lspl_status_fail(L, 1, fname, &st, NULL, NULL);
       for (j = 0; j < d; j++) lua_pushnumber(L, out[j]);
     }
     else {
       double *out = lspl_scratch(L, d);
       if (spl_eval(s, t, order, out, NULL, &st) != SPL_OK)
-        return lspl_argfail(L, 1, fname, "%s", st.message);
+        return lspl_status_fail(L, 1, fname, &st, NULL, NULL);
       for (j = 0; j < d; j++) lua_pushnumber(L, out[j]);
     }
     return (int)d;
@@ -334,7 +335,7 @@ static int m_segment (lua_State *L) {
   size_t k;
   double tau;
   if (spl_locate(s, t, &k, &tau, NULL, &st) != SPL_OK)
-    return lspl_argfail(L, 1, "segment", "%s", st.message);
+    return lspl_status_fail(L, 1, "segment", &st, NULL, NULL);
   lua_pushinteger(L, (lua_Integer)k + 1);
   lua_pushnumber(L, tau);
   return 2;

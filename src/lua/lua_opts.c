@@ -7,10 +7,35 @@
 ** the stack until the fit is done.
 */
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "lua_binding.h"
+
+
+/* An error about option key (its element index from 1, 0 for the whole
+** option): "opts.key<text>" or "opts.key[index]<text>", fmt giving text,
+** the value at stack index v (0: none). */
+static int opt_fail (lua_State *L, const lspl_who *who, const char *key,
+                     int index, int v, const char *fmt, ...) {
+  lspl_at at;
+  const char *text;
+  va_list ap;
+  at.value = v != 0 ? lua_absindex(L, v) : 0;  /* before the stack grows */
+  at.code = SPL_EARG;
+  at.field = key;
+  at.item = index > 0 && strcmp(key, "ends") == 0 ? "end" : NULL;
+  at.subject = index > 0 ? lua_pushfstring(L, "opts.%s[%d]", key, index)
+                         : lua_pushfstring(L, "opts.%s", key);
+  at.index = index;
+  at.coordinate = 0;
+  va_start(ap, fmt);
+  text = lua_pushvfstring(L, fmt, ap);
+  va_end(ap);
+  return lspl_fail_at(L, who->opts, who->fname, &at, "%s%s", at.subject,
+                      text);
+}
 
 
 /*
@@ -72,8 +97,8 @@ static void read_param (lua_State *L, const lspl_who *who, int o, size_t n,
     const int i = find_named(lua_tostring(L, -1), param_named);
     if (i < 0 || i == SPL_PARAM_POWER || i == SPL_PARAM_LENGTHS
         || i == SPL_PARAM_KNOTS)
-      lspl_argfail(L, who->opts, who->fname, "opts.param: unknown parameterisation '%s'",
-              lua_tostring(L, -1));
+      opt_fail(L, who, "param", 0, -1, ": unknown parameterisation '%s'",
+               lua_tostring(L, -1));
     fo->param = (spl_param)i;
   }
   else if (lua_type(L, -1) == LUA_TNUMBER) {
@@ -85,18 +110,19 @@ static void read_param (lua_State *L, const lspl_who *who, int o, size_t n,
     double *len;
     size_t k;
     if (lua_rawlen(L, t) != n - 1)
-      lspl_argfail(L, who->opts, who->fname, "opts.param has %d lengths, expected %d",
-              (int)lua_rawlen(L, t), (int)n - 1);
+      opt_fail(L, who, "param", 0, t, " has %d lengths, expected %d",
+               (int)lua_rawlen(L, t), (int)n - 1);
     len = lspl_scratch(L, n - 1);
     for (k = 0; k + 1 < n; k++)
-      len[k] = lspl_number_at(L, t, (lua_Integer)k + 1, who->opts, who->fname, "opts.param");
+      len[k] = lspl_number_of(L, t, (lua_Integer)k + 1, who->opts,
+                              who->fname, "opts.param", "param");
     fo->param = SPL_PARAM_LENGTHS;
     fo->lengths = len;
     lua_insert(L, -2);  /* keep the lengths alive below the table */
   }
   else
-    lspl_argfail(L, who->opts, who->fname, "opts.param: name, number or array of lengths "
-            "expected, got %s", luaL_typename(L, -1));
+    opt_fail(L, who, "param", 0, -1, ": name, number or array of lengths "
+             "expected, got %s", luaL_typename(L, -1));
   lua_pop(L, 1);
 }
 
@@ -110,15 +136,15 @@ const double *lspl_opt_numbers (lua_State *L, const lspl_who *who, int o,
   if (lspl_rawfield(L, o, key) == LUA_TNIL) { lua_pop(L, 1); return NULL; }
   snprintf(name, sizeof name, "opts.%s", key);
   if (!lua_istable(L, -1))
-    lspl_argfail(L, who->opts, who->fname, "%s: array of numbers expected, "
-                 "got %s", name, luaL_typename(L, -1));
+    opt_fail(L, who, key, 0, -1, ": array of numbers expected, got %s",
+             luaL_typename(L, -1));
   if (lua_rawlen(L, -1) != n)
-    lspl_argfail(L, who->opts, who->fname, "%s has %d %s, expected %d%s",
-                 name, (int)lua_rawlen(L, -1), items, (int)n, note);
+    opt_fail(L, who, key, 0, -1, " has %d %s, expected %d%s",
+             (int)lua_rawlen(L, -1), items, (int)n, note);
   v = lspl_scratch(L, n);
   for (i = 0; i < n; i++)
-    v[i] = lspl_number_at(L, -2, (lua_Integer)i + 1, who->opts, who->fname,
-                          name);
+    v[i] = lspl_number_of(L, -2, (lua_Integer)i + 1, who->opts, who->fname,
+                          name, key);
   lua_insert(L, -2);  /* the array below the table, which goes */
   lua_pop(L, 1);
   return v;
@@ -129,8 +155,8 @@ int lspl_opt_number (lua_State *L, const lspl_who *who, int o,
                      const char *key, double *v) {
   const int t = lspl_rawfield(L, o, key);
   if (t != LUA_TNIL && t != LUA_TNUMBER)
-    lspl_argfail(L, who->opts, who->fname, "opts.%s: number expected, got %s",
-                 key, luaL_typename(L, -1));
+    opt_fail(L, who, key, 0, -1, ": number expected, got %s",
+             luaL_typename(L, -1));
   if (t != LUA_TNIL) *v = (double)lua_tonumber(L, -1);
   lua_pop(L, 1);
   return t != LUA_TNIL;
@@ -147,31 +173,35 @@ static void read_knots (lua_State *L, const lspl_who *who, int o, size_t n,
 }
 
 
-/* One end: "natural", "notaknot", {tangent = v}, {second = v}, or
-** {a = , b = , r = } for the row a P'_end + b P'_neighbour = r. The value
-** goes to val (d doubles). */
+/* One end (side 1 the first, 2 the last): "natural", "notaknot",
+** {tangent = v}, {second = v}, or {a = , b = , r = } for the row
+** a P'_end + b P'_neighbour = r. The value goes to val (d doubles). */
 static void read_end (lua_State *L, const lspl_who *who, int e, size_t d,
-                      spl_end *end, double *val, const char *what) {
+                      spl_end *end, double *val, int side) {
   const spl_end_info *info;
+  const char *what;
   int i;
   e = lua_absindex(L, e);
+  what = lua_pushfstring(L, "opts.ends[%d]", side);
   if (lua_type(L, e) == LUA_TSTRING) {
     i = end_by_name(lua_tostring(L, e));
     if (i < 0 || spl_end_info_of((spl_end_kind)i)->both)
-      lspl_argfail(L, who->opts, who->fname, "%s: %s '%s'", what, i < 0 ? "unknown end "
-              "condition" : "this closes the curve, use opts.ends =",
-              lua_tostring(L, e));
+      opt_fail(L, who, "ends", side, e, ": %s '%s'", i < 0 ? "unknown end "
+               "condition" : "this closes the curve, use opts.ends =",
+               lua_tostring(L, e));
     end->kind = (spl_end_kind)i;
+    lua_pop(L, 1);
     return;
   }
   if (!lua_istable(L, e))
-    lspl_argfail(L, who->opts, who->fname, "%s: name or table expected, got %s", what,
-            luaL_typename(L, e));
+    opt_fail(L, who, "ends", side, e, ": name or table expected, got %s",
+             luaL_typename(L, e));
   for (i = 0; (info = spl_end_info_of((spl_end_kind)i)) != NULL; i++) {
     if (info->key == NULL) continue;  /* the kinds with a value, by its key */
     if (lspl_rawfield(L, e, info->key) != LUA_TNIL) {
       const char *vname = lua_pushfstring(L, "%s.%s", what, info->key);
-      lspl_read_point(L, -2, d, val, who->opts, who->fname, vname, 0);
+      lspl_read_point_of(L, -2, d, val, who->opts, who->fname, vname, 0,
+                         "ends");
       lua_pop(L, 2);
       end->kind = (spl_end_kind)i;
       end->value = val;
@@ -189,11 +219,12 @@ static void read_end (lua_State *L, const lspl_who *who, int e, size_t d,
         end->a = (double)lua_tonumber(L, -2);
         end->b = (double)lua_tonumber(L, -1);
         if (lua_type(L, -2) != LUA_TNUMBER || lua_type(L, -1) != LUA_TNUMBER)
-          lspl_argfail(L, who->opts, who->fname, "%s: the row needs numbers a and b (got %s "
-                  "and %s)", what, luaL_typename(L, -2),
-                  luaL_typename(L, -1));
+          opt_fail(L, who, "ends", side, 0, ": the row needs numbers a and b "
+                   "(got %s and %s)", luaL_typename(L, -2),
+                   luaL_typename(L, -1));
         lua_pop(L, 2);
       }
+      lua_pop(L, 1);  /* what */
       return;
     }
     lua_pop(L, 1);
@@ -204,7 +235,7 @@ static void read_end (lua_State *L, const lspl_who *who, int e, size_t d,
     lspl_check_keys(L, e, any, who->opts, who->fname,
                     lua_pushfstring(L, "%s: unknown key", what));
   }
-  lspl_argfail(L, who->opts, who->fname, "%s: expected a field tangent, second or r", what);
+  opt_fail(L, who, "ends", side, e, ": expected a field tangent, second or r");
 }
 
 
@@ -217,49 +248,51 @@ static void read_ends (lua_State *L, const lspl_who *who, int o, size_t d,
   if (t == LUA_TSTRING) {
     const int i = end_by_name(lua_tostring(L, -1));
     if (i < 0)
-      lspl_argfail(L, who->opts, who->fname, "opts.ends: unknown end condition '%s'",
-              lua_tostring(L, -1));
+      opt_fail(L, who, "ends", 0, -1, ": unknown end condition '%s'",
+               lua_tostring(L, -1));
     fo->first.kind = fo->last.kind = (spl_end_kind)i;
     lua_pop(L, 1);
     return;
   }
   if (t != LUA_TTABLE)
-    lspl_argfail(L, who->opts, who->fname, "opts.ends: name or {first, last} expected, got %s",
-            luaL_typename(L, -1));
+    opt_fail(L, who, "ends", 0, -1, ": name or {first, last} expected, got "
+             "%s", luaL_typename(L, -1));
   if (lua_rawlen(L, -1) != 2)
-    lspl_argfail(L, who->opts, who->fname, "opts.ends has %d elements, expected 2 (first, "
-            "last)", (int)lua_rawlen(L, -1));
+    opt_fail(L, who, "ends", 0, -1, " has %d elements, expected 2 (first, "
+             "last)", (int)lua_rawlen(L, -1));
   val = lspl_scratch(L, 2 * d);
   lua_insert(L, -2);  /* the values live below the ends table */
   lua_rawgeti(L, -1, 1);
-  read_end(L, who, -1, d, &fo->first, val, "opts.ends[1]");
+  read_end(L, who, -1, d, &fo->first, val, 1);
   lua_pop(L, 1);
   lua_rawgeti(L, -1, 2);
-  read_end(L, who, -1, d, &fo->last, val + d, "opts.ends[2]");
+  read_end(L, who, -1, d, &fo->last, val + d, 2);
   lua_pop(L, 2);
 }
 
 
-/* n tangents (an array of points) at t into a temporary array. */
+/* n tangents (an array of points, opts.key) at t into a temporary
+** array. */
 static const double *read_tangents (lua_State *L, const lspl_who *who,
                                     int t, size_t n, size_t d,
-                                    const char *what) {
+                                    const char *key) {
+  const char *what;
   double *v;
   size_t i;
   t = lua_absindex(L, t);
   if (lua_rawlen(L, t) != n)
-    lspl_argfail(L, who->opts, who->fname, "%s has %d tangents, expected %d",
-            (lua_pushlstring(L, what, strlen(what) - 4),  /* less "[%d]" */
-             lua_tostring(L, -1)),
-            (int)lua_rawlen(L, t), (int)n);
+    opt_fail(L, who, key, 0, t, " has %d tangents, expected %d",
+             (int)lua_rawlen(L, t), (int)n);
   v = lspl_scratch(L, n * d);
   lua_insert(L, t);  /* below the table: it stays alive */
+  what = lua_pushfstring(L, "opts.%s[%%d]", key);
   for (i = 0; i < n; i++) {
     lua_rawgeti(L, t + 1, (lua_Integer)i + 1);
-    lspl_read_point(L, -1, d, v + i * d, who->opts, who->fname, what,
-                    (int)i + 1);
+    lspl_read_point_of(L, -1, d, v + i * d, who->opts, who->fname, what,
+                       (int)i + 1, key);
     lua_pop(L, 1);
   }
+  lua_pop(L, 1);
   return v;
 }
 
@@ -279,22 +312,23 @@ static void read_rule (lua_State *L, const lspl_who *who, int o, size_t n,
   if (t == LUA_TSTRING) {
     const spl_rule r = lspl_rule_named(lua_tostring(L, -1));
     if (r == SPL_RULE_GIVEN)
-      lspl_argfail(L, who->opts, who->fname, "opts.tangents: unknown tangent rule '%s'",
-              lua_tostring(L, -1));
+      opt_fail(L, who, "tangents", 0, -1, ": unknown tangent rule '%s'",
+               lua_tostring(L, -1));
     fo->rule = r;
   }
   else if (t == LUA_TTABLE) {  /* the temporaries stay, the tables go */
     fo->rule = SPL_RULE_GIVEN;
-    fo->tangents = read_tangents(L, who, -1, n, d, "opts.tangents[%d]");
+    fo->tangents = read_tangents(L, who, -1, n, d, "tangents");
     lua_pop(L, 1);
     if (lspl_rawfield(L, o, "tangents_in") == LUA_TTABLE)
-      fo->tangents_in = read_tangents(L, who, -1, n, d, "opts.tangents_in[%d]");
+      fo->tangents_in = read_tangents(L, who, -1, n, d,
+                                       "tangents_in");
     lua_pop(L, 1);
     return;
   }
   else if (t != LUA_TNIL)
-    lspl_argfail(L, who->opts, who->fname, "opts.tangents: rule name or array of tangents "
-            "expected, got %s", luaL_typename(L, -1));
+    opt_fail(L, who, "tangents", 0, -1, ": rule name or array of tangents "
+             "expected, got %s", luaL_typename(L, -1));
   lua_pop(L, 1);
 }
 
@@ -329,8 +363,8 @@ void lspl_read_opts (lua_State *L, const lspl_who *who, size_t n, size_t d,
     const char *name = lua_tostring(L, -1);
     const int i = name ? find_named(name, extrap_named) : -1;
     if (i < 0)
-      lspl_argfail(L, who->opts, who->fname, "opts.extrapolate: unknown mode '%s' (cubic, "
-              "linear, clamp, nan or error)", luaL_tolstring(L, -1, NULL));
+      opt_fail(L, who, "extrapolate", 0, -1, ": unknown mode '%s' (cubic, "
+               "linear, clamp, nan or error)", luaL_tolstring(L, -1, NULL));
     fo->extrapolate = (spl_extrap)i;
   }
   lua_pop(L, 1);
@@ -339,45 +373,39 @@ void lspl_read_opts (lua_State *L, const lspl_who *who, size_t n, size_t d,
 /* }====================================================== */
 
 
-/* The Lua name of the input a fit's status is about, and the argument it
-** belongs to (1 the points, 2 the options); NULL for the points. */
+/* The option a fit's status is about (its key into *key, NULL for the
+** points) and its Lua name, or NULL for the points; *arg the argument it
+** belongs to (who's points or options). */
 static const char *input_name (lua_State *L, const lspl_who *who,
-                               const spl_status *st, int *arg) {
+                               const spl_status *st, const char **key,
+                               int *arg) {
   *arg = who->opts;
   switch (st->field) {
-    case SPL_FIELD_PARAM: case SPL_FIELD_LENGTHS: return "opts.param";
-    case SPL_FIELD_KNOTS: return "opts.knots";
-    case SPL_FIELD_T0: return "opts.t0";
+    case SPL_FIELD_PARAM: case SPL_FIELD_LENGTHS: *key = "param"; break;
+    case SPL_FIELD_KNOTS: *key = "knots"; break;
+    case SPL_FIELD_T0: *key = "t0"; break;
     case SPL_FIELD_ENDS:
-      return st->item == SPL_ITEM_END
-             ? lua_pushfstring(L, "opts.ends[%d]", (int)st->index + 1)
-             : "opts.ends";
-    case SPL_FIELD_EXTRAPOLATE: return "opts.extrapolate";
+      *key = "ends";
+      if (st->item == SPL_ITEM_END)
+        return lua_pushfstring(L, "opts.ends[%d]", (int)st->index + 1);
+      break;
+    case SPL_FIELD_EXTRAPOLATE: *key = "extrapolate"; break;
     case SPL_FIELD_RULE: case SPL_FIELD_TANGENTS: case SPL_FIELD_TANGENTS_IN:
-      return "opts.tangents";
-    case SPL_FIELD_TENSION: return "opts.tension";
-    case SPL_FIELD_CONTINUITY: return "opts.continuity";
-    case SPL_FIELD_BIAS: return "opts.bias";
+      *key = "tangents";
+      break;
+    case SPL_FIELD_TENSION: *key = "tension"; break;
+    case SPL_FIELD_CONTINUITY: *key = "continuity"; break;
+    case SPL_FIELD_BIAS: *key = "bias"; break;
     case SPL_FIELD_WEIGHTS:
-      return st->item == SPL_ITEM_POINT
-             ? lua_pushfstring(L, "opts.weights[%d]", (int)st->index + 1)
-             : "opts.weights";
-    case SPL_FIELD_LAMBDA: return "opts.lambda";
-    case SPL_FIELD_RESIDUAL: return "opts.residual";
-    default: *arg = who->points; return NULL;
+      *key = "weights";
+      if (st->item == SPL_ITEM_POINT)
+        return lua_pushfstring(L, "opts.weights[%d]", (int)st->index + 1);
+      break;
+    case SPL_FIELD_LAMBDA: *key = "lambda"; break;
+    case SPL_FIELD_RESIDUAL: *key = "residual"; break;
+    default: *key = "points"; *arg = who->points; return NULL;
   }
-}
-
-
-/* The core's message with the Lua name of its input: in place of the
-** subject the core names ("first end" -> "opts.ends[1]"), or before the
-** message when it names none ("opts.knots: knots must be ..."). */
-const char *lspl_status_text (lua_State *L, const spl_status *st,
-                              const char *name) {
-  if (name == NULL) return lua_pushfstring(L, "%s", st->message);
-  if (st->subject > 0)
-    return lua_pushfstring(L, "%s%s", name, st->message + st->subject);
-  return lua_pushfstring(L, "%s: %s", name, st->message);
+  return lua_pushfstring(L, "opts.%s", *key);
 }
 
 
@@ -438,7 +466,7 @@ void lspl_set_label (lua_State *L, int obj, const spl_fit_opts *fo) {
 int lspl_fit_error (lua_State *L, const lspl_who *who,
                     const spl_status *st) {
   int arg;
-  const char *name = input_name(L, who, st, &arg);
-  return lspl_argfail(L, arg, who->fname, "%s",
-                      lspl_status_text(L, st, name));
+  const char *key;
+  const char *name = input_name(L, who, st, &key, &arg);
+  return lspl_status_fail(L, arg, who->fname, st, key, name);
 }

@@ -49,29 +49,45 @@ static const char *shown (lua_State *L, int i) {
 
 
 /* The direction at stack index v (3 finite numbers, not all zero) into
-** out; errors named `name` against argument arg. */
+** out; errors named `name`, about input field, against argument arg. */
 static void read_vec3 (lua_State *L, int v, double *out, int arg,
-                       const char *fname, const char *name) {
+                       const char *fname, const char *field,
+                       const char *name) {
+  lspl_at at = {SPL_EARG, NULL, NULL, NULL, 0, 0, 0};
   double n = 0.0;
   int j;
-  v = lua_absindex(L, v);
+  at.value = v = lua_absindex(L, v);
+  at.field = field;
+  at.subject = name;
   if (!lua_istable(L, v))
-    lspl_argfail(L, arg, fname, "%s: a table of 3 numbers expected, got %s",
-                 name, luaL_typename(L, v));
+    lspl_fail_at(L, arg, fname, &at, "%s: a table of 3 numbers expected, got "
+                 "%s", name, luaL_typename(L, v));
   if (lua_rawlen(L, v) != 3)
-    lspl_argfail(L, arg, fname, "%s: 3 coordinates expected, got %d", name,
-                 (int)lua_rawlen(L, v));
+    lspl_fail_at(L, arg, fname, &at, "%s: 3 coordinates expected, got %d",
+                 name, (int)lua_rawlen(L, v));
   for (j = 0; j < 3; j++) {
     lua_rawgeti(L, v, j + 1);
     out[j] = (double)lua_tonumber(L, -1);
-    if (lua_type(L, -1) != LUA_TNUMBER || !isfinite(out[j]))
-      lspl_argfail(L, arg, fname, "%s: coordinate %d is not a finite number "
-                   "(%s)", name, j + 1, shown(L, -1));
+    if (lua_type(L, -1) != LUA_TNUMBER || !isfinite(out[j])) {
+      at.coordinate = j + 1;
+      at.value = lua_gettop(L);
+      lspl_fail_at(L, arg, fname, &at, "%s: coordinate %d is not a finite "
+                   "number (%s)", name, j + 1, shown(L, -1));
+    }
     lua_pop(L, 1);
     n += fabs(out[j]);
   }
   if (n == 0.0)
-    lspl_argfail(L, arg, fname, "%s: the zero vector has no direction", name);
+    lspl_fail_at(L, arg, fname, &at, "%s: the zero vector has no direction",
+                 name);
+}
+
+
+/* The roll angles' own fit failed: its status's fields, about opts.roll. */
+static void roll_fail (lua_State *L, int arg, const char *fname,
+                       const spl_status *st) {
+  const lspl_at at = lspl_at_status(st, "roll", "opts.roll");
+  lspl_fail_at(L, arg, fname, &at, "opts.roll: %s", st->message);
 }
 
 
@@ -94,7 +110,7 @@ static const spl_spline *roll_spline (lua_State *L, int v,
                  "point), got %d", (int)n, (int)lua_rawlen(L, v));
   mem = lua_newuserdatauv(L, bytes, 0);
   if (spl_place(mem, bytes, n, 1, &r, &st) != SPL_OK)
-    lspl_argfail(L, arg, fname, "opts.roll: %s", st.message);
+    roll_fail(L, arg, fname, &st);
   a = spl_points_buffer(r);
   for (i = 0; i < n; i++) {
     lua_rawgeti(L, v, (lua_Integer)i + 1);
@@ -119,7 +135,7 @@ static const spl_spline *roll_spline (lua_State *L, int v,
   }
   spl_roll_opts(s, &fo);
   if (spl_solve(r, &fo, &st) != SPL_OK)
-    lspl_argfail(L, arg, fname, "opts.roll: %s", st.message);
+    roll_fail(L, arg, fname, &st);
   return r;
 }
 
@@ -147,12 +163,12 @@ static void read_rail (lua_State *L, int idx, const spl_spline *s, int by,
   }
   if (by) lua_pop(L, 1);
   if (lspl_rawfield(L, idx, "normal") != LUA_TNIL) {
-    read_vec3(L, -1, R->normal, arg, fname, "opts.normal");
+    read_vec3(L, -1, R->normal, arg, fname, "normal", "opts.normal");
     R->o.normal = R->normal;
   }
   lua_pop(L, 1);
   if (lspl_rawfield(L, idx, "up") != LUA_TNIL) {
-    read_vec3(L, -1, R->up, arg, fname, "opts.up");
+    read_vec3(L, -1, R->up, arg, fname, "up", "opts.up");
     R->o.up = R->up;
   }
   lua_pop(L, 1);
@@ -181,28 +197,21 @@ static void read_rail (lua_State *L, int idx, const spl_spline *s, int by,
 }
 
 
-/* A failed frame call's message, with the names of the options. */
+/* A failed frame call's error, with the names of the options. */
 static int rail_error (lua_State *L, const rail *R, const char *fname,
                        const spl_status *st) {
-  static const char *const names[] = {"normal", "up", "roll", "closed"};
-  const char *name = NULL;
   switch (st->field) {
     case SPL_FIELD_NORMAL:
-      if (R->positional) return lspl_argfail(L, 3, fname, "%s", st->message);
-      name = names[0];
-      break;
-    case SPL_FIELD_UP: name = names[1]; break;
-    case SPL_FIELD_ROLL: name = names[2]; break;
-    case SPL_FIELD_FRAMES: name = names[3]; break;
-    case SPL_FIELD_WIDTH: return lspl_argfail(L, 1, fname, "%s", st->message);
+      if (R->positional) return lspl_status_fail(L, 3, fname, st, NULL, NULL);
+      return lspl_option_fail(L, R->arg, fname, st, "normal");
+    case SPL_FIELD_UP: return lspl_option_fail(L, R->arg, fname, st, "up");
+    case SPL_FIELD_ROLL: return lspl_option_fail(L, R->arg, fname, st, "roll");
+    case SPL_FIELD_FRAMES:  /* a message that does not name opts.closed */
+      return lspl_status_fail(L, R->arg, fname, st, "closed", "opts.closed");
     case SPL_FIELD_TOLERANCE:
-      return lspl_argfail(L, 2, fname, "%s", st->message);
-    default: return lspl_argfail(L, 1, fname, "%s", st->message);
+      return lspl_status_fail(L, 2, fname, st, NULL, NULL);
+    default: return lspl_status_fail(L, 1, fname, st, NULL, NULL);
   }
-  if (st->field != SPL_FIELD_FRAMES
-      && strncmp(st->message, name, strlen(name)) == 0)
-    return lspl_argfail(L, R->arg, fname, "opts.%s", st->message);
-  return lspl_argfail(L, R->arg, fname, "opts.%s: %s", name, st->message);
 }
 
 
@@ -295,7 +304,7 @@ static int m_frames (lua_State *L) {
   if (lua_istable(L, 3)) read_rail(L, 3, s, 1, &R, "frames");
   else {
     if (!lua_isnil(L, 4)) {
-      read_vec3(L, 4, R.normal, 3, "frames", "normal");
+      read_vec3(L, 4, R.normal, 3, "frames", "normal", "normal");
       R.o.normal = R.normal;
       R.positional = 1;
     }
@@ -316,7 +325,7 @@ static int m_frames (lua_State *L) {
     for (i = 0; i < m; i++)
       ts[i] = i + 1 == m ? t1 : t0 + (t1 - t0) * (double)i / (double)(m - 1);
   else if (spl_sample_length(s, cum, m, ts, NULL, &st) != SPL_OK)
-    return lspl_argfail(L, 1, "frames", "%s", st.message);
+    return lspl_status_fail(L, 1, "frames", &st, NULL, NULL);
   if (R.roll_fn) {  /* the user's code runs: on a copy from here on */
     s = snapshot(L, s);
     angles = lspl_scratch(L, m);
@@ -467,12 +476,12 @@ static int m_split (lua_State *L) {
   lua_replace(L, 2);  /* (the labels read no options from here) */
   s = lspl_hold(L);  /* index 3 */
   if (spl_split_size(s, t, &bl, &br, &st) != SPL_OK)
-    return lspl_argfail(L, 1, "split", "%s", st.message);
+    return lspl_status_fail(L, 1, "split", &st, NULL, NULL);
   ml = lspl_new_object(L, bl);
   lo = lua_gettop(L);
   mr = lspl_new_object(L, br);
   if (spl_split(s, t, ml, bl, mr, br, &l, &r, &st) != SPL_OK)
-    return lspl_argfail(L, 1, "split", "%s", st.message);
+    return lspl_status_fail(L, 1, "split", &st, NULL, NULL);
   finish_object(L, lo, l);
   finish_object(L, lo + 1, r);
   return 2;

@@ -1,10 +1,11 @@
 /*
-** lua_util.c -- the binding's shared helpers: errors that name argument and
-** index, and reading and pushing points. No malloc: temporaries are
-** userdata.
+** lua_util.c -- the binding's shared helpers: error values that name the
+** argument, the input and the index, and reading and pushing points. No
+** malloc: temporaries are userdata.
 */
 #include <math.h>
 #include <stdarg.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "lua_binding.h"
@@ -64,24 +65,316 @@ static int plain_call (lua_State *L) {
 }
 
 
-/* "file:line: bad argument #arg to 'fname' (message)", the shape of every
-** error the binding raises, so that a message names argument and index and
-** points at the caller's line, as luaL_argerror's do. arg counts as in
-** s:method(...): the first argument after self is #1 (one more when the
-** method was called as s.method(s, ...)). */
-int lspl_argfail (lua_State *L, int arg, const char *fname,
-                    const char *fmt, ...) {
-  va_list ap;
-  if (plain_call(L)) arg++;
+/*
+** The error value. Every error the binding raises for bad input is a table
+** with the metatable SPLINE_ERROR_T: the fields say what is wrong and where
+** (code, field, item, index, coordinate, value, subject, message, argument,
+** fname, where) and __tostring says it in words, "file:line: bad argument
+** #1 to 'fit' (message)": this is the one place those words are made. The
+** Lua layer makes its own through core.error (lua/spline/blame.lua).
+*/
+
+/* The names of a status's code and item, as the error value gives them. */
+static const char *const code_names[] = {
+  [SPL_OK] = "ok", [SPL_ENOMEM] = "nomem", [SPL_EARG] = "arg",
+  [SPL_ENONFINITE] = "nonfinite", [SPL_EZEROLEN] = "zerolen",
+  [SPL_EKNOTS] = "knots", [SPL_EPERIODIC] = "periodic",
+  [SPL_ESINGULAR] = "singular", [SPL_EDOMAIN] = "domain",
+  [SPL_ESIZE] = "size", [SPL_ESTATE] = "state"
+};
+static const char *const item_names[] = {
+  [SPL_ITEM_NONE] = NULL, [SPL_ITEM_POINT] = "point",
+  [SPL_ITEM_SEGMENT] = "segment", [SPL_ITEM_KNOT] = "knot",
+  [SPL_ITEM_END] = "end", [SPL_ITEM_ELEMENT] = "element"
+};
+/* The Lua name of the input a status's field is about, where the
+** methods' arguments and options have one. */
+static const char *const field_names[] = {
+  [SPL_FIELD_POINTS] = "points", [SPL_FIELD_PARAM] = "param",
+  [SPL_FIELD_LENGTHS] = "param", [SPL_FIELD_KNOTS] = "knots",
+  [SPL_FIELD_T0] = "t0", [SPL_FIELD_ENDS] = "ends",
+  [SPL_FIELD_EXTRAPOLATE] = "extrapolate", [SPL_FIELD_RULE] = "tangents",
+  [SPL_FIELD_TENSION] = "tension", [SPL_FIELD_CONTINUITY] = "continuity",
+  [SPL_FIELD_BIAS] = "bias", [SPL_FIELD_TANGENTS] = "tangents",
+  [SPL_FIELD_TANGENTS_IN] = "tangents_in", [SPL_FIELD_T] = "t",
+  [SPL_FIELD_ORDER] = "order", [SPL_FIELD_POSITION] = "k",
+  [SPL_FIELD_POINT] = "p", [SPL_FIELD_KNOT] = "knot",
+  [SPL_FIELD_TANGENT] = "tangent", [SPL_FIELD_SEGMENT] = "segment",
+  [SPL_FIELD_DISTANCE] = "distance", [SPL_FIELD_QUERY] = "q",
+  [SPL_FIELD_RANGE] = "range", [SPL_FIELD_HINT] = "hint",
+  [SPL_FIELD_NORMAL] = "normal", [SPL_FIELD_UP] = "up",
+  [SPL_FIELD_ROLL] = "roll", [SPL_FIELD_FRAMES] = "closed",
+  [SPL_FIELD_WIDTH] = "width", [SPL_FIELD_TOLERANCE] = "tolerance",
+  [SPL_FIELD_COUNT] = "m", [SPL_FIELD_WEIGHTS] = "weights",
+  [SPL_FIELD_LAMBDA] = "lambda", [SPL_FIELD_RESIDUAL] = "residual"
+};
+#define NAME_IN(list, i) \
+  ((size_t)(i) < sizeof list / sizeof list[0] ? list[i] : NULL)
+
+
+/* t.k as a string, read raw; "" when it is not one. */
+static const char *raw_string (lua_State *L, int t, const char *k) {
+  const char *v;
+  lua_pushstring(L, k);
+  lua_rawget(L, t);
+  v = lua_tostring(L, -1);
+  lua_pop(L, 1);  /* the table holds it */
+  return v ? v : "";
+}
+
+
+/* __tostring: where, then "bad argument #argument to 'fname' (message)",
+** or the message alone when no argument is named. */
+static int error_tostring (lua_State *L) {
+  lua_Integer arg;
+  luaL_checktype(L, 1, LUA_TTABLE);
+  lua_pushliteral(L, "argument");
+  lua_rawget(L, 1);
+  arg = lua_tointeger(L, -1);
+  if (arg > 0 && *raw_string(L, 1, "fname"))
+    lua_pushfstring(L, "%sbad argument #%d to '%s' (%s)",
+                    raw_string(L, 1, "where"), (int)arg,
+                    raw_string(L, 1, "fname"), raw_string(L, 1, "message"));
+  else
+    lua_pushfstring(L, "%s%s", raw_string(L, 1, "where"),
+                    raw_string(L, 1, "message"));
+  return 1;
+}
+
+
+/* A string method called on the error's text: upvalue 1 the method. */
+static int string_method (lua_State *L) {
+  luaL_tolstring(L, 1, NULL);
+  lua_replace(L, 1);
+  lua_pushvalue(L, lua_upvalueindex(1));
+  lua_insert(L, 1);
+  lua_call(L, lua_gettop(L) - 1, LUA_MULTRET);
+  return lua_gettop(L);
+}
+
+
+/* __index: err:match(...), err:find(...), as code written for string
+** errors calls them, run on tostring(err). Fields are read raw. */
+static int error_index (lua_State *L) {
+  lua_pushliteral(L, "");
+  if (!lua_getmetatable(L, -1)) return 0;
+  lua_getfield(L, -1, "__index");
+  if (!lua_istable(L, -1)) return 0;
+  lua_pushvalue(L, 2);
+  lua_gettable(L, -2);
+  if (!lua_isfunction(L, -1)) return 0;
+  lua_pushcclosure(L, string_method, 1);
+  return 1;
+}
+
+
+/* __concat: "spline: " .. err, as with a string error. */
+static int error_concat (lua_State *L) {
+  luaL_tolstring(L, 1, NULL);
+  luaL_tolstring(L, 2, NULL);
+  lua_concat(L, 2);
+  return 1;
+}
+
+
+/* __eq: two errors are equal when they read the same, as strings were. */
+static int error_eq (lua_State *L) {
+  luaL_tolstring(L, 1, NULL);
+  luaL_tolstring(L, 2, NULL);
+  lua_pushboolean(L, lua_rawequal(L, -1, -2));
+  return 1;
+}
+
+
+/* The error values' metatable, made on first use, pushed. */
+static void push_error_meta (lua_State *L) {
+  static const luaL_Reg meta[] = {
+    {"__tostring", error_tostring}, {"__index", error_index},
+    {"__concat", error_concat}, {"__eq", error_eq}, {NULL, NULL}
+  };
+  if (luaL_newmetatable(L, SPLINE_ERROR_T)) luaL_setfuncs(L, meta, 0);
+}
+
+
+static void set_string (lua_State *L, int t, const char *k, const char *v) {
+  if (v == NULL) return;
+  lua_pushstring(L, v);
+  lua_setfield(L, t, k);
+}
+
+
+static void set_count (lua_State *L, int t, const char *k, lua_Integer v) {
+  if (v <= 0) return;
+  lua_pushinteger(L, v);
+  lua_setfield(L, t, k);
+}
+
+
+/* Raise the error value: the message on top of the stack, at's fields,
+** the argument and function it blames (arg 0, fname NULL: none), placed
+** at the caller's line as luaL_argerror's are. */
+static int raise_value (lua_State *L, int arg, const char *fname,
+                        const lspl_at *at) {
+  const int msg = lua_gettop(L);
+  int e;
+  lua_createtable(L, 0, 12);
+  e = lua_gettop(L);
+  lua_pushvalue(L, msg);
+  lua_setfield(L, e, "message");
   luaL_where(L, 1);
-  va_start(ap, fmt);
-  lua_pushfstring(L, "bad argument #%d to '%s' (", arg, fname);
-  lua_pushvfstring(L, fmt, ap);
-  lua_pushliteral(L, ")");
-  lua_concat(L, 4);
-  va_end(ap);
+  lua_setfield(L, e, "where");
+  set_count(L, e, "argument", arg);
+  set_string(L, e, "fname", fname);
+  set_string(L, e, "code",
+             NAME_IN(code_names, at != NULL ? at->code : SPL_EARG));
+  if (at != NULL) {
+    set_string(L, e, "field", at->field);
+    set_string(L, e, "item", at->item);
+    set_string(L, e, "subject", at->subject);
+    set_count(L, e, "index", at->index);
+    set_count(L, e, "coordinate", at->coordinate);
+    if (at->value != 0) {
+      lua_pushvalue(L, at->value);
+      lua_setfield(L, e, "value");
+    }
+  }
+  push_error_meta(L);
+  lua_setmetatable(L, e);
   return lua_error(L);
 }
+
+
+/* The argument arg counts as in s:method(...): the first argument after
+** self is #1 (one more when the method was called as s.method(s, ...)). */
+static int counted (lua_State *L, int arg) {
+  return arg > 0 && plain_call(L) ? arg + 1 : arg;
+}
+
+
+int lspl_fail_at (lua_State *L, int arg, const char *fname,
+                  const lspl_at *at, const char *fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  lua_pushvfstring(L, fmt, ap);
+  va_end(ap);
+  return raise_value(L, counted(L, arg), fname, at);
+}
+
+
+/* "file:line: bad argument #arg to 'fname' (message)", the shape of every
+** error the binding raises, so that a message names argument and index and
+** points at the caller's line, as luaL_argerror's do. */
+int lspl_argfail (lua_State *L, int arg, const char *fname,
+                  const char *fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  lua_pushvfstring(L, fmt, ap);
+  va_end(ap);
+  return raise_value(L, counted(L, arg), fname, NULL);
+}
+
+
+/* The core's message with the Lua name of its input: in place of the
+** subject the core names ("first end" -> "opts.ends[1]"), or before the
+** message when it names none ("opts.knots: knots must be ..."). */
+const char *lspl_status_text (lua_State *L, const spl_status *st,
+                              const char *name) {
+  if (name == NULL) return lua_pushfstring(L, "%s", st->message);
+  if (st->subject > 0)
+    return lua_pushfstring(L, "%s%s", name, st->message + st->subject);
+  return lua_pushfstring(L, "%s: %s", name, st->message);
+}
+
+
+lspl_at lspl_at_status (const spl_status *st, const char *field,
+                        const char *subject) {
+  lspl_at at;
+  at.code = st->code;
+  at.field = field != NULL ? field : NAME_IN(field_names, st->field);
+  at.subject = subject;
+  at.item = NAME_IN(item_names, st->item);
+  at.index = at.item != NULL ? (lua_Integer)st->index + 1 : 0;
+  at.coordinate = st->coord != SPL_NO_COORD ? (lua_Integer)st->coord + 1 : 0;
+  at.value = 0;
+  return at;
+}
+
+
+int lspl_status_fail (lua_State *L, int arg, const char *fname,
+                      const spl_status *st, const char *field,
+                      const char *name) {
+  lspl_at at = lspl_at_status(st, field, name);
+  const char *msg = lspl_status_text(L, st, name);
+  lua_pushnumber(L, st->value);
+  at.value = lua_gettop(L);
+  return lspl_fail_at(L, arg, fname, &at, "%s", msg);
+}
+
+
+/* A status whose message begins with the name of option key, by the
+** core's convention for the fields of the frame and nearest-point options
+** ("normal: parallel to ...", "up and normal exclude ..."), as the error
+** about opts.key. */
+int lspl_option_fail (lua_State *L, int arg, const char *fname,
+                      const spl_status *st, const char *key) {
+  spl_status named = *st;
+  named.subject = strlen(key);
+  return lspl_status_fail(L, arg, fname, &named, key,
+                          lua_pushfstring(L, "opts.%s", key));
+}
+
+
+/* core.error(t): t, its fields set by the Lua layer, made an error value. */
+static int l_error (lua_State *L) {
+  luaL_checktype(L, 1, LUA_TTABLE);
+  lua_settop(L, 1);
+  push_error_meta(L);
+  lua_setmetatable(L, 1);
+  return 1;
+}
+
+
+/* core.is_error(v): whether v is an error value. */
+static int l_is_error (lua_State *L) {
+  int yes = 0;
+  if (lua_type(L, 1) == LUA_TTABLE && lua_getmetatable(L, 1)) {
+    push_error_meta(L);
+    yes = lua_rawequal(L, -1, -2);
+  }
+  lua_pushboolean(L, yes);
+  return 1;
+}
+
+
+/* core.status_error(arg, fname, name, code, field, item, index, coord,
+** value, subject, message): raises the value the binding makes of such a
+** status (for the FFI path, lua/spline/ffi.lua, whose calls fill a status
+** struct). index and coord from 0; coord -1 for none. */
+static int l_status_error (lua_State *L) {
+  spl_status st;
+  const char *msg = luaL_checkstring(L, 11);
+  const lua_Number coord = luaL_checknumber(L, 8);
+  memset(&st, 0, sizeof st);
+  st.code = (spl_code)luaL_checkinteger(L, 4);
+  st.field = (spl_field)luaL_checkinteger(L, 5);
+  st.item = (spl_item)luaL_checkinteger(L, 6);
+  st.index = (size_t)luaL_checkinteger(L, 7);
+  st.coord = coord < 0 ? SPL_NO_COORD : (size_t)coord;
+  st.value = (double)luaL_checknumber(L, 9);
+  st.subject = (size_t)luaL_checkinteger(L, 10);
+  snprintf(st.message, sizeof st.message, "%s", msg);
+  return lspl_status_fail(L, (int)luaL_checkinteger(L, 1),
+                          luaL_checkstring(L, 2), &st, NULL,
+                          luaL_optstring(L, 3, NULL));
+}
+
+
+const luaL_Reg lspl_error_functions[] = {
+  {"error", l_error},
+  {"is_error", l_is_error},
+  {"status_error", l_status_error},
+  {NULL, NULL}
+};
 
 
 /* The argument at stack index idx as lspl_argfail counts it. */
@@ -137,57 +430,97 @@ lua_Integer lspl_optinteger (lua_State *L, int idx, lua_Integer def,
 ** =======================================================
 */
 
+/* The fields of an error about element idx (from 1; 0: none) of input
+** field, named subject, at coordinate j (from 1; 0: none), whose value is
+** at stack index v. */
+static lspl_at element_at (lua_State *L, const char *field,
+                           const char *subject, int idx, int j, int v) {
+  lspl_at at;
+  at.code = SPL_EARG;
+  at.field = field;
+  at.item = field != NULL && strcmp(field, "points") == 0 ? "point" : NULL;
+  at.subject = subject;
+  at.index = idx;
+  at.coordinate = j;
+  at.value = lua_absindex(L, v);
+  return at;
+}
+
+
 /* t[i] as a number, or an error naming what[i]. Leaves the stack as is. */
-double lspl_number_at (lua_State *L, int t, lua_Integer i, int arg,
-                       const char *fname, const char *what) {
+double lspl_number_of (lua_State *L, int t, lua_Integer i, int arg,
+                       const char *fname, const char *what,
+                       const char *field) {
   double v;
-  if (lua_rawgeti(L, t, i) != LUA_TNUMBER)  /* no string coercion in data */
-    lspl_argfail(L, arg, fname, "%s[%d]: number expected, got %s", what,
-                 (int)i, luaL_typename(L, -1));
+  if (lua_rawgeti(L, t, i) != LUA_TNUMBER) {  /* no string coercion in data */
+    const char *name = lua_pushfstring(L, "%s[%d]", what, (int)i);
+    lspl_at at = element_at(L, field, name, (int)i, 0, -2);
+    lspl_fail_at(L, arg, fname, &at, "%s: number expected, got %s", name,
+                 luaL_typename(L, -2));
+  }
   v = (double)lua_tonumber(L, -1);
   lua_pop(L, 1);
   return v;
 }
 
 
-/* The name of an element for a message, only when one is raised: what is
-** a format such as "point %d" (idx fills it) or a plain name. */
-static const char *name_of (lua_State *L, const char *what, int idx) {
-  return lua_pushfstring(L, what, idx);
+double lspl_number_at (lua_State *L, int t, lua_Integer i, int arg,
+                       const char *fname, const char *what) {
+  return lspl_number_of(L, t, i, arg, fname, what, NULL);
 }
 
 
 /* The value at index v (a number when d = 1, else a table of d numbers)
-** into out[0..d-1]; what/idx name it in errors. */
-void lspl_read_point (lua_State *L, int v, size_t d, double *out, int arg,
-                        const char *fname, const char *what, int idx) {
+** into out[0..d-1]; what/idx name it in errors ("point %d", or a plain
+** name), which are about input field. */
+void lspl_read_point_of (lua_State *L, int v, size_t d, double *out, int arg,
+                         const char *fname, const char *what, int idx,
+                         const char *field) {
+  const char *name;
+  lspl_at at;
   size_t j;
   if (lua_type(L, v) == LUA_TNUMBER && d == 1) {
     out[0] = (double)lua_tonumber(L, v);
     return;
   }
   v = lua_absindex(L, v);
-  if (!lua_istable(L, v))
-    lspl_argfail(L, arg, fname, "%s: %s expected, got %s", name_of(L, what, idx),
-            d == 1 ? "number" : "table of numbers", luaL_typename(L, v));
-  if (lua_rawlen(L, v) != d)
-    lspl_argfail(L, arg, fname, "%s has %d coordinates, expected %d",
-            name_of(L, what, idx), (int)lua_rawlen(L, v), (int)d);
-  for (j = 0; j < d; j++) {
-    lua_rawgeti(L, v, (lua_Integer)j + 1);
-    out[j] = (double)lua_tonumber(L, -1);
-    if (lua_type(L, -1) != LUA_TNUMBER)
-      lspl_argfail(L, arg, fname, "%s, coordinate %d: number expected, got %s",
-              name_of(L, what, idx), (int)j + 1, luaL_typename(L, -1));
-    lua_pop(L, 1);
+  if (lua_istable(L, v) && lua_rawlen(L, v) == d) {
+    for (j = 0; j < d; j++) {
+      lua_rawgeti(L, v, (lua_Integer)j + 1);
+      out[j] = (double)lua_tonumber(L, -1);
+      if (lua_type(L, -1) != LUA_TNUMBER) {
+        name = lua_pushfstring(L, what, idx);  /* only when one is raised */
+        at = element_at(L, field, name, idx, (int)j + 1, -2);
+        lspl_fail_at(L, arg, fname, &at, "%s, coordinate %d: number "
+                     "expected, got %s", name, (int)j + 1,
+                     luaL_typename(L, -2));
+      }
+      lua_pop(L, 1);
+    }
+    return;
   }
+  name = lua_pushfstring(L, what, idx);
+  at = element_at(L, field, name, idx, 0, v);
+  if (!lua_istable(L, v))
+    lspl_fail_at(L, arg, fname, &at, "%s: %s expected, got %s", name,
+                 d == 1 ? "number" : "table of numbers", luaL_typename(L, v));
+  lspl_fail_at(L, arg, fname, &at, "%s has %d coordinates, expected %d", name,
+               (int)lua_rawlen(L, v), (int)d);
+}
+
+
+void lspl_read_point (lua_State *L, int v, size_t d, double *out, int arg,
+                      const char *fname, const char *what, int idx) {
+  lspl_read_point_of(L, v, d, out, arg, fname, what, idx, NULL);
 }
 
 
 /* The dimension of the points in the table at index 1: 1 for numbers. */
 size_t lspl_points_dim (lua_State *L, const lspl_who *who, size_t *n) {
   size_t d;
-  luaL_checktype(L, 1, LUA_TTABLE);
+  if (!lua_istable(L, 1))
+    lspl_argfail(L, who->points, who->fname, "table expected, got %s",
+                 luaL_typename(L, 1));
   *n = lua_rawlen(L, 1);
   if (*n < 2)
     lspl_argfail(L, who->points, who->fname, "need at least 2 points, got %d",
@@ -195,12 +528,17 @@ size_t lspl_points_dim (lua_State *L, const lspl_who *who, size_t *n) {
   lua_rawgeti(L, 1, 1);
   if (lua_type(L, -1) == LUA_TNUMBER) d = 1;
   else if (lua_istable(L, -1)) d = lua_rawlen(L, -1);
-  else
-    return (size_t)lspl_argfail(L, who->points, who->fname, "point 1: number "
-                                "or table of numbers expected, got %s",
+  else {
+    const lspl_at at = element_at(L, "points", "point 1", 1, 0, -1);
+    return (size_t)lspl_fail_at(L, who->points, who->fname, &at, "point 1: "
+                                "number or table of numbers expected, got %s",
                                 luaL_typename(L, -1));
-  if (d < 1)
-    lspl_argfail(L, who->points, who->fname, "point 1 has no coordinates");
+  }
+  if (d < 1) {
+    const lspl_at at = element_at(L, "points", "point 1", 1, 0, -1);
+    lspl_fail_at(L, who->points, who->fname, &at, "point 1 has no "
+                 "coordinates");
+  }
   lua_pop(L, 1);
   return d;
 }
@@ -233,8 +571,8 @@ void lspl_read_points (lua_State *L, const lspl_who *who, size_t n, size_t d,
   size_t i;
   for (i = 0; i < n; i++) {
     lua_rawgeti(L, 1, (lua_Integer)i + 1);
-    lspl_read_point(L, -1, d, p + i * d, who->points, who->fname,
-                    "point %d", (int)i + 1);
+    lspl_read_point_of(L, -1, d, p + i * d, who->points, who->fname,
+                       "point %d", (int)i + 1, "points");
     lua_pop(L, 1);
   }
 }
@@ -317,13 +655,15 @@ void lspl_check_keys (lua_State *L, int t, const char *const known[],
     lua_pop(L, 1);  /* the value */
     if (lua_type(L, -1) == LUA_TSTRING) {
       const char *key = lua_tostring(L, -1), *near;
+      lspl_at at;
       if (lspl_find_name(key, known) >= 0) continue;
+      at = element_at(L, key, NULL, 0, 0, -1);  /* the key is the value */
       near = closest_name(key, known);
       if (near)
-        lspl_argfail(L, arg, fname, "%s '%s' (did you mean '%s'?)", what, key,
-                     near);
+        lspl_fail_at(L, arg, fname, &at, "%s '%s' (did you mean '%s'?)", what,
+                     key, near);
       push_known(L, known);
-      lspl_argfail(L, arg, fname, "%s '%s' (known: %s)", what, key,
+      lspl_fail_at(L, arg, fname, &at, "%s '%s' (known: %s)", what, key,
                    lua_tostring(L, -1));
     }
     {  /* a key that is not a name: shown as [1], or as its type */

@@ -35,30 +35,39 @@ local function data_opts(opts, d)
   return opts
 end
 
--- spline.fit(d.points, opts), its errors as the command's: `context` says
--- where the options came from (nil: the command line).
-local function fit(d, opts, context)
-  local ok, s = pcall(spline.fit, d.points, opts)
-  if ok then return s end
-  local msg = tostring(s)
-  local arg, text = msg:match("bad argument #(%d) to 'fit' %((.*)%)$")
-  if arg == "1" and d.where then
-    local k = tonumber(text:match("points %d+ and (%d+)") or text:match("point (%d+)"))
-    local j = tonumber(text:match("coordinate (%d+)")) or 1
-    local at = d.where[k or 1] or d.where[1]
-    fail.data("%s:%d:%d: %s", d.name, at.line, at.cols[j] or at.cols[1] or 1,
-              text)
-  elseif arg == "1" then
-    fail.data("%s: data: %s", context or d.name, text)
-  elseif arg == "2" and context then
-    fail.usage("%s: %s", context, text)
-  elseif arg == "2" then
-    text = text:gsub("opts%.ends%[1%]", "--ends (first end)")
-               :gsub("opts%.ends%[2%]", "--ends (last end)")
-               :gsub("opts%.([%w_]+)", function(k) return "--" .. k:gsub("_", "-") end)
-    fail.usage("%s", text)
+-- The flag an option error's subject names (opts.ends[1] is --ends, its
+-- first end), and the error's message with the flag in place of the
+-- subject (spline.is_error values say which part of the message it is).
+local function with_flag(e)
+  if not e.subject then return e.message end
+  local flag = "--" .. e.field:gsub("_", "-")
+  if e.field == "ends" and e.item == "end" then
+    flag = flag .. (e.index == 1 and " (first end)" or " (last end)")
   end
-  fail.data("%s%s", context and context .. ": " or "", msg)  -- a user's function
+  return flag .. e.message:sub(#e.subject + 1)
+end
+
+-- spline.fit(d.points, opts), its errors as the command's: `context` says
+-- where the options came from (nil: the command line). A bad point is
+-- reported at its line and column in the data (a segment at the point
+-- that ends it).
+local function fit(d, opts, context)
+  local ok, e = pcall(spline.fit, d.points, opts)
+  if ok then return e end
+  if spline.is_error(e) and e.argument == 1 then
+    if not d.where then
+      fail.data("%s: data: %s", context or d.name, e.message)
+    end
+    local k = e.index and (e.item == "segment" and e.index + 1 or e.index)
+    local at = d.where[k or 1] or d.where[1]
+    fail.data("%s:%d:%d: %s", d.name, at.line,
+              at.cols[e.coordinate or 1] or at.cols[1] or 1, e.message)
+  elseif spline.is_error(e) and e.argument == 2 then
+    if context then fail.usage("%s: %s", context, e.message) end
+    fail.usage("%s", with_flag(e))
+  end
+  -- a user's function raised it
+  fail.data("%s%s", context and context .. ": " or "", tostring(e))
 end
 
 -- The panel title's second line: the metrics, short.
