@@ -161,8 +161,9 @@ local function scripted_tangents(f, points, n, knots_of, who)
 end
 
 -- The points and options of an entry point (fit, smooth, an edit's
--- refit) checked for their types; a copy of the options, to be read raw
--- from here on, as the core reads them.
+-- refit) checked for their types; a plain copy of the options as Lua
+-- reads them (their own keys, and the defaults an __index gives:
+-- core.read_options), read raw from here on.
 local function arguments(points, opts, who)
   if type(points) ~= "table" then
     blame.fail(who, "points", "table of points expected, got %s",
@@ -172,7 +173,7 @@ local function arguments(points, opts, who)
   if type(opts) ~= "table" then
     blame.fail(who, "opts", "table of options expected, got %s", type(opts))
   end
-  return copy(opts)
+  return core.read_options(opts, who.name == "smooth" and "smooth" or "fit")
 end
 
 -- The fit behind spline.fit and behind every scripted edit: the scripted
@@ -255,13 +256,14 @@ local function build(points, opts, who)
   end
   spec._names = names
 
-  return blame.call(core.fit, points, spec, as, as and who.opts), scripted
+  return blame.call(core.fit, points, spec, as, as and who.opts), scripted,
+         opts
 end
 
 --- Fit a spline through `points`; see docs/lua.md for every option.
 local function fit(points, opts)
-  local s, scripted = build(points, opts, FIT)
-  if scripted then edit.remember(s, opts) end
+  local s, scripted, read = build(points, opts, FIT)
+  if scripted then edit.remember(s, read) end
   return s
 end
 

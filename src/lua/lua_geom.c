@@ -196,7 +196,7 @@ static void read_near (lua_State *L, int idx, spl_near_opts *o, double *r,
     lspl_argfail(L, idx - 1, fname, "table of options expected, got %s",
                  luaL_typename(L, idx));
   lspl_check_keys(L, idx, keys, idx - 1, fname, "unknown option");
-  if (lspl_rawfield(L, idx, "range") != LUA_TNIL) {
+  if (lspl_optfield(L, idx, "range") != LUA_TNIL) {
     if (!lua_istable(L, -1) || lua_rawlen(L, -1) != 2)
       lspl_argfail(L, idx - 1, fname, "opts.range: a table of 2 numbers {t0, "
                    "t1} expected, got %s", lua_istable(L, -1)
@@ -207,7 +207,7 @@ static void read_near (lua_State *L, int idx, spl_near_opts *o, double *r,
     o->range = r;
   }
   lua_pop(L, 1);
-  if (lspl_rawfield(L, idx, "hint") != LUA_TNIL) {
+  if (lspl_optfield(L, idx, "hint") != LUA_TNIL) {
     if (lua_type(L, -1) != LUA_TNUMBER)
       lspl_argfail(L, idx - 1, fname, "opts.hint: number expected, got %s",
                    luaL_typename(L, -1));

@@ -99,6 +99,36 @@ static int l_check_options (lua_State *L) {
 }
 
 
+/* core.read_options(opts [, "smooth"]): a plain copy of a user's fit (or
+** smoothing) options as Lua reads a table: its own keys (raw, so that
+** check_options checks what the user wrote), and each known option that
+** only its __index gives (defaults through a metatable). An error raised
+** in __index reaches the caller as it was raised. */
+static int l_read_options (lua_State *L) {
+  static const char *const kinds[] = {"fit", "smooth", NULL};
+  const char *const *key;
+  luaL_checktype(L, 1, LUA_TTABLE);
+  key = (luaL_checkoption(L, 2, "fit", kinds) ? lspl_smooth_keys
+                                              : lspl_fit_keys) + 1;
+  lua_settop(L, 2);
+  lua_newtable(L);
+  lua_pushnil(L);
+  while (lua_next(L, 1)) {
+    lua_pushvalue(L, -2);
+    lua_insert(L, -2);
+    lua_rawset(L, 3);
+  }
+  for (; *key; key++) {
+    lua_pushstring(L, *key);
+    lua_rawget(L, 3);
+    if (lua_isnil(L, -1) && lspl_optfield(L, 1, *key) != LUA_TNIL)
+      lua_setfield(L, 3, *key);
+    lua_settop(L, 3);
+  }
+  return 1;
+}
+
+
 /* core.ffi_layout() -> the address of spl_eval in this module, the
 ** layout of a spline object, and the file the module was loaded from
 ** (nil where that cannot be known): what lua/spline/ffi.lua checks before
@@ -403,6 +433,7 @@ const luaL_Reg lspl_object_functions[] = {
   {"fit", l_fit},
   {"knots", l_knots_for},
   {"check_options", l_check_options},
+  {"read_options", l_read_options},
   {"blend", l_blend},
   {"ffi_layout", l_ffi_layout},
   {NULL, NULL}

@@ -90,7 +90,7 @@ static int end_by_name (const char *name) {
 /* opts.param: a name, an exponent alpha, or n-1 lengths. */
 static void read_param (lua_State *L, const lspl_who *who, int o, size_t n,
                         spl_fit_opts *fo) {
-  lspl_rawfield(L, o, "param");
+  lspl_optfield(L, o, "param");
   if (lua_isnil(L, -1)) fo->param = SPL_PARAM_CHORD;
   else if (lua_type(L, -1) == LUA_TSTRING) {
     /* the parameterisations a name gives whole: not alpha, lengths, knots */
@@ -133,7 +133,7 @@ const double *lspl_opt_numbers (lua_State *L, const lspl_who *who, int o,
   char name[48];
   double *v;
   size_t i;
-  if (lspl_rawfield(L, o, key) == LUA_TNIL) { lua_pop(L, 1); return NULL; }
+  if (lspl_optfield(L, o, key) == LUA_TNIL) { lua_pop(L, 1); return NULL; }
   snprintf(name, sizeof name, "opts.%s", key);
   if (!lua_istable(L, -1))
     opt_fail(L, who, key, 0, -1, ": array of numbers expected, got %s",
@@ -153,7 +153,7 @@ const double *lspl_opt_numbers (lua_State *L, const lspl_who *who, int o,
 
 int lspl_opt_number (lua_State *L, const lspl_who *who, int o,
                      const char *key, double *v) {
-  const int t = lspl_rawfield(L, o, key);
+  const int t = lspl_optfield(L, o, key);
   if (t != LUA_TNIL && t != LUA_TNUMBER)
     opt_fail(L, who, key, 0, -1, ": number expected, got %s",
              luaL_typename(L, -1));
@@ -243,7 +243,7 @@ static void read_end (lua_State *L, const lspl_who *who, int e, size_t d,
 static void read_ends (lua_State *L, const lspl_who *who, int o, size_t d,
                        spl_fit_opts *fo) {
   double *val;
-  int t = lspl_rawfield(L, o, "ends");
+  int t = lspl_optfield(L, o, "ends");
   if (t == LUA_TNIL) { lua_pop(L, 1); return; }
   if (t == LUA_TSTRING) {
     const int i = end_by_name(lua_tostring(L, -1));
@@ -308,7 +308,7 @@ static void read_rule (lua_State *L, const lspl_who *who, int o, size_t n,
   dst[1] = &fo->continuity;
   dst[2] = &fo->bias;
   for (i = 0; i < 3; i++) lspl_opt_number(L, who, o, tcb[i], dst[i]);
-  t = lspl_rawfield(L, o, "tangents");
+  t = lspl_optfield(L, o, "tangents");
   if (t == LUA_TSTRING) {
     const spl_rule r = lspl_rule_named(lua_tostring(L, -1));
     if (r == SPL_RULE_GIVEN)
@@ -320,7 +320,7 @@ static void read_rule (lua_State *L, const lspl_who *who, int o, size_t n,
     fo->rule = SPL_RULE_GIVEN;
     fo->tangents = read_tangents(L, who, -1, n, d, "tangents");
     lua_pop(L, 1);
-    if (lspl_rawfield(L, o, "tangents_in") == LUA_TTABLE)
+    if (lspl_optfield(L, o, "tangents_in") == LUA_TTABLE)
       fo->tangents_in = read_tangents(L, who, -1, n, d,
                                        "tangents_in");
     lua_pop(L, 1);
@@ -358,7 +358,7 @@ void lspl_read_opts (lua_State *L, const lspl_who *who, size_t n, size_t d,
   read_knots(L, who, 2, n, fo);
   read_ends(L, who, 2, d, fo);
   read_rule(L, who, 2, n, d, fo);
-  lspl_rawfield(L, 2, "extrapolate");
+  lspl_optfield(L, 2, "extrapolate");
   if (!lua_isnil(L, -1)) {
     const char *name = lua_tostring(L, -1);
     const int i = name ? find_named(name, extrap_named) : -1;

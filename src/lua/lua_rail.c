@@ -153,7 +153,7 @@ static void read_rail (lua_State *L, int idx, const spl_spline *s, int by,
     lspl_argfail(L, arg, fname, "table of options expected, got %s",
                  luaL_typename(L, idx));
   lspl_check_keys(L, idx, by ? keys : keys + 1, arg, fname, "unknown option");
-  if (by && lspl_rawfield(L, idx, "by") != LUA_TNIL) {
+  if (by && lspl_optfield(L, idx, "by") != LUA_TNIL) {
     const char *m = lua_tostring(L, -1);
     if (lua_type(L, -1) != LUA_TSTRING
         || (strcmp(m, "t") != 0 && strcmp(m, "length") != 0))
@@ -162,24 +162,24 @@ static void read_rail (lua_State *L, int idx, const spl_spline *s, int by,
     R->by_t = m[0] == 't';
   }
   if (by) lua_pop(L, 1);
-  if (lspl_rawfield(L, idx, "normal") != LUA_TNIL) {
+  if (lspl_optfield(L, idx, "normal") != LUA_TNIL) {
     read_vec3(L, -1, R->normal, arg, fname, "normal", "opts.normal");
     R->o.normal = R->normal;
   }
   lua_pop(L, 1);
-  if (lspl_rawfield(L, idx, "up") != LUA_TNIL) {
+  if (lspl_optfield(L, idx, "up") != LUA_TNIL) {
     read_vec3(L, -1, R->up, arg, fname, "up", "opts.up");
     R->o.up = R->up;
   }
   lua_pop(L, 1);
-  if (lspl_rawfield(L, idx, "closed") != LUA_TNIL) {
+  if (lspl_optfield(L, idx, "closed") != LUA_TNIL) {
     if (lua_type(L, -1) != LUA_TBOOLEAN)
       lspl_argfail(L, arg, fname, "opts.closed: boolean expected, got %s",
                    luaL_typename(L, -1));
     R->o.closed = lua_toboolean(L, -1) ? SPL_CLOSE_YES : SPL_CLOSE_NO;
   }
   lua_pop(L, 1);
-  switch (lspl_rawfield(L, idx, "roll")) {
+  switch (lspl_optfield(L, idx, "roll")) {
     case LUA_TNIL: lua_pop(L, 1); break;
     case LUA_TFUNCTION: R->roll_fn = lua_gettop(L); break;  /* kept there */
     case LUA_TTABLE:

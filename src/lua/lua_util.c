@@ -681,13 +681,20 @@ void lspl_check_keys (lua_State *L, int t, const char *const known[],
 }
 
 
-/* t[k] pushed, read raw (user tables are data: no __index runs), and its
-** type. */
+/* t[k] pushed, read raw (data tables: no __index runs), and its type. */
 int lspl_rawfield (lua_State *L, int t, const char *k) {
   t = lua_absindex(L, t);
   lua_pushstring(L, k);
   lua_rawget(L, t);
   return lua_type(L, -1);
+}
+
+
+/* Option table t's field k pushed, read as Lua reads it (through
+** __index: defaults a metatable gives apply, and an error raised there
+** reaches the caller), and its type. */
+int lspl_optfield (lua_State *L, int t, const char *k) {
+  return lua_getfield(L, lua_absindex(L, t), k);
 }
 
 

@@ -111,7 +111,7 @@ describe("finalizers during a method", function()
 end)
 
 describe("metamethods of the caller's tables", function()
-  it("are never run: points, extra and options are read raw", function()
+  it("are never run for data: points and extra are read raw", function()
     local s = spline.fit(PATH, { knots = { 0, 1, 2, 3, 4, 5, 6, 7 } })
     local runs = 0
     local sneaky = { __index = function() runs = runs + 1; s:remove(1) end,
@@ -122,9 +122,22 @@ describe("metamethods of the caller's tables", function()
     assert.are.equal(0, runs)
     assert.are.equal(9, #s)
     near(s:points()[3], { 3, 3 }, 0)
+  end)
+
+  it("run for options, whose __index gives defaults; an edit there is "
+     .. "safe", function()
+    local s = spline.fit(PATH)
+    local runs = 0
+    local sneaky = { __index = function()
+      runs = runs + 1
+      if runs == 1 then s:remove(1) end
+    end }
     local opts = setmetatable({ param = "uniform" }, sneaky)
-    spline.fit(PATH, opts)
-    assert.are.equal(0, runs)
+    local u = spline.fit(PATH, opts)
+    assert.is_true(runs > 0)
+    assert.are.equal(#PATH - 1, #s)
+    near({ u:eval(1.5) }, { spline.fit(PATH, { param = "uniform" }):eval(1.5) },
+         0)
   end)
 
   it("__tostring, where an error message shows a caller's value, may edit "
