@@ -9,7 +9,7 @@ local blame = require "spline.blame"
 local View = {}
 View.__index = View
 
-local unpack = table.unpack or unpack
+local unpack = require("spline.util").unpack
 
 -- The view's spline, or an error for a view method called with a dot.
 local function spline_of(self, name)

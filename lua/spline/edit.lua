@@ -4,11 +4,16 @@
 -- binding's second metatable (core.set_scripted), whose edit methods are
 -- these: they check their arguments with the core's own checks
 -- (core.check_edit: the same positions, the same errors), make a fresh fit
--- of the edited points with the same options here, and give the spline the
--- fresh fit's block (core.adopt), so it keeps its identity. Edits of other
--- splines are the C methods, called directly.
+-- of the edited points with the same options (lua/spline/build.lua, as
+-- spline.fit makes one), and give the spline the fresh fit's block
+-- (core.adopt), so it keeps its identity. Edits of other splines are the
+-- C methods, called directly.
 local core = require "spline.core"
 local blame = require "spline.blame"
+local build = require "spline.build"
+local util = require "spline.util"
+
+local copy, rawlen = util.copy, util.rawlen
 
 local edit = {}
 
@@ -22,14 +27,6 @@ local busy = setmetatable({}, { __mode = "k" })
 
 -- The argument a failed fresh fit blames, per edit.
 local ARG = { set = 2, insert = 2, append = 2, remove = 1 }
-
-local rawlen = rawlen or function(t) return #t end  -- 5.1: # is raw
-
-local function copy(t)  -- raw, as the module reads every table
-  local c = {}
-  for k, v in next, t do c[k] = v end
-  return c
-end
 
 --- Note that s was fitted with scripted pieces in opts.
 function edit.remember(s, opts)
@@ -71,8 +68,8 @@ local function refit(s, name, ...)
     o.knots = splice(o.knots, op, k, extra.knot)
     o.tangents = splice(o.tangents, op, k, extra.tangent)
   end
-  local fresh = edit.build(pts, o, { name = name, points = ARG[name],
-                                     opts = ARG[name] })
+  local fresh = build.spline(pts, o, { name = name, points = ARG[name],
+                                       opts = ARG[name] })
   core.adopt(s, fresh)
   scripted[s] = o
   return s

@@ -7,29 +7,28 @@
 -- is an ordinary spline object; s:smoothing() says what was chosen.
 local core = require "spline.core"
 local blame = require "spline.blame"
+local build = require "spline.build"
 
 local smooth = {}
 
 local WHO = { name = "smooth", points = 1, opts = 2 }
 
---- The public function, with the fit's own arguments(points, opts, who)
--- (their types checked; a raw copy of opts) and resolve(points, param,
--- who): the core's value for opts.param (a name, a number, or the lengths
--- a scripted parameterisation gives).
-function smooth.entry(arguments, resolve)
-  local function f(points, opts)
-    local spec = arguments(points, opts, WHO)
-    blame.call(core.check_options, spec, WHO.name, WHO.opts, "smooth")
-    local ends = spec.ends
-    if ends ~= nil and ends ~= "natural" and ends ~= "periodic" then
-      blame.fail(WHO, "opts", "opts.ends: smoothing takes 'natural' (the "
-                 .. "default) or 'periodic', got %s", type(ends) == "string"
-                 and ("'" .. ends .. "'") or type(ends))
-    end
-    if spec.knots == nil then spec.param = resolve(points, spec.param, WHO) end
-    return blame.call(core.smooth, points, spec)
+--- spline.smooth(points [, opts]): the points and options checked as a
+-- fit's (build.arguments: their types; a plain copy of opts as Lua reads
+-- it), opts.param resolved as a fit's (names, presets, functions).
+function smooth.smooth(points, opts)
+  local spec = build.arguments(points, opts, WHO)
+  blame.call(core.check_options, spec, WHO.name, WHO.opts, "smooth")
+  local ends = spec.ends
+  if ends ~= nil and ends ~= "natural" and ends ~= "periodic" then
+    blame.fail(WHO, "opts", "opts.ends: smoothing takes 'natural' (the "
+               .. "default) or 'periodic', got %s", type(ends) == "string"
+               and ("'" .. ends .. "'") or type(ends))
   end
-  return f
+  if spec.knots == nil then
+    spec.param = build.smooth_param(points, spec.param, WHO)
+  end
+  return blame.call(core.smooth, points, spec)
 end
 
 return smooth

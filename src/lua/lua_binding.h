@@ -169,6 +169,7 @@ extern const luaL_Reg lspl_edit_functions[];
 ** obj (its block's user values: what is true of the curve as it is)
 ** dropped after an edit */
 extern const luaL_Reg lspl_geometry_methods[];
+extern const luaL_Reg lspl_geometry_functions[];  /* core.ffi_cache */
 void lspl_forget_caches (lua_State *L, int obj);
 enum { LSPL_CACHE_CUM = 1, LSPL_CACHE_BVH, LSPL_CACHE_FRAMES,
        LSPL_CACHE_SMOOTHING };

@@ -2,8 +2,8 @@
 ** lua_geom.c -- the geometry methods of a spline object: length, the
 ** inverse, sampling in t or in arc length, bounds, the nearest point (one
 ** or many), plane crossings, curvature, flattening, y(x) roots and
-** integrals, the bending energy and the largest curvature. The length table, the bounding-volume hierarchy and the frame
-** table the queries need are built on first use and kept as the block's
+** integrals, the bending energy and the largest curvature. The length
+** table, the bounding-volume hierarchy and the frame table the queries need are built on first use and kept as the block's
 ** own user values (userdata, so the GC owns them): they go with the
 ** block, so an edit that makes a new block starts without them, and a
 ** set, which changes the block in place, drops them.
@@ -66,6 +66,21 @@ static const double *hierarchy (lua_State *L, int blk, const spl_spline *s,
   return lspl_cached(L, blk, s, LSPL_CACHE_BVH,
                      spl_bvh_size(spl_count(s), spl_dim(s)), spl_bvh_build,
                      fname);
+}
+
+
+/* core.ffi_cache(s, "length" | "hierarchy") -> the cached array itself (a
+** userdata of doubles), made now if need be: the FFI path
+** (lua/spline/ffi.lua) reads the very caches the C methods use. */
+static int l_ffi_cache (lua_State *L) {
+  static const char *const kinds[] = {"length", "hierarchy", NULL};
+  const int kind = luaL_checkoption(L, 2, NULL, kinds);
+  const spl_spline *s;
+  lua_settop(L, 1);
+  s = lspl_hold(L);
+  if (kind == 0) length_table(L, 2, s);
+  else hierarchy(L, 2, s, "closest");
+  return 1;
 }
 
 
@@ -459,5 +474,11 @@ const luaL_Reg lspl_geometry_methods[] = {
   {"integral", m_integral},
   {"energy", m_energy},
   {"max_curvature", m_max_curvature},
+  {NULL, NULL}
+};
+
+
+const luaL_Reg lspl_geometry_functions[] = {
+  {"ffi_cache", l_ffi_cache},
   {NULL, NULL}
 };

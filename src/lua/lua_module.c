@@ -125,6 +125,7 @@ LUAMOD_API int luaopen_spline_core (lua_State *L) {
   luaL_setfuncs(L, lspl_edit_functions, 0);
   luaL_setfuncs(L, lspl_smooth_functions, 0);
   luaL_setfuncs(L, lspl_error_functions, 0);
+  luaL_setfuncs(L, lspl_geometry_functions, 0);
   lua_pushcfunction(L, l_set_methods);
   lua_setfield(L, -2, "set_methods");
   lua_pushcfunction(L, l_set_scripted);

@@ -129,20 +129,66 @@ static int l_read_options (lua_State *L) {
 }
 
 
+/* A field of a struct the FFI path shares with C, and where it is. */
+typedef struct lspl_field_at {
+  const char *name;
+  size_t at;
+} lspl_field_at;
+#define FIELD_AT(T, f) {#f, offsetof(T, f)}
+
+static const lspl_field_at object_fields[] = {
+  FIELD_AT(lspline, s), FIELD_AT(lspline, cur), FIELD_AT(lspline, edits),
+  {NULL, 0}
+};
+static const lspl_field_at array_fields[] = {
+  FIELD_AT(lspl_array, m), FIELD_AT(lspl_array, d), FIELD_AT(lspl_array, v),
+  {NULL, 0}
+};
+static const lspl_field_at status_fields[] = {
+  FIELD_AT(spl_status, code), FIELD_AT(spl_status, field),
+  FIELD_AT(spl_status, item), FIELD_AT(spl_status, index),
+  FIELD_AT(spl_status, coord), FIELD_AT(spl_status, value),
+  FIELD_AT(spl_status, subject), FIELD_AT(spl_status, message), {NULL, 0}
+};
+
+
+/* t[name] = { size = size, field = offset, ... }, t on top of the stack. */
+static void set_layout (lua_State *L, const char *name, size_t size,
+                        const lspl_field_at *f) {
+  lua_createtable(L, 0, 8);
+  lua_pushinteger(L, (lua_Integer)size);
+  lua_setfield(L, -2, "size");
+  for (; f->name != NULL; f++) {
+    lua_pushinteger(L, (lua_Integer)f->at);
+    lua_setfield(L, -2, f->name);
+  }
+  lua_setfield(L, -2, name);
+}
+
+
+/* The layout of every struct lua/spline/ffi.lua reads or fills, by the
+** name it gives them. */
+static void push_layouts (lua_State *L) {
+  lua_createtable(L, 0, 3);
+  set_layout(L, "spline_ffi_object", sizeof(lspline), object_fields);
+  set_layout(L, "spline_ffi_array", sizeof(lspl_array), array_fields);
+  set_layout(L, "spline_ffi_status", sizeof(spl_status), status_fields);
+}
+
+
 /* core.ffi_layout() -> the address of spl_eval in this module, the
-** layout of a spline object, and the file the module was loaded from
-** (nil where that cannot be known): what lua/spline/ffi.lua checks before
-** it reads objects through the FFI, so that it only ever calls into the
-** very module that made them, however it was loaded (a host's own
-** loader, LÖVE's among them, leaves no trace on package.cpath). */
+** layouts of the structs the FFI path shares with C (push_layouts), and
+** the file the module was loaded from (nil where that cannot be known):
+** what lua/spline/ffi.lua checks before it reads objects through the FFI,
+** so that it only ever calls into the very module that made them, however
+** it was loaded (a host's own loader, LÖVE's among them, leaves no trace
+** on package.cpath), with the structs as this build lays them out. */
 static int l_ffi_layout (lua_State *L) {
 #ifdef LSPL_DLADDR
   Dl_info info;
 #endif
   lua_pushlightuserdata(L, (void *)(size_t)&spl_eval);
-  lua_pushfstring(L, "size=%d s=%d cur=%d edits=%d", (int)sizeof(lspline),
-                  (int)offsetof(lspline, s), (int)offsetof(lspline, cur),
-                  (int)offsetof(lspline, edits));
+  push_layouts(L);
 #ifdef LSPL_DLADDR
   if (dladdr((void *)(size_t)&spl_eval, &info) != 0 && info.dli_fname != NULL)
     lua_pushstring(L, info.dli_fname);
