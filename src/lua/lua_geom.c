@@ -2,8 +2,8 @@
 ** lua_geom.c -- the geometry methods of a spline object: length, the
 ** inverse, sampling in t or in arc length, bounds, the nearest point (one
 ** or many), plane crossings, curvature, flattening, y(x) roots and
-** integrals, the bending energy and the largest curvature. The length table, the bounding-volume hierarchy and the frame
-** table the queries need are built on first use and kept as the block's
+** integrals, the bending energy and the largest curvature. The length
+** table, the bounding-volume hierarchy and the frame table the queries need are built on first use and kept as the block's
 ** own user values (userdata, so the GC owns them): they go with the
 ** block, so an edit that makes a new block starts without them, and a
 ** set, which changes the block in place, drops them.
@@ -40,7 +40,7 @@ const double *lspl_cached (lua_State *L, int blk, const spl_spline *s,
     return (const double *)lua_touserdata(L, -1);
   lua_pop(L, 1);
   v = lspl_scratch(L, count);
-  if (fill(s, v, &st) != SPL_OK) lspl_argfail(L, 1, fname, "%s", st.message);
+  if (fill(s, v, &st) != SPL_OK) lspl_status_fail(L, 1, fname, &st, NULL, NULL);
   lua_pushvalue(L, -1);
   lua_setiuservalue(L, blk, slot);
   return v;
@@ -69,6 +69,21 @@ static const double *hierarchy (lua_State *L, int blk, const spl_spline *s,
 }
 
 
+/* core.ffi_cache(s, "length" | "hierarchy") -> the cached array itself (a
+** userdata of doubles), made now if need be: the FFI path
+** (lua/spline/ffi.lua) reads the very caches the C methods use. */
+static int l_ffi_cache (lua_State *L) {
+  static const char *const kinds[] = {"length", "hierarchy", NULL};
+  const int kind = luaL_checkoption(L, 2, NULL, kinds);
+  const spl_spline *s;
+  lua_settop(L, 1);
+  s = lspl_hold(L);
+  if (kind == 0) length_table(L, 2, s);
+  else hierarchy(L, 2, s, "closest");
+  return 1;
+}
+
+
 /* s:length([t0, t1]) -> the arc length (default: the whole domain) */
 static int m_length (lua_State *L) {
   const spl_spline *s = tospline(L, 1);
@@ -84,7 +99,7 @@ static int m_length (lua_State *L) {
   t0 = lspl_checknumber(L, 2, "length");
   t1 = lspl_optnumber(L, 3, t1, "length");
   if (spl_length(s, t0, t1, &len, &st) != SPL_OK)
-    return lspl_argfail(L, 1, "length", "%s", st.message);
+    return lspl_status_fail(L, 1, "length", &st, NULL, NULL);
   lua_pushnumber(L, len);
   return 1;
 }
@@ -99,7 +114,7 @@ static int m_at_length (lua_State *L) {
   lua_settop(L, 2);
   s = lspl_hold(L);
   if (spl_at_length(s, length_table(L, 3, s), d, &t, &st) != SPL_OK)
-    return lspl_argfail(L, 1, "at_length", "%s", st.message);
+    return lspl_status_fail(L, 1, "at_length", &st, NULL, NULL);
   lua_pushnumber(L, t);
   return 1;
 }
@@ -145,7 +160,7 @@ static int m_sample (lua_State *L) {
     cum = length_table(L, 5, s);
     if (spl_sample_length(s, cum, (size_t)m, NULL, out ? out->v : v, &st)
         != SPL_OK)
-      return lspl_argfail(L, 1, "sample", "%s", st.message);
+      return lspl_status_fail(L, 1, "sample", &st, NULL, NULL);
   }
   else
     for (i = 0; i < (size_t)m; i++) {
@@ -178,7 +193,7 @@ static int m_bounds (lua_State *L) {
   lo = lspl_scratch(L, 2 * d);
   if (spl_bounds(s, k < 1 ? (size_t)-1 : (size_t)k - 1, lo, lo + d, &st)
       != SPL_OK)
-    return lspl_argfail(L, 1, "bounds", "%s", st.message);
+    return lspl_status_fail(L, 1, "bounds", &st, NULL, NULL);
   lspl_push_point(L, lo, d);
   lspl_push_point(L, lo + d, d);
   return 2;
@@ -196,7 +211,7 @@ static void read_near (lua_State *L, int idx, spl_near_opts *o, double *r,
     lspl_argfail(L, idx - 1, fname, "table of options expected, got %s",
                  luaL_typename(L, idx));
   lspl_check_keys(L, idx, keys, idx - 1, fname, "unknown option");
-  if (lspl_rawfield(L, idx, "range") != LUA_TNIL) {
+  if (lspl_optfield(L, idx, "range") != LUA_TNIL) {
     if (!lua_istable(L, -1) || lua_rawlen(L, -1) != 2)
       lspl_argfail(L, idx - 1, fname, "opts.range: a table of 2 numbers {t0, "
                    "t1} expected, got %s", lua_istable(L, -1)
@@ -207,7 +222,7 @@ static void read_near (lua_State *L, int idx, spl_near_opts *o, double *r,
     o->range = r;
   }
   lua_pop(L, 1);
-  if (lspl_rawfield(L, idx, "hint") != LUA_TNIL) {
+  if (lspl_optfield(L, idx, "hint") != LUA_TNIL) {
     if (lua_type(L, -1) != LUA_TNUMBER)
       lspl_argfail(L, idx - 1, fname, "opts.hint: number expected, got %s",
                    luaL_typename(L, -1));
@@ -222,8 +237,9 @@ static void read_near (lua_State *L, int idx, spl_near_opts *o, double *r,
 static int near_error (lua_State *L, int arg, const char *fname,
                        const spl_status *st) {
   if (st->field == SPL_FIELD_RANGE || st->field == SPL_FIELD_HINT)
-    return lspl_argfail(L, arg, fname, "opts.%s", st->message);
-  return lspl_argfail(L, 1, fname, "%s", st->message);
+    return lspl_option_fail(L, arg, fname, st,
+                            st->field == SPL_FIELD_RANGE ? "range" : "hint");
+  return lspl_status_fail(L, 1, fname, st, NULL, NULL);
 }
 
 
@@ -295,8 +311,8 @@ static int m_closest_many (lua_State *L) {
   o.chain = 1;
   if (spl_closest_many(s, hierarchy(L, 4, s, "closest_many"),
                        qa ? qa->v : qs, m, &o, ts, ds, NULL, &st) != SPL_OK)
-    return lspl_argfail(L, 1, "closest_many", "qs[%d]: %s", (int)st.index + 1,
-                        st.message);
+    return lspl_status_fail(L, 1, "closest_many", &st, NULL,
+                            lua_pushfstring(L, "qs[%d]", (int)st.index + 1));
   if (out != NULL) {
     for (i = 0; i < m; i++) {
       ((lspl_array *)out)->v[2 * i] = ts[i];
@@ -325,8 +341,8 @@ static int m_crossings (lua_State *L) {
   c = lspl_checknumber(L, 3, "crossings");
   if (spl_crossings(s, hierarchy(L, 4, s, "crossings"), nv, c, NULL, 0,
                     &count, &st) != SPL_OK)
-    return lspl_argfail(L, st.field == SPL_FIELD_QUERY ? 2 : 1, "crossings",
-                        "%s", st.message);
+    return lspl_status_fail(L, st.field == SPL_FIELD_QUERY ? 2 : 1,
+                            "crossings", &st, NULL, NULL);
   ts = lspl_scratch(L, count);
   spl_crossings(s, hierarchy(L, 4, s, "crossings"), nv, c, ts, count, &count,
                 NULL);
@@ -351,7 +367,7 @@ static int m_flatten (lua_State *L) {
   tol = (double)lua_tonumber(L, 2);
   s = lspl_hold(L);
   if (spl_flatten(s, tol, NULL, NULL, 0, &count, &st) != SPL_OK)
-    return lspl_argfail(L, 1, "flatten", "%s", st.message);
+    return lspl_status_fail(L, 1, "flatten", &st, NULL, NULL);
   p = lspl_scratch(L, count * spl_dim(s));
   spl_flatten(s, tol, NULL, p, count, &count, NULL);
   lspl_push_points(L, p, count, spl_dim(s));
@@ -366,7 +382,7 @@ static int m_curvature (lua_State *L) {
   double k, sk;
   spl_status st;
   if (spl_curvature(s, t, &k, &sk, &st) != SPL_OK)
-    return lspl_argfail(L, 1, "curvature", "%s", st.message);
+    return lspl_status_fail(L, 1, "curvature", &st, NULL, NULL);
   lua_pushnumber(L, k);
   if (spl_dim(s) != 2) return 1;
   lua_pushnumber(L, sk);
@@ -384,7 +400,7 @@ static int m_roots (lua_State *L) {
   lua_settop(L, 2);
   s = lspl_hold(L);
   if (spl_roots(s, y, NULL, 0, &count, &st) != SPL_OK)
-    return lspl_argfail(L, 1, "roots", "%s", st.message);
+    return lspl_status_fail(L, 1, "roots", &st, NULL, NULL);
   ts = lspl_scratch(L, count);
   spl_roots(s, y, ts, count, &count, NULL);
   lspl_push_points(L, ts, count, 1);
@@ -412,7 +428,7 @@ static int range_number (lua_State *L, range_fn f, const char *fname) {
   spl_status st;
   opt_range(L, s, &t0, &t1, fname);
   if (f(s, t0, t1, &v, &st) != SPL_OK)
-    return lspl_argfail(L, 1, fname, "%s", st.message);
+    return lspl_status_fail(L, 1, fname, &st, NULL, NULL);
   lua_pushnumber(L, v);
   return 1;
 }
@@ -437,7 +453,7 @@ static int m_max_curvature (lua_State *L) {
   spl_status st;
   opt_range(L, s, &t0, &t1, "max_curvature");
   if (spl_max_curvature(s, t0, t1, &t, &k, &st) != SPL_OK)
-    return lspl_argfail(L, 1, "max_curvature", "%s", st.message);
+    return lspl_status_fail(L, 1, "max_curvature", &st, NULL, NULL);
   lua_pushnumber(L, k);
   lua_pushnumber(L, t);
   return 2;
@@ -458,5 +474,11 @@ const luaL_Reg lspl_geometry_methods[] = {
   {"integral", m_integral},
   {"energy", m_energy},
   {"max_curvature", m_max_curvature},
+  {NULL, NULL}
+};
+
+
+const luaL_Reg lspl_geometry_functions[] = {
+  {"ffi_cache", l_ffi_cache},
   {NULL, NULL}
 };

@@ -99,20 +99,96 @@ static int l_check_options (lua_State *L) {
 }
 
 
+/* core.read_options(opts [, "smooth"]): a plain copy of a user's fit (or
+** smoothing) options as Lua reads a table: its own keys (raw, so that
+** check_options checks what the user wrote), and each known option that
+** only its __index gives (defaults through a metatable). An error raised
+** in __index reaches the caller as it was raised. */
+static int l_read_options (lua_State *L) {
+  static const char *const kinds[] = {"fit", "smooth", NULL};
+  const char *const *key;
+  luaL_checktype(L, 1, LUA_TTABLE);
+  key = (luaL_checkoption(L, 2, "fit", kinds) ? lspl_smooth_keys
+                                              : lspl_fit_keys) + 1;
+  lua_settop(L, 2);
+  lua_newtable(L);
+  lua_pushnil(L);
+  while (lua_next(L, 1)) {
+    lua_pushvalue(L, -2);
+    lua_insert(L, -2);
+    lua_rawset(L, 3);
+  }
+  for (; *key; key++) {
+    lua_pushstring(L, *key);
+    lua_rawget(L, 3);
+    if (lua_isnil(L, -1) && lspl_optfield(L, 1, *key) != LUA_TNIL)
+      lua_setfield(L, 3, *key);
+    lua_settop(L, 3);
+  }
+  return 1;
+}
+
+
+/* A field of a struct the FFI path shares with C, and where it is. */
+typedef struct lspl_field_at {
+  const char *name;
+  size_t at;
+} lspl_field_at;
+#define FIELD_AT(T, f) {#f, offsetof(T, f)}
+
+static const lspl_field_at object_fields[] = {
+  FIELD_AT(lspline, s), FIELD_AT(lspline, cur), FIELD_AT(lspline, edits),
+  {NULL, 0}
+};
+static const lspl_field_at array_fields[] = {
+  FIELD_AT(lspl_array, m), FIELD_AT(lspl_array, d), FIELD_AT(lspl_array, v),
+  {NULL, 0}
+};
+static const lspl_field_at status_fields[] = {
+  FIELD_AT(spl_status, code), FIELD_AT(spl_status, field),
+  FIELD_AT(spl_status, item), FIELD_AT(spl_status, index),
+  FIELD_AT(spl_status, coord), FIELD_AT(spl_status, value),
+  FIELD_AT(spl_status, subject), FIELD_AT(spl_status, message), {NULL, 0}
+};
+
+
+/* t[name] = { size = size, field = offset, ... }, t on top of the stack. */
+static void set_layout (lua_State *L, const char *name, size_t size,
+                        const lspl_field_at *f) {
+  lua_createtable(L, 0, 8);
+  lua_pushinteger(L, (lua_Integer)size);
+  lua_setfield(L, -2, "size");
+  for (; f->name != NULL; f++) {
+    lua_pushinteger(L, (lua_Integer)f->at);
+    lua_setfield(L, -2, f->name);
+  }
+  lua_setfield(L, -2, name);
+}
+
+
+/* The layout of every struct lua/spline/ffi.lua reads or fills, by the
+** name it gives them. */
+static void push_layouts (lua_State *L) {
+  lua_createtable(L, 0, 3);
+  set_layout(L, "spline_ffi_object", sizeof(lspline), object_fields);
+  set_layout(L, "spline_ffi_array", sizeof(lspl_array), array_fields);
+  set_layout(L, "spline_ffi_status", sizeof(spl_status), status_fields);
+}
+
+
 /* core.ffi_layout() -> the address of spl_eval in this module, the
-** layout of a spline object, and the file the module was loaded from
-** (nil where that cannot be known): what lua/spline/ffi.lua checks before
-** it reads objects through the FFI, so that it only ever calls into the
-** very module that made them, however it was loaded (a host's own
-** loader, LÖVE's among them, leaves no trace on package.cpath). */
+** layouts of the structs the FFI path shares with C (push_layouts), and
+** the file the module was loaded from (nil where that cannot be known):
+** what lua/spline/ffi.lua checks before it reads objects through the FFI,
+** so that it only ever calls into the very module that made them, however
+** it was loaded (a host's own loader, LÖVE's among them, leaves no trace
+** on package.cpath), with the structs as this build lays them out. */
 static int l_ffi_layout (lua_State *L) {
 #ifdef LSPL_DLADDR
   Dl_info info;
 #endif
   lua_pushlightuserdata(L, (void *)(size_t)&spl_eval);
-  lua_pushfstring(L, "size=%d s=%d cur=%d edits=%d", (int)sizeof(lspline),
-                  (int)offsetof(lspline, s), (int)offsetof(lspline, cur),
-                  (int)offsetof(lspline, edits));
+  push_layouts(L);
 #ifdef LSPL_DLADDR
   if (dladdr((void *)(size_t)&spl_eval, &info) != 0 && info.dli_fname != NULL)
     lua_pushstring(L, info.dli_fname);
@@ -168,8 +244,8 @@ static int eval_at (lua_State *L, int order, const char *fname, int oarg) {
     else
       lua_pushvalue(L, oarg);
     if (spl_eval_many(s, ta->v, ta->m, order, out->v, &st) != SPL_OK)
-      return lspl_argfail(L, 1, fname, "ts[%d]: %s", (int)st.index + 1,
-                          st.message);
+      return lspl_status_fail(L, 1, fname, &st, NULL,
+                              lua_pushfstring(L, "ts[%d]", (int)st.index + 1));
     return 1;
   }
   if (lua_type(L, 2) == LUA_TTABLE) {  /* into out, or a new table */
@@ -187,8 +263,9 @@ static int eval_at (lua_State *L, int order, const char *fname, int oarg) {
       for (i = 0; i < c; i++)
         tb[i] = lspl_number_at(L, 2, (lua_Integer)(i0 + i) + 1, 1, fname, "ts");
       if (spl_eval_many(s, tb, c, order, vb, &st) != SPL_OK)
-        return lspl_argfail(L, 1, fname, "ts[%d]: %s",
-                            (int)(i0 + st.index) + 1, st.message);
+        return lspl_status_fail(L, 1, fname, &st, NULL,
+                                lua_pushfstring(L, "ts[%d]",
+                                                (int)(i0 + st.index) + 1));
       for (i = 0; i < c; i++) {
         const double *v = vb + i * d;
         const lua_Integer at = (lua_Integer)(i0 + i) + 1;
@@ -215,13 +292,13 @@ static int eval_at (lua_State *L, int order, const char *fname, int oarg) {
     if (d <= 16) {  /* the common case: no temporary at all */
       double out[16];
       if (spl_eval(s, t, order, out, NULL, &st) != SPL_OK)
-        return lspl_argfail(L, 1, fname, "%s", st.message);
+        return lspl_status_fail(L, 1, fname, &st, NULL, NULL);
       for (j = 0; j < d; j++) lua_pushnumber(L, out[j]);
     }
     else {
       double *out = lspl_scratch(L, d);
       if (spl_eval(s, t, order, out, NULL, &st) != SPL_OK)
-        return lspl_argfail(L, 1, fname, "%s", st.message);
+        return lspl_status_fail(L, 1, fname, &st, NULL, NULL);
       for (j = 0; j < d; j++) lua_pushnumber(L, out[j]);
     }
     return (int)d;
@@ -334,7 +411,7 @@ static int m_segment (lua_State *L) {
   size_t k;
   double tau;
   if (spl_locate(s, t, &k, &tau, NULL, &st) != SPL_OK)
-    return lspl_argfail(L, 1, "segment", "%s", st.message);
+    return lspl_status_fail(L, 1, "segment", &st, NULL, NULL);
   lua_pushinteger(L, (lua_Integer)k + 1);
   lua_pushnumber(L, tau);
   return 2;
@@ -402,6 +479,7 @@ const luaL_Reg lspl_object_functions[] = {
   {"fit", l_fit},
   {"knots", l_knots_for},
   {"check_options", l_check_options},
+  {"read_options", l_read_options},
   {"blend", l_blend},
   {"ffi_layout", l_ffi_layout},
   {NULL, NULL}
