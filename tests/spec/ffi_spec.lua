@@ -16,6 +16,15 @@ local function pack(...) return { n = select("#", ...), ... } end
 -- The same value: equal, or both NaN (bit for bit: the same C function
 -- on the same inputs).
 local function same(a, b)
+  if spline.is_error(a) or spline.is_error(b) then
+    -- two error values: the same text (location included) and fields
+    if not (spline.is_error(a) and spline.is_error(b)) then return false end
+    for _, k in ipairs { "code", "field", "item", "index", "coordinate",
+                         "argument", "fname" } do
+      if not same(a[k], b[k]) then return false end
+    end
+    return tostring(a) == tostring(b) and same(a.value, b.value)
+  end
   if type(a) == "table" and type(b) == "table" then
     if #a ~= #b then return false end
     for i = 1, #a do
