@@ -106,7 +106,12 @@ typedef enum spl_field {
   SPL_FIELD_COUNT,        /* a number of samples m                            */
   SPL_FIELD_WEIGHTS,      /* smoothing: the weights (item: a point)           */
   SPL_FIELD_LAMBDA,       /* smoothing: lambda, or the mode choosing it       */
-  SPL_FIELD_RESIDUAL      /* smoothing: the residual target                   */
+  SPL_FIELD_RESIDUAL,     /* smoothing: the residual target                   */
+  SPL_FIELD_TIMES,        /* rotation splines: the key times (item: a knot)   */
+  SPL_FIELD_ROTATIONS,    /* rotation keys, a quaternion or a matrix (item:
+                             a point, the key)                                */
+  SPL_FIELD_SEQUENCE,     /* an Euler axis sequence ("XYZ", "zxz", ...)       */
+  SPL_FIELD_METHOD        /* a rotation spline's method                       */
 } spl_field;
 
 /* What spl_status.index counts. */
@@ -895,6 +900,116 @@ SPL_API spl_code spl_ribbon (const spl_spline *s, const double *cum,
                              const spl_frame_opts *o, double *ts,
                              double *left, double *right, size_t cap,
                              size_t *count, spl_status *st);
+
+/* ------------------------------------------------------------------------
+** Rotations and rotation splines (docs/math.md, "Rotation splines")
+**
+** A rotation is a unit quaternion q[4] = {x, y, z, w}, scalar last; q and
+** -q are the same rotation. A rotation vector v[3] is the axis times the
+** angle (radians). Matrices are 3x3 row-major, R v rotating column
+** vectors. The angular rate is the body-frame angular velocity w with
+** R^T dR/dt = [w]x, in radians per unit of time, the angular
+** acceleration its derivative.
+** ---------------------------------------------------------------------- */
+
+/* q / |q| into out (may alias q). @return SPL_OK, SPL_ENONFINITE (a
+** component; st->coord), SPL_EARG (q = 0 or NULL) */
+SPL_API spl_code spl_quat_normalize (const double *q, double *out,
+                                     spl_status *st);
+/* out = a b: b first, then a (out may alias either). */
+SPL_API void spl_quat_mul (const double *a, const double *b, double *out);
+/* The inverse of a unit quaternion: its conjugate. */
+SPL_API void spl_quat_inverse (const double *q, double *out);
+/* out = R(q) v for a unit q (out may not alias v). */
+SPL_API void spl_quat_rotate (const double *q, const double *v, double *out);
+/* The matrix m[9] of a unit q. */
+SPL_API void spl_quat_to_matrix (const double *q, double *m);
+/* The rotation nearest a matrix by Shepperd's method, as SciPy's
+** Rotation.from_matrix. @return SPL_OK, SPL_ENONFINITE */
+SPL_API spl_code spl_quat_from_matrix (const double *m, double *q,
+                                       spl_status *st);
+/* The turn by angle about axis (normalised). @return SPL_OK,
+** SPL_ENONFINITE, SPL_EARG (a zero axis) */
+SPL_API spl_code spl_quat_from_axis_angle (const double *axis, double angle,
+                                           double *q, spl_status *st);
+/* Euler angles[len] in a sequence of len = 1..3 axes, as SciPy's
+** from_euler: "XYZ" (capitals) intrinsic, turning about the turned axes,
+** q = q_X q_Y q_Z; "xyz" extrinsic, about the fixed ones, q = q_z q_y q_x;
+** no axis twice in a row. @return SPL_OK, SPL_EARG (an unknown sequence:
+** SPL_FIELD_SEQUENCE), SPL_ENONFINITE */
+SPL_API spl_code spl_quat_from_euler (const char *seq, const double *angles,
+                                      double *q, spl_status *st);
+/* The geodesic from a (h = 0) to b (h = 1) the short way round. */
+SPL_API void spl_quat_slerp (const double *a, const double *b, double h,
+                             double *out);
+SPL_API void spl_quat_from_rotvec (const double *v, double *q);
+/* The short way: the angle in [0, pi]. */
+SPL_API void spl_quat_to_rotvec (const double *q, double *v);
+
+typedef enum spl_rot_method {
+  SPL_ROT_C2 = 0,   /* SciPy's RotationSpline: rotation vectors cubic in t,
+                       rate and acceleration continuous       (default) */
+  SPL_ROT_SQUAD,    /* Shoemake's spherical quadrangle interpolation      */
+  SPL_ROT_SLERP     /* the geodesic between consecutive keys (C0)         */
+} spl_rot_method;
+
+typedef struct spl_rot_opts {
+  spl_rot_method method;
+  int periodic;             /* a closed loop: the last key the first */
+  spl_extrap extrapolate;   /* SPL_EXTRAP_CLAMP (default) or _ERROR */
+} spl_rot_opts;
+
+typedef struct spl_rot spl_rot;
+
+/* c2, open, clamped. */
+SPL_API spl_rot_opts spl_rot_opts_default (void);
+/* "c2", "squad", "slerp"; NULL for an unknown value. */
+SPL_API const char *spl_rot_method_name (spl_rot_method m);
+
+/* Bytes of the block of a spline of n keys (0 when n < 2 or on overflow),
+** and of the scratch its fit needs beside it (0: none). */
+SPL_API size_t spl_rot_size (size_t n);
+SPL_API size_t spl_rot_scratch_size (size_t n, const spl_rot_opts *o);
+
+/* Fit n keys: strictly increasing times[n] and quaternions quats[4n]
+** (normalised, each taken the short way from the one before; both
+** copied) into mem (spl_rot_size(n) bytes aligned for double), with
+** scratch (spl_rot_scratch_size bytes aligned for double; NULL when 0).
+** No allocation. o NULL: the defaults. A periodic spline's last key must
+** be its first as a rotation (within 1e-9 radians).
+** @return SPL_OK, SPL_EARG (n < 2, a zero quaternion, options),
+** SPL_ENONFINITE, SPL_EKNOTS (times), SPL_EPERIODIC, SPL_ESINGULAR (the
+** c2 rates do not converge), SPL_ESIZE (mem or scratch) */
+SPL_API spl_code spl_rot_fit (const double *times, const double *quats,
+                              size_t n, const spl_rot_opts *o, void *mem,
+                              size_t memsize, void *scratch,
+                              size_t scratch_size, spl_rot **out,
+                              spl_status *st);
+
+/* The rotation q[4], the angular rate w[3] and the angular acceleration
+** a[3] at t (any output may be NULL). Outside the keys: the end rotation
+** with rate and acceleration 0 (clamp) or SPL_EDOMAIN (error); a periodic
+** spline wraps. Reads only: thread-safe, no allocation.
+** @return SPL_OK, SPL_EARG (r NULL), SPL_EDOMAIN */
+SPL_API spl_code spl_rot_eval (const spl_rot *r, double t, double *q,
+                               double *w, double *a, spl_status *st);
+/* The same at ts[m] into q[4m], w[3m], a[3m]; a failure names the
+** element. */
+SPL_API spl_code spl_rot_eval_many (const spl_rot *r, const double *ts,
+                                    size_t m, double *q, double *w,
+                                    double *a, spl_status *st);
+
+SPL_API size_t spl_rot_count (const spl_rot *r);
+SPL_API void spl_rot_domain (const spl_rot *r, double *t_first,
+                             double *t_last);
+SPL_API const double *spl_rot_times (const spl_rot *r);   /* n doubles */
+/* The quaternions as given (4n doubles), and as interpolated:
+** normalised, each the short way from the one before. */
+SPL_API const double *spl_rot_quats (const spl_rot *r);
+SPL_API const double *spl_rot_keys (const spl_rot *r);
+SPL_API spl_rot_opts spl_rot_opts_of (const spl_rot *r);
+/* How many iterations the c2 rates took (0 for the other methods). */
+SPL_API size_t spl_rot_iterations (const spl_rot *r);
 
 #ifdef __cplusplus
 }
