@@ -14,6 +14,7 @@ local edit = require "spline.edit"
 local blame = require "spline.blame"
 local by_length = require "spline.by_length"
 local smooth = require "spline.smooth"
+local rotations = require "spline.rotations"
 
 local spline = {
   _VERSION = core._VERSION,
@@ -271,6 +272,7 @@ spline.dump = recipe.dump
 
 --- The spline a recipe's text describes. Never runs code from the text.
 local function load(text)
+  if rotations.is_recipe(text) then local r = rotations.load(text) return r end
   local r = recipe.parse(text)
   return fit(r.points, r)
 end
@@ -284,6 +286,10 @@ methods.frenet = frames.frenet
 spline.methods = methods
 -- under LuaJIT, the per-frame methods through the FFI (lua/spline/ffi.lua)
 spline.ffi = require("spline.ffi").install(core, methods)
+-- rotation splines, spline.quat, their recipes, and rotations on a rail
+spline.rotations, spline.quat = rotations.new, core.quat
+spline.dump = rotations.dump_with(spline.dump)
+rotations.install(methods)
 -- splines with scripted pieces: the same methods, but edits that refit
 local scripted = setmetatable({}, { __index = methods })
 for _, name in ipairs { "set", "insert", "remove", "append" } do

@@ -10,6 +10,7 @@
 **   lua_rail.c     frames, ribbons and split (objects on a rail)
 **   lua_recipe.c   s:recipe()
 **   lua_array.c    spline.array
+**   lua_rot.c      rotation splines (core.rotations); lua_quat.c core.quat
 **   lua_smooth.c   spline.smooth's C half, s:smoothing()
 **   lua_util.c     argument errors, reading and pushing points
 **   lua_host.c     spline_lua.h: the API of C hosts that share splines
@@ -153,6 +154,15 @@ extern const luaL_Reg lspl_recipe_methods[];
 /* lua_smooth.c */
 extern const luaL_Reg lspl_smooth_methods[];
 extern const luaL_Reg lspl_smooth_functions[];
+
+/* lua_rot.c, lua_quat.c: core.rotations and its objects, core.quat; into
+** the module table on top */
+void lspl_open_rotations (lua_State *L);
+void lspl_open_quat (lua_State *L);
+/* A 3x3 matrix pushed as three rows, or as nine numbers when flat; and
+** whether the argument at idx asks for that ("flat" or nothing). */
+void lspl_push_matrix (lua_State *L, const double *m, int flat);
+int lspl_want_flat (lua_State *L, int idx, int arg, const char *fname);
 
 /* lua_array.c */
 lspl_array *lspl_new_array (lua_State *L, size_t m, size_t d,
