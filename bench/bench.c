@@ -12,7 +12,8 @@
 ** Build and run with `make bench` (GSL from Debian's
 ** libgsl-dev, for the benchmark only; without it the GSL columns are
 ** skipped with a message). `./build/bench closest` runs the nearest-point
-** benchmarks alone.
+** benchmarks alone, `./build/bench rot` the rotation splines' (against
+** the position spline of as many points).
 */
 #define _POSIX_C_SOURCE 199309L
 #include <math.h>
@@ -521,6 +522,144 @@ static void bench_smoothing (void) {
   free_data(&D);
 }
 
+/* ---------------------------------------------------------- rotations */
+
+typedef struct rot_data {
+  size_t n, m;
+  double *t, *q, *p3, *ts;
+} rot_data;
+
+/* n keys a random walk of turns up to 0.6 rad at uneven times, and a 3-D
+** path through as many points (the reference); m random times. */
+static void make_rot_data (rot_data *R, size_t n, size_t m) {
+  unsigned long seed = 2626;
+  size_t k, i;
+  R->n = n;
+  R->m = m;
+  R->t = malloc(n * sizeof(double));
+  R->q = malloc(4 * n * sizeof(double));
+  R->p3 = malloc(3 * n * sizeof(double));
+  R->ts = malloc(m * sizeof(double));
+  if (!R->t || !R->q || !R->p3 || !R->ts) { fprintf(stderr, "oom\n"); exit(1); }
+  for (k = 0; k < n; k++) {
+    double v[3], e[4];
+    R->t[k] = k == 0 ? 0.0 : R->t[k - 1] + 0.5 + rnd(&seed);
+    for (i = 0; i < 3; i++) {
+      v[i] = 0.7 * (rnd(&seed) - 0.5);
+      R->p3[3 * k + i] = (double)k + v[i];
+    }
+    spl_quat_from_rotvec(v, e);
+    if (k == 0) memcpy(R->q, e, sizeof e);
+    else spl_quat_mul(R->q + 4 * k - 4, e, R->q + 4 * k);
+  }
+  for (i = 0; i < m; i++) R->ts[i] = R->t[n - 1] * rnd(&seed);
+}
+
+static void free_rot_data (rot_data *R) {
+  free(R->t); free(R->q); free(R->p3); free(R->ts);
+}
+
+static double rot_fit (const rot_data *R, spl_rot_method method, void *mem,
+                       size_t bytes, void *scratch, size_t extra,
+                       spl_rot **out) {
+  spl_rot_opts o = spl_rot_opts_default();
+  spl_status st;
+  double t;
+  o.method = method;
+  t = cpu_now();
+  if (spl_rot_fit(R->t, R->q, R->n, &o, mem, bytes, scratch, extra, out, &st)
+      != SPL_OK) {
+    fprintf(stderr, "rotation fit: %s\n", st.message);
+    exit(5);
+  }
+  return cpu_now() - t;
+}
+
+/* what: 0 the rotation, 1 with rate and acceleration too */
+static double rot_eval (const rot_data *R, const spl_rot *r, int what) {
+  double q[4], w[3], a[3], acc = 0.0, t = cpu_now();
+  size_t i;
+  for (i = 0; i < R->m; i++) {
+    spl_rot_eval(r, R->ts[i], q, what ? w : NULL, what ? a : NULL, NULL);
+    acc += q[0];
+  }
+  sink = acc;
+  return cpu_now() - t;
+}
+
+static double point_eval (const rot_data *R, const spl_spline *s) {
+  double p[3], acc = 0.0, t = cpu_now();
+  size_t i;
+  for (i = 0; i < R->m; i++) {
+    spl_eval(s, R->ts[i], 0, p, NULL, NULL);
+    acc += p[0];
+  }
+  sink = acc;
+  return cpu_now() - t;
+}
+
+/* Rotation splines against the position spline of as many points (the
+** same t): fitting 1e5 keys (the issue asks <= 2 us a key) and
+** evaluating one rotation of 1e3 keys (<= 60 ns in C). In the thread's
+** CPU time, as bench_scalar: on a shared machine the wall clock of these
+** runs stretches with the others' work. */
+static void bench_rotations (void) {
+  static const size_t sizes[2] = { 100000, 1000 };
+  size_t z;
+  for (z = 0; z < 2; z++) {
+    rot_data R;
+    spl_fit_opts fo = spl_fit_opts_default();
+    spl_rot_opts ro = spl_rot_opts_default();
+    const size_t bytes = spl_rot_size(sizes[z]);
+    const size_t extra = spl_rot_scratch_size(sizes[z], &ro);
+    void *mem = malloc(bytes), *scratch = malloc(extra);
+    spl_spline *s;
+    spl_rot *r;
+    double ours, ref;
+    if (mem == NULL || scratch == NULL) { fprintf(stderr, "oom\n"); exit(1); }
+    make_rot_data(&R, sizes[z], 1000000);
+    fo.param = SPL_PARAM_KNOTS;
+    fo.knots = R.t;
+    if (spl_fit(R.p3, R.n, 3, &fo, NULL, NULL, &s, NULL) != SPL_OK) exit(5);
+    if (z == 0) {  /* both into reused memory */
+      data P;
+      const size_t pbytes = spl_size(R.n, 3);
+      void *pmem = malloc(pbytes);
+      if (pmem == NULL) { fprintf(stderr, "oom\n"); exit(1); }
+      memset(&P, 0, sizeof P);
+      P.n = R.n;
+      P.p3 = R.p3;
+      BEST(ours, rot_fit(&R, SPL_ROT_C2, mem, bytes, scratch, extra, &r));
+      BEST(ref, ours_fit_warm(&P, 3, pmem, pbytes));
+      free(pmem);
+      report_ref("rot_c2_fit_1e5", ours, ref, R.n);
+      printf("bench: rot_c2_fit_1e5 %.0f ns a key (issue: <= 2000), %zu "
+             "iterations of the rates, %.1f bytes a key of block and %.1f "
+             "of scratch\n", 1e9 * ours / (double)R.n, spl_rot_iterations(r),
+             (double)bytes / (double)R.n, (double)extra / (double)R.n);
+    } else {
+      rot_fit(&R, SPL_ROT_C2, mem, bytes, scratch, extra, &r);
+      BEST(ref, point_eval(&R, s));
+      BEST(ours, rot_eval(&R, r, 0));
+      report_ref("rot_c2_eval_1e3", ours, ref, R.m);
+      printf("bench: rot_c2_eval_1e3 %.1f ns a rotation (issue: <= 60)\n",
+             1e9 * ours / (double)R.m);
+      BEST(ours, rot_eval(&R, r, 1));
+      report_ref("rot_c2_eval_rate_accel_1e3", ours, ref, R.m);
+      rot_fit(&R, SPL_ROT_SQUAD, mem, bytes, scratch, extra, &r);
+      BEST(ours, rot_eval(&R, r, 0));
+      report_ref("rot_squad_eval_1e3", ours, ref, R.m);
+      rot_fit(&R, SPL_ROT_SLERP, mem, bytes, scratch, extra, &r);
+      BEST(ours, rot_eval(&R, r, 0));
+      report_ref("rot_slerp_eval_1e3", ours, ref, R.m);
+    }
+    spl_free(s);
+    free(mem);
+    free(scratch);
+    free_rot_data(&R);
+  }
+}
+
 
 int main (int argc, char **argv) {
   data D;
@@ -536,6 +675,10 @@ int main (int argc, char **argv) {
   }
   if (argc > 1 && strcmp(argv[1], "smooth") == 0) {
     bench_smoothing();
+    return 0;
+  }
+  if (argc > 1 && strcmp(argv[1], "rot") == 0) {
+    bench_rotations();
     return 0;
   }
 #ifndef HAVE_GSL
@@ -610,5 +753,6 @@ int main (int argc, char **argv) {
 
   closest_benches();
   bench_smoothing();
+  bench_rotations();
   return 0;
 }

@@ -33,22 +33,45 @@ void spl__cross (const double *a, const double *b, double *c) {
 }
 
 
-/* sin(th/2) / th, by its series below 1e-3 (the division loses nothing,
-** but th = 0 must give 1/2). */
-static double half_sinc (double th) {
-  const double t2 = th * th;
-  if (th < 1e-3) return 0.5 - t2 / 48.0 + t2 * t2 / 3840.0;
-  return sin(0.5 * th) / th;
+/* sin(h) / h and cos(h) as series in h^2 = x, for h^2 <= 2.5 (|h| <=
+** pi/2): the terms past the twelfth are below 1e-18 there. One rotation
+** costs no sqrt and no libm call this way, and h = 0 needs no branch. */
+static const double SIN_C[12] = {
+  1.0, -0.16666666666666666, 0.008333333333333333, -0.0001984126984126984,
+  2.7557319223985893e-06, -2.505210838544172e-08, 1.6059043836821613e-10,
+  -7.647163731819816e-13, 2.8114572543455206e-15, -8.22063524662433e-18,
+  1.9572941063391263e-20, -3.868170170630684e-23
+};
+static const double COS_C[12] = {
+  1.0, -0.5, 0.041666666666666664, -0.001388888888888889,
+  2.48015873015873e-05, -2.755731922398589e-07, 2.08767569878681e-09,
+  -1.1470745597729725e-11, 4.779477332387385e-14, -1.5619206968586225e-16,
+  4.110317623312165e-19, -8.896791392450574e-22
+};
+
+static double horner (const double *c, double x) {
+  double y = c[11];
+  int k;
+  for (k = 10; k >= 0; k--) y = y * x + c[k];
+  return y;
 }
 
 
 void spl__q_from_rotvec (const double *v, double *q) {
-  const double th = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-  const double s = half_sinc(th);
+  const double x = 0.25 * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  double s, c;  /* sin(h) / (2h) and cos(h), h = |v| / 2 */
+  if (x <= 2.5) {
+    s = 0.5 * horner(SIN_C, x);
+    c = horner(COS_C, x);
+  } else {
+    const double h = sqrt(x);
+    s = sin(h) / (2 * h);
+    c = cos(h);
+  }
   q[0] = s * v[0];
   q[1] = s * v[1];
   q[2] = s * v[2];
-  q[3] = cos(0.5 * th);
+  q[3] = c;
 }
 
 

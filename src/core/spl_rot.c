@@ -22,17 +22,28 @@ struct spl_rot {
   spl_rot_opts opts;
   size_t n;
   size_t iterations;
-  double data[1];  /* times[n], given[4n], keys[4n], method[9n] */
+  size_t nbuckets;      /* the time index: n - 1 equal buckets of the keys' */
+  double bucket_scale;  /* span, nbuckets / (T_n - T_1); 0: no index     */
+  double data[1];  /* times[n], given[4n], keys[4n], method[9n], then the
+                      index: n 32-bit first segments of the buckets */
 };
 
 #define HEADER (offsetof(spl_rot, data))
 #define PER_KEY (1 + 4 + 4 + 9)
+#define INDEX_PER_KEY 4  /* bytes */
+#define INDEX_MAX 0xffffffffu
 
 static const double *times_of (const spl_rot *r) { return r->data; }
 static const double *given_of (const spl_rot *r) { return r->data + r->n; }
 static const double *keys_of (const spl_rot *r) { return r->data + 5 * r->n; }
 static const double *extra_of (const spl_rot *r) {
   return r->data + 9 * r->n;
+}
+static unsigned *index_of (spl_rot *r) {
+  return (unsigned *)(void *)(r->data + PER_KEY * r->n);
+}
+static const unsigned *cindex_of (const spl_rot *r) {
+  return (const unsigned *)(const void *)(r->data + PER_KEY * r->n);
 }
 
 
@@ -56,9 +67,32 @@ const char *spl_rot_method_name (spl_rot_method m) {
 
 
 size_t spl_rot_size (size_t n) {
-  if (n < 2 || n > ((size_t)-1 - HEADER) / sizeof(double) / PER_KEY)
-    return 0;
-  return HEADER + PER_KEY * n * sizeof(double);
+  const size_t per = PER_KEY * sizeof(double) + INDEX_PER_KEY;
+  if (n < 2 || n > ((size_t)-1 - HEADER) / per) return 0;
+  return HEADER + per * n;
+}
+
+
+/* Bucket b of the time index starts in segment index[b]: a lookup
+** searches the few segments of one bucket (spl_index.c's scheme for the
+** knots). None when the span overflows or the keys are too many. */
+static void build_index (spl_rot *r) {
+  const double *T = times_of(r);
+  const size_t n = r->n, nb = n - 1;
+  const double span = T[n - 1] - T[0];
+  unsigned *idx = index_of(r);
+  size_t b, k = 0;
+  r->nbuckets = 0;
+  r->bucket_scale = 0;
+  if (!(span > 0) || !isfinite((double)nb / span) || n - 2 > INDEX_MAX)
+    return;
+  r->nbuckets = nb;
+  r->bucket_scale = (double)nb / span;
+  for (b = 0; b < nb; b++) {
+    const double tb = T[0] + (double)b / r->bucket_scale;
+    while (k + 2 < n && T[k + 1] <= tb) k++;
+    idx[b] = (unsigned)k;
+  }
 }
 
 
@@ -203,6 +237,7 @@ spl_code spl_rot_fit (const double *times, const double *quats, size_t n,
   else if (o->method == SPL_ROT_SQUAD)
     spl__squad_inner(data + 5 * n, n, o->periodic != 0, data + 9 * n);
   if (rc != SPL_OK) return rc;
+  build_index(r);
   r->opts.periodic = o->periodic != 0;
   r->magic = ROT_MAGIC;
   *out = r;
@@ -219,13 +254,25 @@ static spl_code check_rot (const spl_rot *r, spl_status *st) {
 }
 
 
-/* The segment of t (already inside the keys) by bisection. */
-static size_t segment_of (const double *T, size_t n, double t) {
-  size_t lo = 0, hi = n - 1;
-  while (hi - lo > 1) {
+/* The segment k with T_k <= t < T_{k+1} (the last for t = T_n) of t
+** inside the keys: its bucket's segments, by bisection between them (all
+** of them when rounding put t in the bucket next door). */
+static size_t segment_of (const spl_rot *r, double t) {
+  const double *T = times_of(r);
+  const size_t last = r->n - 2;
+  size_t lo = 0, hi = last + 1;
+  if (r->nbuckets) {
+    const unsigned *idx = cindex_of(r);
+    const double x = (t - T[0]) * r->bucket_scale;
+    const size_t b = x < (double)r->nbuckets ? (size_t)x : r->nbuckets - 1;
+    lo = idx[b];
+    hi = (b + 1 < r->nbuckets ? idx[b + 1] : last) + 1;
+    if (T[lo] > t || (hi <= last && t >= T[hi])) { lo = 0; hi = last + 1; }
+  }
+  while (hi - lo > 1) {  /* T[lo] <= t < T[hi], or hi past the last */
     const size_t mid = lo + (hi - lo) / 2;
-    if (t < T[mid]) hi = mid;
-    else lo = mid;
+    if (T[mid] <= t) lo = mid;
+    else hi = mid;
   }
   return lo;
 }
@@ -262,7 +309,7 @@ static spl_code eval_one (const spl_rot *r, double t, double *q, double *w,
       return SPL_OK;
     }
   }
-  k = segment_of(T, n, t);
+  k = segment_of(r, t);
   switch (r->opts.method) {
     case SPL_ROT_C2:
       spl__rot_c2_eval(K + 4 * k, X + 9 * k, t - T[k], q, w, a);

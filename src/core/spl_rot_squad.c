@@ -154,6 +154,14 @@ void spl__squad_eval (const double *q0, const double *q1, const double *s0,
   jet A, B, C, E, R;
   double y[3], f[3], K[3], L[3][4], phi[3][4], S[3], Cz[3];
   int o, i;
+  if (w == NULL && a == NULL) {  /* the rotation alone: three slerps */
+    double x[4], z[4];
+    if (q == NULL) return;
+    spl_quat_slerp(q0, q1, h, x);
+    spl_quat_slerp(s0, s1, h, z);
+    spl_quat_slerp(x, z, g[0], q);
+    return;
+  }
   slerp_jet(q0, q1, h, &A);
   slerp_jet(s0, s1, h, &B);
   for (o = 0; o < 3; o++) {  /* conj(A) */
