@@ -2,7 +2,9 @@
 -- centripetal track, oriented by rotation-minimising frames that close on
 -- the loop (no sudden roll, no jump where the lap ends) and banked by a
 -- roll angle at each waypoint, in a fixed-timestep loop; a follower finds
--- itself on the track by nearest point, hinted by its last answer.
+-- itself on the track by nearest point, hinted by its last answer. Then a
+-- second camera on the same rail, aimed by a few keyed orientations (a
+-- rotation spline along the lap, smooth in angular rate and acceleration).
 local spline = require "spline"
 
 -- Waypoints of a closed 3-D track with a climb and a tight bend, and how
@@ -62,3 +64,29 @@ print(("bounds: (%.3f, %.3f, %.3f) to (%.3f, %.3f, %.3f)"):format(
 local left, right = path:ribbon(2.0, 1e-2, { roll = roll })
 print(("ribbon 2 wide: %d edge points a side, closed: %s"):format(#left,
       tostring(left[1][1] == left[#left][1] and right[1][2] == right[#right][2])))
+
+-- A director's camera on the same rail: five orientations keyed by the
+-- distance along the lap (yaw, pitch and roll about the body's z, y, x
+-- axes), the last the first, interpolated by the c2 rotation spline (the
+-- angular rate and acceleration continuous, also where the lap ends).
+local quat = spline.quat
+local L = view:length()
+local aims = { { 0, -0.1, 0 }, { 1.4, -0.3, 0.2 }, { 3.0, 0.1, -0.1 },
+               { 4.6, -0.2, 0 }, { 2 * math.pi, -0.1, 0 } }
+local at, keys = {}, {}
+for i, a in ipairs(aims) do
+  at[i], keys[i] = L * (i - 1) / (#aims - 1), quat.from_euler("ZYX", a)
+end
+local aim = spline.rotations(at, keys, { periodic = true })
+local shots = path:frames(240, { rotations = aim, rotations_at = "length" })
+local fastest, jump = 0, 0
+for i = 1, #shots do
+  local w = aim:rate(L * (i - 1) / (#shots - 1))
+  fastest = math.max(fastest, math.sqrt(dot(w, w)) * speed)  -- rad/s at speed
+end
+for i = 2, #at - 1 do  -- the acceleration either side of each inner key
+  jump = math.max(jump, gap(aim:accel(at[i] - 1e-9), aim:accel(at[i])))
+end
+print(("aimed camera: %s; turns at most %.1f degrees/s, acceleration jumps "
+       .. "%.1e at the keys, lap closes within %.1e"):format(tostring(aim),
+       math.deg(fastest), jump, gap(shots[1].tangent, shots[#shots].tangent)))
