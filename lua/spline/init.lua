@@ -286,10 +286,9 @@ methods.frenet = frames.frenet
 spline.methods = methods
 -- under LuaJIT, the per-frame methods through the FFI (lua/spline/ffi.lua)
 spline.ffi = require("spline.ffi").install(core, methods)
--- rotation splines, spline.quat, their recipes, and rotations on a rail
+-- rotation splines, spline.quat, and their recipes
 spline.rotations, spline.quat = rotations.new, core.quat
 spline.dump = rotations.dump_with(spline.dump)
-rotations.install(methods)
 -- splines with scripted pieces: the same methods, but edits that refit
 local scripted = setmetatable({}, { __index = methods })
 for _, name in ipairs { "set", "insert", "remove", "append" } do

@@ -1,8 +1,8 @@
 --- Rotation splines (spline.rotations) on top of the core's
--- (src/lua/lua_rot.c): the entry point, the recipe text that
--- spline.dump / spline.load write and read for them, and rotations on a
--- rail (s:frame(t, { rotations = r }), s:frames(m, { rotations = r })).
--- See docs/lua.md, "Rotation splines".
+-- (src/lua/lua_rot.c, which also turns frames on a rail:
+-- s:frame(t, { rotations = r })): the entry point, and the recipe text
+-- that spline.dump / spline.load write and read for them. See
+-- docs/lua.md, "Rotation splines".
 local core = require "spline.core"
 local blame = require "spline.blame"
 
@@ -91,7 +91,8 @@ function rotations.load(text)
     end
   end
   if not times then at = #lines; fail("no keys") end
-  return rotations.new(times, quats, opts)
+  local r = rotations.new(times, quats, opts)
+  return r
 end
 
 --- Whether text is a rotation spline's recipe (for spline.load).
@@ -107,89 +108,6 @@ function rotations.dump_with(dump)
     if core.is_rotations(x) then text = rotations.dump(x) else text = dump(x) end
     return text
   end
-end
-
--- ------------------------------------------------------------------------
--- On a rail
--- ------------------------------------------------------------------------
-
-local AT = { t = true, length = true }
-
--- The frame f turned to the rotation spline's orientation at its time:
--- tangent, normal, binormal the columns of R (the body's x, y, z axes),
--- and f.rotation the quaternion.
-local function orient(f, r, time)
-  local q, m = r:eval(time), r:matrix(time, "flat")
-  f.tangent = { m[1], m[4], m[7] }
-  f.normal = { m[2], m[5], m[8] }
-  f.binormal = { m[3], m[6], m[9] }
-  f.rotation = q
-  return f
-end
-
--- The options without the rotation keys (nil when none is left), the
--- rotation spline and how its time is read.
-local function split(opts, who)
-  local r, at = opts.rotations, opts.rotations_at or "t"
-  if not core.is_rotations(r) then
-    blame.fail(who, "opts", "opts.rotations: a rotation spline expected, "
-               .. "got %s", type(r))
-  end
-  if not AT[at] then
-    blame.fail(who, "opts", "opts.rotations_at: 't' or 'length' expected, "
-               .. "got %s", tostring(at))
-  end
-  local rest, any = {}, false
-  for k, v in next, opts do
-    if k ~= "rotations" and k ~= "rotations_at" then rest[k], any = v, true end
-  end
-  return any and rest or nil, r, at
-end
-
--- The rotation spline's time for frame f: the rail's t, or the arc
--- length from the rail's start; refused outside the rotation spline's
--- times when it extrapolates by "error".
-local function time_of(s, f, r, at, who, i)
-  local time = at == "t" and f.t or s:length((s:domain()), f.t)
-  local o = r:options()
-  local a, b = r:domain()
-  if o.extrapolate == "error" and not o.periodic
-      and not (time >= a and time <= b) then
-    blame.fail(who, "opts", "opts.rotations: frame %d's time %.17g is "
-               .. "outside the rotation spline's times [%.17g, %.17g]", i,
-               time, a, b)
-  end
-  return time
-end
-
--- The method `name` of a rail, turned to a rotation spline when the
--- options carry one; else the method itself, protected so that its
--- errors point at the caller's line (blame.call), not at this file.
-local function on_rail(method, name, many)
-  local who = { name = name, opts = 2 }
-  return function(s, ...)
-    local x, opts = ...
-    if type(opts) ~= "table" or opts.rotations == nil then
-      local out = blame.call(method, s, ...)
-      return out
-    end
-    local rest, r, at = split(opts, who)
-    if s:dim() ~= 3 then
-      blame.fail(who, "opts", "opts.rotations: the rail must be 3-D (it is "
-                 .. "%d-D)", s:dim())
-    end
-    local out = blame.call(method, s, x, rest)
-    if not many then return orient(out, r, time_of(s, out, r, at, who, 1)) end
-    for i, f in ipairs(out) do orient(f, r, time_of(s, f, r, at, who, i)) end
-    return out
-  end
-end
-
---- Give the rail methods frame and frames of `methods` their rotations
--- option.
-function rotations.install(methods)
-  methods.frame = on_rail(methods.frame, "frame", false)
-  methods.frames = on_rail(methods.frames, "frames", true)
 end
 
 return rotations

@@ -160,9 +160,16 @@ extern const luaL_Reg lspl_smooth_functions[];
 void lspl_open_rotations (lua_State *L);
 void lspl_open_quat (lua_State *L);
 /* A 3x3 matrix pushed as three rows, or as nine numbers when flat; and
-** whether the argument at idx asks for that ("flat" or nothing). */
+** whether the argument at idx (argument #arg) asks for that ("flat" or
+** nothing). */
 void lspl_push_matrix (lua_State *L, const double *m, int flat);
 int lspl_want_flat (lua_State *L, int idx, int arg, const char *fname);
+/* A frame call's opts.rotations (lua_rot.c): the poses turned to the
+** rotation spline's orientation, their quaternions returned (NULL: no
+** rotations in the options at index o, 0 for none). */
+const double *lspl_rail_rotations (lua_State *L, int o, const spl_spline *s,
+                                   spl_pose *p, size_t m, int arg,
+                                   const char *fname);
 
 /* lua_array.c */
 lspl_array *lspl_new_array (lua_State *L, size_t m, size_t d,

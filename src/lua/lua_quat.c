@@ -35,31 +35,6 @@ static void read_plain (lua_State *L, int idx, double *q, double *norm,
 }
 
 
-/* A 3x3 matrix: three rows, or nine numbers in one table when flat. */
-void lspl_push_matrix (lua_State *L, const double *m, int flat) {
-  int i;
-  if (flat) { lspl_push_point(L, m, 9); return; }
-  lua_createtable(L, 3, 0);
-  for (i = 0; i < 3; i++) {
-    lspl_push_point(L, m + 3 * i, 3);
-    lua_rawseti(L, -2, i + 1);
-  }
-}
-
-
-/* 1 if the argument at idx (argument #arg) is "flat", 0 if none; else an
-** error. */
-int lspl_want_flat (lua_State *L, int idx, int arg, const char *fname) {
-  const char *s;
-  if (lua_isnoneornil(L, idx)) return 0;
-  s = lua_tostring(L, idx);
-  if (lua_type(L, idx) != LUA_TSTRING || strcmp(s, "flat") != 0)
-    lspl_argfail(L, arg, fname, "\"flat\" or nothing expected, got %s",
-                 lua_type(L, idx) == LUA_TSTRING ? s : luaL_typename(L, idx));
-  return 1;
-}
-
-
 static int q_mul (lua_State *L) {
   double a[4], b[4], c[4], na, nb;
   read_plain(L, 1, a, &na, "mul", "a");

@@ -129,7 +129,7 @@ static const spl_spline *roll_spline (lua_State *L, int v,
 static void read_rail (lua_State *L, int idx, const spl_spline *s, int by,
                        rail *R, const char *fname) {
   static const char *const keys[] = {"by", "normal", "roll", "up", "closed",
-                                     NULL};
+                                     "rotations", "rotations_at", NULL};
   const int arg = idx - 1;
   R->arg = arg;
   if (lua_isnoneornil(L, idx)) return;
@@ -276,6 +276,7 @@ static int m_frames (lua_State *L) {
   const spl_spline *s = tospline(L, 1);
   const double *cum = NULL;
   double mm, *ts, *angles = NULL, t0, t1;
+  const double *rq;
   spl_pose *out;
   spl_status st;
   size_t m, i, d;
@@ -327,9 +328,15 @@ static int m_frames (lua_State *L) {
   out = (spl_pose *)lua_newuserdatauv(L, m * sizeof(spl_pose), 0);
   if (spl_frames(s, cum, ts, m, &R.o, out, &st) != SPL_OK)
     return rail_error(L, &R, "frames", &st);
+  rq = lspl_rail_rotations(L, lua_istable(L, 3) ? 3 : 0, s, out, m, R.arg,
+                           "frames");
   lua_createtable(L, (int)m, 0);
   for (i = 0; i < m; i++) {
     push_frame(L, out + i, d);
+    if (rq) {  /* opts.rotations: the rotation too */
+      lspl_push_point(L, rq + 4 * i, 4);
+      lua_setfield(L, -2, "rotation");
+    }
     lua_rawseti(L, -2, (lua_Integer)i + 1);
   }
   return 1;
@@ -346,7 +353,7 @@ static spl_code fill_frame_table (const spl_spline *s, double *out,
 static int m_frame (lua_State *L) {
   const spl_spline *s = tospline(L, 1);
   const double t = lspl_checknumber(L, 2, "frame");
-  const double *cum = NULL, *table = NULL;
+  const double *cum = NULL, *table = NULL, *rq;
   double angle;
   spl_pose f;
   spl_status st;
@@ -378,7 +385,12 @@ static int m_frame (lua_State *L) {
   }
   if (spl_frame(s, cum, table, t, &R.o, &f, &st) != SPL_OK)
     return rail_error(L, &R, "frame", &st);
+  rq = lspl_rail_rotations(L, 3, s, &f, 1, R.arg, "frame");
   push_frame(L, &f, spl_dim(s));
+  if (rq) {
+    lspl_push_point(L, rq, 4);
+    lua_setfield(L, -2, "rotation");
+  }
   return 1;
 }
 
@@ -404,6 +416,7 @@ static int m_ribbon (lua_State *L) {
   s = lspl_hold(L);  /* index 5 */
   d = spl_dim(s);
   read_rail(L, 4, s, 0, &R, "ribbon");
+  lspl_rail_rotations(L, 4, s, NULL, 0, R.arg, "ribbon");  /* refused */
   if (need_lengths(s, &R)) cum = lspl_length_table(L, 5, s, "ribbon");
   if (spl_ribbon(s, cum, width, tol, &R.o, NULL, NULL, NULL, 0, &count, &st)
       != SPL_OK)

@@ -125,6 +125,31 @@ static void push_vec (lua_State *L, const double *v, int d) {
 }
 
 
+/* A 3x3 matrix: three rows, or nine numbers in one table when flat. */
+void lspl_push_matrix (lua_State *L, const double *m, int flat) {
+  int i;
+  if (flat) { lspl_push_point(L, m, 9); return; }
+  lua_createtable(L, 3, 0);
+  for (i = 0; i < 3; i++) {
+    lspl_push_point(L, m + 3 * i, 3);
+    lua_rawseti(L, -2, i + 1);
+  }
+}
+
+
+/* 1 if the argument at idx (argument #arg) is "flat", 0 if none; else an
+** error. */
+int lspl_want_flat (lua_State *L, int idx, int arg, const char *fname) {
+  const char *s;
+  if (lua_isnoneornil(L, idx)) return 0;
+  s = lua_tostring(L, idx);
+  if (lua_type(L, idx) != LUA_TSTRING || strcmp(s, "flat") != 0)
+    lspl_argfail(L, arg, fname, "\"flat\" or nothing expected, got %s",
+                 lua_type(L, idx) == LUA_TSTRING ? s : luaL_typename(L, idx));
+  return 1;
+}
+
+
 enum what { W_QUAT, W_RATE, W_ACCEL, W_MATRIX, W_ROTATE };
 
 typedef struct ask {
@@ -212,6 +237,73 @@ static int m_rotate (lua_State *L) {
   return answer(L, &k, "rotate");
 }
 
+
+/* ------------------------------------------------------------------------
+** On a rail
+** ---------------------------------------------------------------------- */
+
+/* opts.rotations of a frame call (the options table at index o, or 0):
+** the m poses p turned to the rotation spline's orientation, each at its
+** t or, with opts.rotations_at = "length", at its arc length from the
+** rail's first knot; tangent, normal and binormal become the columns of
+** R. Returns the m quaternions (a scratch array left on the stack with
+** the rotation spline), or NULL when the options carry none. p NULL: the
+** method takes no rotations (an error if they are given). */
+const double *lspl_rail_rotations (lua_State *L, int o, const spl_spline *s,
+                                   spl_pose *p, size_t m, int arg,
+                                   const char *fname) {
+  const spl_rot *r;
+  int by_length = 0;
+  double *q, t0, m9[9];
+  spl_status st;
+  size_t i;
+  int j;
+  if (o == 0 || !lua_istable(L, o)) return NULL;
+  lua_getfield(L, o, "rotations_at");
+  if (!lua_isnil(L, -1)) {
+    const char *at = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1)
+                                                     : NULL;
+    if (at == NULL || (strcmp(at, "t") != 0 && strcmp(at, "length") != 0))
+      lspl_argfail(L, arg, fname, "opts.rotations_at: unknown mode '%s' (t "
+                   "or length)", at ? at : luaL_typename(L, -1));
+    by_length = at[0] == 'l';
+  }
+  lua_getfield(L, o, "rotations");
+  if (lua_isnil(L, -1)) {
+    if (by_length)
+      lspl_argfail(L, arg, fname, "opts.rotations_at without "
+                   "opts.rotations");
+    lua_pop(L, 2);
+    return NULL;
+  }
+  r = (const spl_rot *)luaL_testudata(L, -1, ROTATIONS_T);
+  if (r == NULL)
+    lspl_argfail(L, arg, fname, "opts.rotations: a rotation spline "
+                 "expected, got %s", luaL_typename(L, -1));
+  if (p == NULL)
+    lspl_argfail(L, arg, fname, "opts.rotations: %s takes no rotation "
+                 "spline (frames and frame do)", fname);
+  if (spl_dim(s) != 3)
+    lspl_argfail(L, arg, fname, "opts.rotations: the rail must be 3-D (it "
+                 "is %d-D)", (int)spl_dim(s));
+  q = lspl_scratch(L, 4 * m);
+  spl_domain(s, &t0, NULL);
+  for (i = 0; i < m; i++) {
+    double time = p[i].t;
+    if (by_length && spl_length(s, t0, p[i].t, &time, &st) != SPL_OK)
+      lspl_argfail(L, arg, fname, "opts.rotations_at: %s", st.message);
+    if (spl_rot_eval(r, time, q + 4 * i, NULL, NULL, &st) != SPL_OK)
+      lspl_argfail(L, arg, fname, "opts.rotations: frame %d: %s",
+                   (int)i + 1, st.message);
+    spl_quat_to_matrix(q + 4 * i, m9);
+    for (j = 0; j < 3; j++) {
+      p[i].tangent[j] = m9[3 * j];
+      p[i].normal[j] = m9[3 * j + 1];
+      p[i].binormal[j] = m9[3 * j + 2];
+    }
+  }
+  return q;
+}
 
 /* ------------------------------------------------------------------------
 ** Read access

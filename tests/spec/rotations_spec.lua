@@ -335,12 +335,18 @@ describe("rotations on a rail", function()
   it("refuses what is not a rotation spline, or a time outside it", function()
     fails_with("opts.rotations: a rotation spline expected", rail.frame, rail,
                0.5, { rotations = {} })
-    fails_with("opts.rotations_at", rail.frame, rail, 0.5,
+    fails_with("opts.rotations_at: unknown mode 'x'", rail.frame, rail, 0.5,
                { rotations = spline.rotations(t, q), rotations_at = "x" })
     local e = spline.rotations({ 0, 0.1 }, { q[1], q[2] },
                                { extrapolate = "error" })
-    fails_with("outside the rotation spline's times", rail.frames, rail, 4,
+    fails_with("opts.rotations: frame 2: t = ", rail.frames, rail, 4,
                { rotations = e })
+    fails_with("ribbon takes no rotation spline", rail.ribbon, rail, 1, 1e-2,
+               { rotations = e })
+    fails_with("opts.rotations_at without opts.rotations", rail.frame, rail,
+               0.5, { rotations_at = "length" })
+    fails_with("bad argument #2 to 'frame' (opts.rotations: a rotation",
+               rail.frame, rail, 0.5, { rotations = 1 })
     local flat = spline.fit { { 0, 0 }, { 1, 1 }, { 2, 0 } }
     fails_with("3-D", flat.frame, flat, 0.5, { rotations = e })
   end)
