@@ -145,8 +145,11 @@ static int q_from_euler (lua_State *L) {
     lspl_argfail(L, 1, "from_euler", "sequence string expected, got %s",
                  luaL_typename(L, 1));
   seq = lua_tolstring(L, 1, &len);
+  if (strlen(seq) != len)  /* a zero byte inside: no axis of any sequence */
+    lspl_argfail(L, 1, "from_euler", "unknown Euler sequence (a zero byte "
+                 "in it)");
   if (spl_quat_from_euler(seq, a, q, &st) != SPL_OK
-      && st.field == SPL_FIELD_SEQUENCE)
+      && st.field == SPL_FIELD_SEQUENCE)  /* before reading len angles */
     lspl_argfail(L, 1, "from_euler", "%s", st.message);
   if (len == 1 && lua_type(L, 2) == LUA_TNUMBER)
     a[0] = (double)lua_tonumber(L, 2);

@@ -8,6 +8,7 @@
 ** their definitions and SciPy's from_euler / from_matrix; bad input.
 */
 #include <float.h>
+#include <pthread.h>
 #include <stdlib.h>
 
 #include "helpers.h"
@@ -351,6 +352,47 @@ static void extrapolation_clamps_or_fails (void **state) {
                "not a fitted");
 }
 
+/* Four threads evaluate one spline at once: each gets what one thread
+** alone gets (evaluation reads the block only). */
+typedef struct reader {
+  const spl_rot *r;
+  double out[64 * 10];
+} reader;
+
+static void *read_all (void *arg) {
+  reader *R = (reader *)arg;
+  int j;
+  for (j = 0; j < 64; j++)
+    spl_rot_eval(R->r, 0.13 * j, R->out + 10 * j, R->out + 10 * j + 4,
+                 R->out + 10 * j + 7, NULL);
+  return NULL;
+}
+
+static void threads_read_one_spline (void **state) {
+  enum { N = 9 };
+  double t[N], q[4 * N];
+  reader alone, R[4];
+  pthread_t th[4];
+  spl_rot *r;
+  int i, m;
+  (void)state;
+  random_keys(N, 1.3, t, q);
+  for (m = SPL_ROT_C2; m <= SPL_ROT_SLERP; m++) {
+    r = fit_rot(t, q, N, (spl_rot_method)m, 0);
+    alone.r = r;
+    read_all(&alone);
+    for (i = 0; i < 4; i++) {
+      R[i].r = r;
+      assert_int_equal(pthread_create(&th[i], NULL, read_all, &R[i]), 0);
+    }
+    for (i = 0; i < 4; i++) {
+      assert_int_equal(pthread_join(th[i], NULL), 0);
+      assert_memory_equal(R[i].out, alone.out, sizeof alone.out);
+    }
+    free(r);
+  }
+}
+
 /* ------------------------------------------------------------------------
 ** Helpers
 ** ---------------------------------------------------------------------- */
@@ -530,6 +572,7 @@ int main (void) {
     cmocka_unit_test(slerp_is_the_geodesic),
     cmocka_unit_test(sign_flips_give_the_same_curve),
     cmocka_unit_test(extrapolation_clamps_or_fails),
+    cmocka_unit_test(threads_read_one_spline),
     cmocka_unit_test(euler_matches_scipy),
     cmocka_unit_test(matrices_match_scipy),
     cmocka_unit_test(helpers_meet_their_definitions),

@@ -366,6 +366,10 @@ describe("bad input", function()
                { periodic = true })
     fails_with("unknown Euler sequence", quat.from_euler, "XYx", { 1, 2, 3 })
     fails_with("unknown Euler sequence", quat.from_euler, "xx", { 1, 2 })
+    fails_with("unknown Euler sequence", quat.from_euler, "XY\0Z",
+               { 1, 2, 3, 4 })
+    fails_with("unknown Euler sequence", quat.from_euler, "XYZW",
+               { 1, 2, 3, 4 })
     fails_with("unknown method", spline.rotations, t, q, { method = "cubic" })
     fails_with("unknown option 'mehtod'", spline.rotations, t, q,
                { mehtod = "c2" })
