@@ -400,3 +400,11 @@ describe("bad input", function()
     assert.truthy(e2:find("rotations_spec.lua:%d+:"))
   end)
 end)
+
+-- Leave the heap collected: the specs that follow count on when the
+-- collector runs their finalizers (reentrancy_spec.lua), and this one
+-- leaves scratch userdata behind.
+teardown(function()
+  collectgarbage()
+  collectgarbage()
+end)
