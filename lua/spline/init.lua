@@ -15,6 +15,7 @@ local build = require "spline.build"
 local util = require "spline.util"
 local by_length = require "spline.by_length"
 local smooth = require "spline.smooth"
+local rotations = require "spline.rotations"
 
 local spline = {
   _VERSION = core._VERSION,
@@ -45,6 +46,7 @@ spline.dump = recipe.dump
 
 --- The spline a recipe's text describes. Never runs code from the text.
 local function load(text)
+  if rotations.is_recipe(text) then local r = rotations.load(text) return r end
   local r = recipe.parse(text)
   return fit(r.points, r)
 end
@@ -58,6 +60,9 @@ methods.frenet = frames.frenet
 spline.methods = methods
 -- under LuaJIT, the per-frame methods through the FFI (lua/spline/ffi.lua)
 spline.ffi = require("spline.ffi").install(core, methods)
+-- rotation splines, spline.quat, and their recipes
+spline.rotations, spline.quat = rotations.new, core.quat
+spline.dump = rotations.dump_with(spline.dump)
 -- splines with scripted pieces: the same methods, but edits that refit
 local scripted = setmetatable({}, { __index = methods })
 for _, name in ipairs { "set", "insert", "remove", "append" } do
