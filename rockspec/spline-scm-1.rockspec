@@ -57,6 +57,7 @@ build = {
         "src/core/spl_solve.c",
         "src/core/spl_status.c",
         "src/core/spl_tess.c",
+        "src/core/spl_bezier.c",
         "src/core/spl_tridiag.c",
         "src/core/spl_yx.c",
         "src/core/spl_energy.c",

@@ -896,6 +896,63 @@ SPL_API spl_code spl_ribbon (const spl_spline *s, const double *cum,
                              double *left, double *right, size_t cap,
                              size_t *count, spl_status *st);
 
+/* ------------------------------------------------------------------------
+** Bezier control points (docs/math.md, "Bezier control points"). A
+** segment of parameter length h from P_k to P_{k+1}, leaving P_k with
+** tangent m_k and arriving at P_{k+1} with m_{k+1}, is the cubic Bezier
+**     B0 = P_k,  B1 = P_k + h m_k / 3,  B2 = P_{k+1} - h m_{k+1} / 3,
+**     B3 = P_{k+1},
+** so both directions are exact up to rounding. ctrl holds m segments of
+** four control points each, 4*m*d doubles: segment k's B0..B3 at
+** ctrl[4*k*d ...], each d doubles.
+** ---------------------------------------------------------------------- */
+
+/* The control points of s's n-1 segments into ctrl[4*(n-1)*d]. Where the
+** tangents leaving and arriving at a knot differ (a corner), the two
+** segments' handles there are not collinear.
+** @return SPL_OK, SPL_EARG (ctrl NULL), SPL_ESTATE */
+SPL_API spl_code spl_bezier (const spl_spline *s, double *ctrl,
+                             spl_status *st);
+
+typedef struct spl_bezier_opts {
+  const double *knots;    /* m+1 strictly increasing knots (borrowed), or
+                             NULL: 0, 1, ..., m */
+  double tol;             /* the largest gap accepted between a segment's
+                             B3 and the next one's B0, per coordinate
+                             (default 0: they must be equal); the knot's
+                             point is the next segment's B0 */
+  int periodic;           /* nonzero: the last segment ends at the first
+                             one's start (within tol); the spline is
+                             periodic (its recipe's ends) */
+  spl_extrap extrapolate;
+} spl_bezier_opts;
+
+/* Uniform knots, tol 0, open, cubic extrapolation. */
+SPL_API spl_bezier_opts spl_bezier_opts_default (void);
+
+/* The spline tracing m >= 1 Bezier segments ctrl[4*m*d], laid out in
+** placed memory for m+1 points (spl_place(mem, spl_size(m+1, d), m+1, d,
+** ...)): points the segments' ends, tangents from their handles (the
+** given rule, arriving and leaving tangents apart), knots uniform or
+** opts->knots. Its recipe is a fit with the user's knots (or uniform
+** ones) and the given rule. opts may be NULL (the defaults). On failure
+** the spline is left unsolved.
+** @return SPL_OK, SPL_EARG (shape, tol, a gap between segments: field
+**         SPL_FIELD_POINTS, item the segment that ends, value the gap),
+**         SPL_ENONFINITE (a control point, or a tangent that overflows),
+**         SPL_EKNOTS, SPL_EPERIODIC */
+SPL_API spl_code spl_bezier_solve (spl_spline *s, const double *ctrl,
+                                   size_t m, const spl_bezier_opts *opts,
+                                   spl_status *st);
+
+/* spl_bezier_solve into a new spline from alloc(ud, ...) (NULL: realloc
+** and free), as spl_fit: *out NULL on failure.
+** @return as spl_bezier_solve, and SPL_ENOMEM, SPL_ESIZE */
+SPL_API spl_code spl_from_bezier (const double *ctrl, size_t m, size_t d,
+                                  const spl_bezier_opts *opts,
+                                  spl_alloc_fn alloc, void *ud,
+                                  spl_spline **out, spl_status *st);
+
 #ifdef __cplusplus
 }
 #endif
