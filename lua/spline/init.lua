@@ -14,6 +14,7 @@ local edit = require "spline.edit"
 local blame = require "spline.blame"
 local by_length = require "spline.by_length"
 local smooth = require "spline.smooth"
+local svgpath = require "spline.svgpath"
 
 local spline = {
   _VERSION = core._VERSION,
@@ -266,6 +267,13 @@ spline.smooth = smooth.entry(arguments, function(points, param, who)
   return p
 end)
 
+--- The spline tracing Bezier segments, and splines from SVG path data
+-- (docs/lua.md, "Bezier control points" and "SVG path data").
+function spline.from_bezier(segments, opts)
+  return blame.call(core.from_bezier, segments, opts)
+end
+spline.svg_path = svgpath.reader(spline.from_bezier)
+
 --- The text of a spline's recipe (versioned; docs/lua.md).
 spline.dump = recipe.dump
 
@@ -281,6 +289,7 @@ spline.load = load
 local methods = copy(core.methods)
 methods.by_length = by_length
 methods.frenet = frames.frenet
+methods.svg_path = svgpath.method
 spline.methods = methods
 -- under LuaJIT, the per-frame methods through the FFI (lua/spline/ffi.lua)
 spline.ffi = require("spline.ffi").install(core, methods)

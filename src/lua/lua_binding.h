@@ -11,6 +11,7 @@
 **   lua_recipe.c   s:recipe()
 **   lua_array.c    spline.array
 **   lua_smooth.c   spline.smooth's C half, s:smoothing()
+**   lua_bezier.c   s:bezier(), core.from_bezier
 **   lua_util.c     argument errors, reading and pushing points
 **   lua_host.c     spline_lua.h: the API of C hosts that share splines
 */
@@ -153,6 +154,10 @@ extern const luaL_Reg lspl_recipe_methods[];
 /* lua_smooth.c */
 extern const luaL_Reg lspl_smooth_methods[];
 extern const luaL_Reg lspl_smooth_functions[];
+
+/* lua_bezier.c */
+extern const luaL_Reg lspl_bezier_methods[];
+extern const luaL_Reg lspl_bezier_functions[];
 
 /* lua_array.c */
 lspl_array *lspl_new_array (lua_State *L, size_t m, size_t d,

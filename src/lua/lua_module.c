@@ -124,6 +124,7 @@ LUAMOD_API int luaopen_spline_core (lua_State *L) {
   luaL_setfuncs(L, lspl_object_functions, 0);
   luaL_setfuncs(L, lspl_edit_functions, 0);
   luaL_setfuncs(L, lspl_smooth_functions, 0);
+  luaL_setfuncs(L, lspl_bezier_functions, 0);
   lua_pushcfunction(L, l_set_methods);
   lua_setfield(L, -2, "set_methods");
   lua_pushcfunction(L, l_set_scripted);
@@ -137,6 +138,7 @@ LUAMOD_API int luaopen_spline_core (lua_State *L) {
   luaL_setfuncs(L, lspl_rail_methods, 0);
   luaL_setfuncs(L, lspl_recipe_methods, 0);
   luaL_setfuncs(L, lspl_smooth_methods, 0);
+  luaL_setfuncs(L, lspl_bezier_methods, 0);
   new_metatable(L, SPLINE_T);
   new_metatable(L, SPLINE_SCRIPTED_T);
   lua_setfield(L, -2, "methods");
