@@ -76,6 +76,7 @@ build = {
     ["spline.recipe"] = "lua/spline/recipe.lua",
     ["spline.smooth"] = "lua/spline/smooth.lua",
     ["spline.svgpath"] = "lua/spline/svgpath.lua",
+    ["spline.godot"] = "lua/spline/godot.lua",
     ["spline.by_length"] = "lua/spline/by_length.lua",
     ["spline.draw.graph"] = "lua/spline/draw/graph.lua",
     ["spline.draw.svg"] = "lua/spline/draw/svg.lua",

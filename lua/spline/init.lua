@@ -15,6 +15,7 @@ local blame = require "spline.blame"
 local by_length = require "spline.by_length"
 local smooth = require "spline.smooth"
 local svgpath = require "spline.svgpath"
+local godot = require "spline.godot"
 
 local spline = {
   _VERSION = core._VERSION,
@@ -268,11 +269,13 @@ spline.smooth = smooth.entry(arguments, function(points, param, who)
 end)
 
 --- The spline tracing Bezier segments, and splines from SVG path data
--- (docs/lua.md, "Bezier control points" and "SVG path data").
+-- or Godot's curves (docs/lua.md: "Bezier control points", "SVG path
+-- data", "Godot curves").
 function spline.from_bezier(segments, opts)
   return blame.call(core.from_bezier, segments, opts)
 end
 spline.svg_path = svgpath.reader(spline.from_bezier)
+spline.from_godot = godot.reader(spline.from_bezier)
 
 --- The text of a spline's recipe (versioned; docs/lua.md).
 spline.dump = recipe.dump
@@ -290,6 +293,7 @@ local methods = copy(core.methods)
 methods.by_length = by_length
 methods.frenet = frames.frenet
 methods.svg_path = svgpath.method
+methods.godot = godot.method
 spline.methods = methods
 -- under LuaJIT, the per-frame methods through the FFI (lua/spline/ffi.lua)
 spline.ffi = require("spline.ffi").install(core, methods)

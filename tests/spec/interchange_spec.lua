@@ -356,3 +356,114 @@ describe("SVG elliptical arcs", function()
     traces(one("M 0 0 A -2 -2 0 0 1 4 0 L 5 0"), pts(one("M 0 0 A 2 2 0 0 1 4 0 L 5 0")))
   end)
 end)
+
+-- A Godot resource's curve, as Godot's Curve2D/Curve3D::_set_data reads
+-- it: per point its in handle, its out handle and its position, each of
+-- d numbers; tilts a list of numbers.
+local function read_godot(path)
+  local f = assert(io.open(path))
+  local text = f:read("*a")
+  f:close()
+  local dim, list = text:match('"points": PackedVector(%d)Array%(([^)]*)%)')
+  local d = tonumber(dim)
+  local nums = {}
+  for v in list:gmatch("[^,%s]+") do nums[#nums + 1] = tonumber(v) end
+  local points, ins, outs = {}, {}, {}
+  for i = 0, #nums / (3 * d) - 1 do
+    local function at(k)
+      local v = {}
+      for j = 1, d do v[j] = nums[(3 * i + k) * d + j] end
+      return v
+    end
+    ins[i + 1], outs[i + 1], points[i + 1] = at(0), at(1), at(2)
+  end
+  local tilts
+  local t = text:match('"tilts": PackedFloat32Array%(([^)]*)%)')
+  if t then
+    tilts = {}
+    for v in t:gmatch("[^,%s]+") do tilts[#tilts + 1] = tonumber(v) end
+  end
+  return points, ins, outs, tilts
+end
+
+-- Godot's point at its parameter k - 1 + u (segment k): the Bezier of
+-- P_k, P_k + out_k, P_{k+1} + in_{k+1}, P_{k+1}, by de Casteljau in each
+-- pair of coordinates.
+local function godot_at(points, ins, outs, k, u)
+  local p, q = points[k], points[k + 1]
+  local B = {}
+  for j = 1, #p do
+    local c = casteljau({ { p[j], 0 }, { p[j] + outs[k][j], 0 },
+                          { q[j] + ins[k + 1][j], 0 }, { q[j], 0 } }, u)
+    B[j] = c[1]
+  end
+  return B
+end
+
+describe("Godot curves", function()
+  it("read Curve2D's arrays as Godot samples them", function()
+    local points, ins, outs = read_godot("tests/data/godot_curve2d.tres")
+    assert.are.equal(4, #points)
+    local s = spline.from_godot(points, ins, outs)
+    assert.are.same({ 0, 1, 2, 3 }, s:knots())
+    for k = 1, 3 do
+      for i = 0, 10 do
+        near({ s:eval(k - 1 + i / 10) }, godot_at(points, ins, outs, k, i / 10),
+             1e-13)
+      end
+    end
+    local p2, i2, o2 = s:godot()
+    assert.are.same(points, p2)
+    for k = 2, 4 do near(i2[k], ins[k], 1e-14) end
+    for k = 1, 3 do near(o2[k], outs[k], 1e-14) end
+    assert.are.same({ 0, 0 }, i2[1])  -- no segment uses these
+    assert.are.same({ 0, 0 }, o2[4])
+  end)
+
+  it("read Curve3D's tilts as a roll, linear between points", function()
+    local points, ins, outs, tilts = read_godot("tests/data/godot_curve3d.tres")
+    local s, roll = spline.from_godot(points, ins, outs, tilts)
+    assert.are.equal(3, s:dim())
+    for k = 1, 4 do near(roll:eval(k - 1), tilts[k], 1e-15) end
+    near(roll:eval(1.25), 0.5 + 0.25 * (-0.25 - 0.5), 1e-15)
+    for k = 1, 3 do
+      near({ s:eval(k - 0.5) }, godot_at(points, ins, outs, k, 0.5), 1e-14)
+    end
+    local plain = s:frames(9, { by = "t" })
+    local rolled = s:frames(9, { by = "t", roll = roll })
+    -- at t = 1 (frame 4 of 9 at t = 0, 3/8, ...: t = 9/8) the roll turns N
+    -- by the tilt there: cos(a) N + sin(a) B
+    local a = roll:eval(rolled[4].t)
+    for j = 1, 3 do
+      near(rolled[4].normal[j], math.cos(a) * plain[4].normal[j]
+           + math.sin(a) * plain[4].binormal[j], 1e-12)
+    end
+  end)
+
+  it("give Godot's handles of any spline, the same curve back", function()
+    local s = spline.fit(loop)  -- chord-length knots: only the shape kept
+    local back = spline.from_godot(s:godot())
+    local a, b = s:bezier(), back:bezier()
+    for k = 1, #a do
+      for i = 1, 4 do near(b[k][i], a[k][i], 1e-14) end
+    end
+    fails_with("Godot's curves are 2-D or 3-D", spline.fit({ 0, 1 }).godot,
+               spline.fit({ 0, 1 }))
+  end)
+
+  it("refuses bad arrays", function()
+    local p, i, o = { { 0, 0 }, { 1, 0 } }, { { 0, 0 }, { 0, 0 } }, { { 0, 0 }, { 0, 0 } }
+    fails_with("bad argument #2 to 'from_godot' (1 handles for 2 points)",
+               spline.from_godot, p, { { 0, 0 } }, o)
+    fails_with("bad argument #3 to 'from_godot' (outs[1]: a point of 2 finite "
+               .. "numbers expected)", spline.from_godot, p, i, { { 0 }, { 0, 0 } })
+    fails_with("bad argument #2 to 'from_godot' (ins[2]: a point of 2 finite",
+               spline.from_godot, p, { { 0, 0 }, { 0, 0 / 0 } }, o)
+    fails_with("bad argument #1 to 'from_godot' (need at least 2 points, got 1)",
+               spline.from_godot, { { 0, 0 } }, { { 0, 0 } }, { { 0, 0 } })
+    fails_with("bad argument #4 to 'from_godot' (tilts: 2 angles expected, got 1)",
+               spline.from_godot, p, i, o, { 0 })
+    fails_with("bad argument #3 to 'from_godot' (table of points expected, got nil)",
+               spline.from_godot, p, i)
+  end)
+end)
