@@ -65,7 +65,7 @@ C_TEST_BIN = $(C_TESTS:%=$(B)/test_%)
 .PHONY: all lib module test check env test-c test-lua test-rock demo run-demo \
         layers-check eval-only-check \
         test-compat sanitize san-check tsan-check memcheck fuzz embed \
-        plots-check pictures \
+        plots-check pictures svg-npm-check \
         bench bench-lua install hostlib love test-love \
         uninstall clean
 
@@ -172,7 +172,27 @@ check: all $(C_TEST_BIN) $(B)/test_lua_oom $(B)/test_lua_host \
 	  "sh tests/install_check.sh '$(MAKE)' $(LUA)" \
 	  "$(MAKE) --no-print-directory embed" \
 	  "sh tools/check-env.sh '$(MAKE)' $(LUA)" \
-	  "$(MAKE) --no-print-directory plots-check"
+	  "$(MAKE) --no-print-directory plots-check" \
+	  "$(MAKE) --no-print-directory svg-npm-check"
+
+# SVG path data against an independent implementation, svg-path-properties
+# from the npm registry, installed into build/npm: lengths and points at
+# lengths of tests/data/svg_paths.txt (tests/svg_lengths.js prints its,
+# tests/svg_lengths_check.lua compares). Skipped with a notice where node,
+# npm or the registry is not there.
+svg-npm-check: module
+	@if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; \
+	then echo "svg-npm-check: skipped (node or npm is not installed)"; exit 0; fi; \
+	if [ ! -d $(B)/npm/node_modules/svg-path-properties ] && ! timeout 300 \
+	    npm install --silent --no-audit --no-fund --prefix $(B)/npm \
+	    svg-path-properties >/dev/null 2>&1; then \
+	  echo "svg-npm-check: skipped (the npm registry cannot be reached)"; \
+	  exit 0; fi; \
+	node tests/svg_lengths.js $(B)/npm/node_modules tests/data/svg_paths.txt \
+	  > $(B)/npm/lengths.txt && \
+	LUA_PATH="$(CURDIR)/lua/?.lua;$(CURDIR)/lua/?/init.lua;;" \
+	LUA_CPATH="$(CURDIR)/$(B)/?.so;;" $(LUA) tests/svg_lengths_check.lua \
+	  tests/data/svg_paths.txt $(B)/npm/lengths.txt
 
 test-c: $(C_TEST_BIN)
 	@sh tools/run-tests.sh $(C_TEST_BIN:%=./%)
