@@ -82,12 +82,14 @@ build = {
     ["spline.draw.svg"] = "lua/spline/draw/svg.lua",
     ["spline.cli.args"] = "lua/spline/cli/args.lua",
     ["spline.cli.commands"] = "lua/spline/cli/commands.lua",
+    ["spline.cli.convert"] = "lua/spline/cli/convert.lua",
     ["spline.cli.data"] = "lua/spline/cli/data.lua",
     ["spline.cli.fail"] = "lua/spline/cli/fail.lua",
     ["spline.cli.fitopts"] = "lua/spline/cli/fitopts.lua",
     ["spline.cli.main"] = "lua/spline/cli/main.lua",
     ["spline.cli.metrics"] = "lua/spline/cli/metrics.lua",
     ["spline.cli.report"] = "lua/spline/cli/report.lua",
+    ["spline.cli.tiled"] = "lua/spline/cli/tiled.lua",
   },
   install = {
     bin = { spline = "bin/spline" },  -- the command (docs/cli.md)

@@ -23,7 +23,7 @@ local function reader(d, fail)
   function r.fail(what)
     local c = d:sub(r.pos, r.pos)
     fail(("offset %d: %s expected, found %s"):format(r.pos - 1, what,
-         c == "" and "the end of the data" or ("'" .. c .. "'")))
+         c == "" and "the end of the data" or ("'" .. c .. "'")), r.pos - 1)
   end
   function r.space() r.pos = d:match("^[ \t\r\n\f]*()", r.pos) end
   -- white space with at most one comma in it; true if there was a comma
@@ -275,8 +275,9 @@ end
 --- Path data into subpaths of cubic segments: a list of { segments =
 -- { {{x0, y0}, {x1, y1}, {x2, y2}, {x3, y3}}, ... }, closed = bool }; an
 -- arc within tol (default 1e-9 of the path's size) of its ellipse.
--- fail(msg) is called for bad data and tol_fail(size) for a tol below
--- 1e-12 of the path's size (neither returns).
+-- fail(msg, offset) is called for bad data (offset: 0-based, in bytes)
+-- and tol_fail(size) for a tol below 1e-12 of the path's size (neither
+-- returns).
 function svgpath.parse(d, tol, fail, tol_fail)
   local subpaths = commands(d, fail)
   local size = size_of(subpaths)
@@ -307,20 +308,22 @@ end
 
 --- The path data of a spline's segments: M x y C ... (absolute), each
 -- point through map(x, y) (default: as it is) and coordinates a, b of
--- each point (default 1, 2); Z after a closed curve.
+-- each point (default 1, 2); Z after a curve that ends where it started
+-- (so that a renderer joins its ends as a closed subpath's).
 function svgpath.write(s, digits, map, a, b)
   a, b = a or 1, b or 2
-  local out = {}
+  local out, segs = {}, s:bezier()
+  local first, last = segs[1][1], segs[#segs][4]
   local function pt(p)
     local x, y = p[a], p[b]
     if map then x, y = map(x, y) end
     return num(x, digits) .. " " .. num(y, digits)
   end
-  for k, seg in ipairs(s:bezier()) do
+  for k, seg in ipairs(segs) do
     if k == 1 then out[1] = "M " .. pt(seg[1]) end
     out[#out + 1] = ("C %s %s %s"):format(pt(seg[2]), pt(seg[3]), pt(seg[4]))
   end
-  if s:closed() then out[#out + 1] = "Z" end
+  if s:closed() or pt(first) == pt(last) then out[#out + 1] = "Z" end
   return table.concat(out, " ")
 end
 

@@ -53,6 +53,10 @@ local O = {
     help = "The columns holding the points, by header name or by number "
            .. "from 1 (x,y or x,y,z). Default: every column but the knot "
            .. "column." },
+  object = { arg = "NAME|ID", examples = { "--object river", "--object 7" },
+    help = "DATA is a Tiled map (.tmj/.json, or a Lua export): the "
+           .. "polyline or polygon object of this name or id (needed when "
+           .. "the map has more than one)." },
   ["knots-col"] = { arg = "COL", examples = { "--knots-col x", "--knots-col 1" },
     help = "A column holding the knots (strictly increasing). With one "
            .. "other column the data is y(x), drawn as a graph." },
@@ -124,7 +128,7 @@ args.OPTIONS = O
 
 local FIT = { "param", "ends", "tangents", "tension", "continuity", "bias",
               "extrapolate" }
-local DATA = { "cols", "knots-col" }
+local DATA = { "cols", "knots-col", "object" }
 local SHEET = { "arrows", "columns", "width", "height", "title" }
 
 local function concat(...)
@@ -172,6 +176,16 @@ args.COMMANDS = {
               .. "compare.",
     example = "spline run experiment.lua -o sheet.png --sort energy",
     options = concat({ "output", "sort", "csv", "json", "watch" }, SHEET) },
+  { name = "convert", operand = "IN OUT", operands = 2,
+    usage = "spline convert IN OUT [fit options]",
+    summary = "Convert a curve between formats: IN is points (DATA, fitted "
+              .. "with the fit options), a Tiled map's object, an SVG "
+              .. "file (every path element's d) or a Godot Curve2D/Curve3D "
+              .. "resource (.tres, .tscn); OUT, by its extension, an SVG "
+              .. "with the curve as one path (.svg), Bezier control points "
+              .. "as JSON (.json) or a Godot resource (.tres).",
+    example = "spline convert level.tmj river.tres --object river --tangents catmullrom",
+    options = concat(FIT, DATA) },
 }
 
 local function command(name)
@@ -356,8 +370,13 @@ function args.parse(argv)
   if #r.operands == 0 then
     fail.usage("missing %s (spline %s --help)", cmd.operand, name)
   end
-  if #r.operands > 1 then
-    fail.usage("unexpected argument '%s' after %s", r.operands[2], r.operands[1])
+  local want = cmd.operands or 1
+  if #r.operands < want then
+    fail.usage("missing %s (spline %s --help)", cmd.operand:match("%S+$"), name)
+  end
+  if #r.operands > want then
+    fail.usage("unexpected argument '%s' after %s", r.operands[want + 1],
+               r.operands[want])
   end
   r.operand = r.operands[1]
   if name == "compare" and #r.vary == 0 then

@@ -146,7 +146,8 @@ local function table_out(r, variants)
 end
 
 local function read_data(r)
-  return data.read(r.operand, { cols = r.cols, knots_col = r.knots_col })
+  return data.read(r.operand, { cols = r.cols, knots_col = r.knots_col,
+                                object = r.object })
 end
 
 -- Data a picture can show: 1, 2 or 3 coordinates.
@@ -343,6 +344,13 @@ function commands.run(r)
                       variants))
   table_out(r, variants)
   return watched
+end
+
+--- For spline convert: the data of r.operand and its fit with the command
+-- line's fit options, as the other commands read and fit them.
+commands.read_data = read_data
+function commands.fit_data(r, d)
+  return fit(d, data_opts(fitopts.build(r.fit, d.dim), d))
 end
 
 return commands

@@ -1,6 +1,6 @@
 --- Reading a user's points: CSV, TSV or whitespace-separated columns (with
 -- or without a header line, `#` comments), or JSON (an array of numbers,
--- or of coordinate arrays). Columns are chosen by name or number; one may
+-- or of coordinate arrays), or a Tiled map's object (spline.cli.tiled). Columns are chosen by name or number; one may
 -- hold the knots. Every problem is reported as FILE:LINE:COLUMN: message
 -- (fail.data), never as a Lua error.
 local fail = require "spline.cli.fail"
@@ -76,12 +76,13 @@ local function read_table(name, text)
            width = width or 0, lines = lineno }
 end
 
--- {line, column} of byte pos in text.
+--- {line, column} of byte pos in text.
 local function where(text, pos)
   local line, last = 1, 0
   for nl in text:sub(1, pos - 1):gmatch("()\n") do line, last = line + 1, nl end
   return line, pos - last
 end
+data.where = where
 
 -- JSON: an array of numbers or of arrays of numbers, as table rows.
 local function read_json(name, text)
@@ -173,9 +174,20 @@ end
 --- The points of a data text: { name, points (numbers for d = 1, else
 -- arrays), dim, knots (or nil), names (the chosen columns' names), where
 -- (for point i: { line, column of each coordinate }) }. opts.cols: a
--- list of column names or numbers; opts.knots_col: one.
+-- list of column names or numbers; opts.knots_col: one; opts.object: a
+-- Tiled map's object by name or id.
 function data.parse(name, text, opts)
   opts = opts or {}
+  local tiled = require "spline.cli.tiled"  -- which reads with data.where
+  if tiled.is_map(text) then  -- a Tiled map: one of its objects
+    for flag in pairs { cols = opts.cols, ["knots-col"] = opts.knots_col } do
+      fail.usage("--%s does not apply to a Tiled map (%s)", flag, name)
+    end
+    return tiled.parse(name, text, opts.object)
+  end
+  if opts.object then
+    fail.usage("--object applies to Tiled maps; %s is not one", name)
+  end
   local t
   if text:find("^%s*%[") then t = read_json(name, text)
   else t = read_table(name, text) end
@@ -227,20 +239,20 @@ function data.parse(name, text, opts)
            names = names, where = at }
 end
 
+--- A file's text, or bad data naming why not.
+function data.read_text(path)
+  local f, err = io.open(path, "rb")
+  if not f then fail.data("%s", err) end
+  local text = f:read("a")
+  f:close()
+  if text == nil then fail.data("%s: cannot read the file", path) end
+  return text
+end
+
 --- data.parse of a file's text (path "-": standard input).
 function data.read(path, opts)
-  local text
-  if path == "-" then
-    text = io.read("a")
-    path = "<stdin>"
-  else
-    local f, err = io.open(path, "rb")
-    if not f then fail.data("%s", err) end
-    text = f:read("a")
-    f:close()
-    if text == nil then fail.data("%s: cannot read the file", path) end
-  end
-  return data.parse(path, text, opts)
+  if path == "-" then return data.parse("<stdin>", io.read("a"), opts) end
+  return data.parse(path, data.read_text(path), opts)
 end
 
 return data

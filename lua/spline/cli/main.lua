@@ -6,6 +6,7 @@
 local fail = require "spline.cli.fail"
 local args = require "spline.cli.args"
 local commands = require "spline.cli.commands"
+commands.convert = require("spline.cli.convert").run
 
 local main = {}
 

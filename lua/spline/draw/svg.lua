@@ -1,5 +1,5 @@
 --- SVG pictures of splines, with no dependency: a sheet of panels on one
--- scale, each with curves (flattened to half a pixel), the points as
+-- scale, each with curves (cubic Bezier paths, exact), the points as
 -- markers, tangents as arrows, the knots as ticks on a strip, axes and
 -- titles. A 1-D spline y(t) is drawn as its graph (t, y) with the axes
 -- scaled apart; a 2-D one as it is, x and y on one scale; a 3-D one as its
@@ -14,6 +14,7 @@
 --                  curves = { { spline = s, label = "c2", points = true,
 --                               arrows = 20, knots = true } } } } }
 local graph = require "spline.draw.graph"
+local svgpath = require "spline.svgpath"
 
 local svg = {}
 
@@ -149,15 +150,12 @@ local function axes(out, x0, y0, w, h, unmap, count)
   end
 end
 
-local function polyline(out, pts, map, a, b, color, width)
-  local d = {}
-  for k, p in ipairs(pts) do
-    local x, y = map(p[a], p[b])
-    d[k] = fmt("%s%.2f,%.2f", k == 1 and "M" or "L", x, y)
-  end
+-- The curve as one path: its Bezier control points, mapped to pixels
+-- (an affine map, so the path is still the curve), 7 digits.
+local function curve_path(out, s, map, a, b, color, width)
   out[#out + 1] = fmt('<path d="%s" fill="none" stroke="%s" '
                       .. 'stroke-width="%g" stroke-linejoin="round"/>',
-                      table.concat(d, " "), color, width)
+                      svgpath.write(s, 7, map, a, b), color, width)
 end
 
 -- Dots at the points: smaller and fainter the more there are, so that a
@@ -321,8 +319,7 @@ function svg.sheet(spec)
                             names[pr[1]], names[pr[2]])
       end
       for _, c in ipairs(panel.curves or {}) do
-        local line = c.view:flatten(0.5 / math.max(sx, sy))
-        polyline(out, line, map, pr[1], pr[2], c.color, c.width or 2)
+        curve_path(out, c.view, map, pr[1], pr[2], c.color, c.width or 2)
       end
       for _, c in ipairs(panel.curves or {}) do
         if c.arrows then
