@@ -298,8 +298,9 @@ VALGRIND = valgrind -q --error-exitcode=9 --leak-check=full \
 MEMCHECK_TESTS = $(filter-out $(B)/test_big,$(C_TEST_BIN)) $(B)/test_lua_oom \
                  $(B)/test_lua_host
 # The spline command's specs run programs that are not ours: PNG rendering
-# (librsvg, whose own allocations valgrind reports) and the shell's tools.
-VALGRIND_SKIP = --trace-children-skip='*/rsvg-convert,*/stat,*/sleep,*/date'
+# (librsvg, whose own allocations valgrind reports), the shell's tools, and
+# node (the PNG comparison of spline convert's specs).
+VALGRIND_SKIP = --trace-children-skip='*/rsvg-convert,*/stat,*/sleep,*/date,*/node'
 
 memcheck: all $(MEMCHECK_TESTS)
 	@sh tools/ensure-deps.sh $(TEST_PKGS) valgrind
