@@ -279,6 +279,11 @@ static void bad_input (void **state) {
                SPL_EARG, "at least one segment is needed");
   assert_fails(spl_from_bezier(NULL, 2, 2, NULL, NULL, NULL, &s, &st), st,
                SPL_EARG, "ctrl must not be NULL");
+  assert_fails(spl_from_bezier(corner, 2, 2, NULL, NULL, NULL, NULL, &st), st,
+               SPL_EARG, "must not be NULL");
+  assert_int_equal(spl_from_bezier(gap, 2, 2, NULL, NULL, NULL, &s, NULL),
+                   SPL_EARG);  /* no status: the code alone */
+  assert_true(s == NULL);
   assert_fails(spl_from_bezier(corner, 2, 0, NULL, NULL, NULL, &s, &st), st,
                SPL_EARG, "");
   assert_fails(spl_from_bezier(corner, 2, 2, NULL, no_memory, NULL, &s, &st),

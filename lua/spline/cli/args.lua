@@ -453,9 +453,10 @@ function args.help(name)
     end
     out[#out + 1] = ""
     out[#out + 1] = wrap("DATA is CSV, TSV or whitespace columns (a header "
-                         .. "line optional, # comments), or JSON; - reads "
-                         .. "standard input. Exit status: 0 done, 1 bad data, "
-                         .. "2 bad usage, 3 internal error.", 76, "")
+                         .. "line optional, # comments), JSON, or a Tiled "
+                         .. "map (--object); - reads standard input. Exit "
+                         .. "status: 0 done, 1 bad data, 2 bad usage, 3 "
+                         .. "internal error.", 76, "")
   end
   local keys = {}
   for _, c in ipairs(cmds) do
