@@ -180,11 +180,19 @@ local function angle(ux, uy, vx, vy)
   return atan2(ux * vy - uy * vx, ux * vx + uy * vy)
 end
 
+-- sqrt(a^2 + b^2) without overflow or underflow.
+local function hypot(a, b)
+  local m = max(abs(a), abs(b))
+  if m == 0 or m == huge then return m end
+  return m * sqrt((a / m) ^ 2 + (b / m) ^ 2)
+end
+
 --- An elliptical arc from (x1, y1) to (x2, y2) in SVG's endpoint form
 -- in centre form (SVG 2's implementation notes, F.6.5 and F.6.6): { cx,
 -- cy, rx, ry, phi (radians), theta (the start angle), delta (signed) },
 -- radii too small for the chord scaled up (the centre then exactly the
--- chord's midpoint); nil for zero radii (a straight line).
+-- chord's midpoint); nil for zero radii, or a chord too small for the
+-- radii to resolve (a straight line).
 function svgpath.arc_centre(x1, y1, rx, ry, phi_deg, large, sweep, x2, y2)
   rx, ry = abs(rx), abs(ry)
   if rx == 0 or ry == 0 then return nil end
@@ -192,17 +200,21 @@ function svgpath.arc_centre(x1, y1, rx, ry, phi_deg, large, sweep, x2, y2)
   local cp, sp = cos(phi), sin(phi)
   local hx, hy = (x1 - x2) / 2, (y1 - y2) / 2
   local x1p, y1p = cp * hx + sp * hy, -sp * hx + cp * hy
-  local lambda = (x1p / rx) ^ 2 + (y1p / ry) ^ 2
+  -- root = sqrt(Lambda), Lambda = (x1'/rx)^2 + (y1'/ry)^2, without
+  -- overflow or underflow (radii of 1e-300 for a chord of 1, a chord of
+  -- 1e-320 for radii of 3)
+  local ax, ay = x1p / rx, y1p / ry
+  local root = hypot(ax, ay)
+  if root == 0 then return nil end  -- a chord below the radii's resolution
   local cxp, cyp = 0, 0
-  if lambda >= 1 then
-    local k = sqrt(lambda)
-    rx, ry = rx * k, ry * k
+  if root >= 1 then
+    rx, ry = rx * root, ry * root
   else
-    local num = (rx * ry) ^ 2 - (rx * y1p) ^ 2 - (ry * x1p) ^ 2
-    local den = (rx * y1p) ^ 2 + (ry * x1p) ^ 2
-    local k = sqrt(max(0, num / den))
-    if large == sweep then k = -k end
-    cxp, cyp = k * rx * y1p / ry, -k * ry * x1p / rx
+    -- F.6.5.2 divided through by rx^2 ry^2: the factor is
+    -- sqrt(1 - Lambda) / root, applied to (rx y1'/ry, -ry x1'/rx)
+    local c = sqrt((1 - root) * (1 + root))
+    if large == sweep then c = -c end
+    cxp, cyp = c * rx * (ay / root), -c * ry * (ax / root)
   end
   local ux, uy = (x1p - cxp) / rx, (y1p - cyp) / ry
   local vx, vy = (-x1p - cxp) / rx, (-y1p - cyp) / ry
@@ -218,8 +230,7 @@ end
 -- The half-widths of an arc's whole ellipse's box.
 local function reach(e)
   local c, s = cos(e.phi), sin(e.phi)
-  return sqrt((e.rx * c) ^ 2 + (e.ry * s) ^ 2),
-         sqrt((e.rx * s) ^ 2 + (e.ry * c) ^ 2)
+  return hypot(e.rx * c, e.ry * s), hypot(e.rx * s, e.ry * c)
 end
 
 -- The diagonal of the box of every point the commands name, an arc by
@@ -242,8 +253,7 @@ local function size_of(subpaths)
     end
   end
   if lo[1] > hi[1] then return 0 end
-  local dx, dy = hi[1] - lo[1], hi[2] - lo[2]
-  return sqrt(dx * dx + dy * dy)
+  return hypot(hi[1] - lo[1], hi[2] - lo[2])
 end
 
 --- The arc e (arc_centre's) from (x1, y1) to (x2, y2) as cubics through
@@ -251,7 +261,11 @@ end
 -- of the ellipse, by the circle's error scaled by the larger radius.
 function svgpath.arc_cubics(e, x1, y1, x2, y2, tol, add)
   local n = max(1, ceil(abs(e.delta) / (pi / 2)))
-  while max(e.rx, e.ry) * arc_error(abs(e.delta) / n) > tol do
+  -- tol relative to the larger radius; one that underflows (a path of
+  -- subnormal size) as 1e-9 of it. parse's floor on tol keeps n small.
+  local rel = tol / max(e.rx, e.ry)
+  if not (rel > 0) then rel = 1e-9 end
+  while arc_error(abs(e.delta) / n) > rel and n < 2 ^ 20 do
     n = max(n + 1, floor(n * 1.2))
   end
   local cp, sp = cos(e.phi), sin(e.phi)

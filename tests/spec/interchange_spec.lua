@@ -467,3 +467,50 @@ describe("Godot curves", function()
                spline.from_godot, p, i)
   end)
 end)
+
+describe("SVG path data at every scale", function()
+  it("cuts an arc alike at 1e-300, 1 and 1e300", function()
+    local unit = pts(one("M 0 0 A 1 1 0 0 1 1 0"))
+    for _, k in ipairs { 1e-300, 1e300 } do
+      local b = pts(one(("M 0 0 A %.17g %.17g 0 0 1 %.17g 0"):format(k, k, k)))
+      assert.are.equal(#unit, #b)
+      for s = 1, #b do
+        for i = 1, 4 do
+          for j = 1, 2 do near(b[s][i][j] / k, unit[s][i][j], 1e-14) end
+        end
+      end
+    end
+    -- radii of 1e-300 for a chord of 3: scaled up by 1.5e300, no overflow
+    local s = one("M 0 0 A 1e-300 1e-300 0 0 1 3 0")
+    near(s:length(), 1.5 * math.pi, 1e-8)  -- within the arcs' tol
+    -- a chord of 1e-320 under radii of 3 is below their resolution: a line
+    traces(one("M 0 0 A 3 3 0 0 1 1e-320 0"), { { { 0, 0 }, { 1e-320, 0 } } })
+  end)
+
+  it("raises only its own errors on random data", function()
+    local alphabet = "MmLlHhVvCcSsQqTtAaZz0123456789.-+eE ,\t"
+    local seed = 12345
+    local function rnd(n)
+      seed = (seed * 1103515245 + 12345) % 2147483648
+      return seed % n + 1
+    end
+    for _ = 1, 3000 do
+      local t = { "M" }
+      for _ = 1, rnd(40) do
+        local k = rnd(#alphabet)
+        t[#t + 1] = alphabet:sub(k, k)
+      end
+      local ok, res = pcall(spline.svg_path, table.concat(t))
+      if ok then
+        for _, s in ipairs(res) do
+          for _, p in ipairs(s:points()) do
+            assert.is_true(p[1] == p[1] and p[2] == p[2])
+          end
+        end
+      else
+        assert.is_truthy(tostring(res):find("bad argument #1 to 'svg_path' (offset ",
+                                            1, true), tostring(res))
+      end
+    end
+  end)
+end)
