@@ -262,12 +262,12 @@ end
 function svgpath.arc_cubics(e, x1, y1, x2, y2, tol, add)
   local n = max(1, ceil(abs(e.delta) / (pi / 2)))
   -- tol relative to the larger radius; one that underflows (a path of
-  -- subnormal size) as 1e-9 of it. parse's floor on tol keeps n small.
+  -- subnormal size) as 1e-9 of it. parse's floor on tol (1e-12 of the
+  -- size, which is at least twice the larger radius) keeps n below 100
+  -- per turn.
   local rel = tol / max(e.rx, e.ry)
   if not (rel > 0) then rel = 1e-9 end
-  while arc_error(abs(e.delta) / n) > rel and n < 2 ^ 20 do
-    n = max(n + 1, floor(n * 1.2))
-  end
+  while arc_error(abs(e.delta) / n) > rel and n < 4096 do n = n + 1 end
   local cp, sp = cos(e.phi), sin(e.phi)
   local function at(t)  -- the ellipse's point and derivative at angle t
     local c, s = cos(t), sin(t)

@@ -306,7 +306,8 @@ describe("SVG elliptical arcs", function()
       -- the default tol: 1e-9 of the path's size, the diagonal of the box
       -- of its points and its whole circle, [-1, 3] by [-2 - r3, 2 - r3]
       on_ellipse(s, c[2], 2, 2, 0, 1e-9 * math.sqrt(32))
-      near(s:length(), 2 * c[3], 1e-9)
+      -- the length r delta, within the relative distance tol / r
+      near(s:length(), 2 * c[3], 1e-9 * math.sqrt(32) / 2)
       local _, y = s:eval(select(2, s:domain()) / 2)  -- the arc's middle
       local side = c[2][2] > 0 and -1 or 1  -- opposite its centre's side
       if c[3] > math.pi then side = -side end
