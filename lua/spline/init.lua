@@ -16,6 +16,8 @@ local util = require "spline.util"
 local by_length = require "spline.by_length"
 local smooth = require "spline.smooth"
 local rotations = require "spline.rotations"
+local svgpath = require "spline.svgpath"
+local godot = require "spline.godot"
 
 local spline = {
   _VERSION = core._VERSION,
@@ -41,6 +43,15 @@ spline.is_error = blame.is_error
 --- The smoothing spline of measured points; see docs/lua.md.
 spline.smooth = smooth.smooth
 
+--- The spline tracing Bezier segments, and splines from SVG path data
+-- or Godot's curves (docs/lua.md: "Bezier control points", "SVG path
+-- data", "Godot curves").
+function spline.from_bezier(segments, opts)
+  return blame.call(core.from_bezier, segments, opts)
+end
+spline.svg_path = svgpath.reader(spline.from_bezier)
+spline.from_godot = godot.reader(spline.from_bezier)
+
 --- The text of a spline's recipe (versioned; docs/lua.md).
 spline.dump = recipe.dump
 
@@ -57,6 +68,8 @@ spline.load = load
 local methods = util.copy(core.methods)
 methods.by_length = by_length
 methods.frenet = frames.frenet
+methods.svg_path = svgpath.method
+methods.godot = godot.method
 spline.methods = methods
 -- under LuaJIT, the per-frame methods through the FFI (lua/spline/ffi.lua)
 spline.ffi = require("spline.ffi").install(core, methods)

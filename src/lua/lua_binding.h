@@ -12,6 +12,7 @@
 **   lua_array.c    spline.array
 **   lua_rot.c      rotation splines (core.rotations); lua_quat.c core.quat
 **   lua_smooth.c   spline.smooth's C half, s:smoothing()
+**   lua_bezier.c   s:bezier(), core.from_bezier
 **   lua_util.c     error values, argument errors, reading and pushing points
 **   lua_host.c     spline_lua.h: the API of C hosts that share splines
 */
@@ -209,6 +210,9 @@ int lspl_want_flat (lua_State *L, int idx, int arg, const char *fname);
 const double *lspl_rail_rotations (lua_State *L, int o, const spl_spline *s,
                                    spl_pose *p, size_t m, int arg,
                                    const char *fname);
+/* lua_bezier.c */
+extern const luaL_Reg lspl_bezier_methods[];
+extern const luaL_Reg lspl_bezier_functions[];
 
 /* lua_array.c */
 lspl_array *lspl_new_array (lua_State *L, size_t m, size_t d,
