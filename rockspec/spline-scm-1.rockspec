@@ -49,6 +49,7 @@ build = {
         "src/core/spl_kinds.c",
         "src/core/spl_knots.c",
         "src/core/spl_length.c",
+        "src/core/spl_minimize.c",
         "src/core/spl_poly.c",
         "src/core/spl_ribbon.c",
         "src/core/spl_rules.c",

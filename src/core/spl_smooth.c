@@ -39,6 +39,7 @@
 
 #include "spl_band.h"
 #include "spl_knots.h"
+#include "spl_minimize.h"
 #include "spl_solve.h"
 
 
@@ -546,7 +547,8 @@ static double gcv_of (const smoother *S, const outcome *o) {
 
 /* GCV at lambda e^x: not defined (HUGE_VAL) where the spline interpolates
 ** to working precision. */
-static spl_code gcv_at (smoother *S, double x, double *f, spl_status *st) {
+static spl_code gcv_at (void *ctx, double x, double *f, spl_status *st) {
+  smoother *S = (smoother *)ctx;
   outcome o;
   spl_code rc;
   *f = HUGE_VAL;
@@ -572,77 +574,6 @@ static void grid_ends (const smoother *S, double *lo, double *hi) {
 }
 
 
-/* Brent's minimisation (golden section with parabolic steps, Brent 1973,
-** "localmin") of GCV over [a, b] = [x - h, x + h], from the grid's best
-** point x (value fx) and its neighbours' values fa, fb (HUGE_VAL: not
-** known), which make the first step a parabola's. */
-static spl_code brent_min (smoother *S, double x, double h, double fx,
-                           double fa, double fb, double *xmin, double *fmin,
-                           spl_status *st) {
-  const double c = 0.3819660112501051, tol = 1e-5;
-  double a = x - h, b = x + h, v = x, w = x, fv = fx, fw = fx, d = 0.0;
-  double e = 0.0;
-  int it;
-  spl_code rc;
-  if (fa < HUGE_VAL && fb < HUGE_VAL) {
-    w = fa <= fb ? a : b;
-    fw = fa <= fb ? fa : fb;
-    v = fa <= fb ? b : a;
-    fv = fa <= fb ? fb : fa;
-    d = e = h;
-  }
-  for (it = 0; it < 100; it++) {
-    const double xm = 0.5 * (a + b);
-    const double tol1 = 1e-10 * fabs(x) + tol / 3.0, tol2 = 2.0 * tol1;
-    double u, fu;
-    if (fabs(x - xm) <= tol2 - 0.5 * (b - a)) break;
-    if (fabs(e) > tol1) {  /* a parabola through x, v, w */
-      double r = (x - w) * (fx - fv), q = (x - v) * (fx - fw), p;
-      p = (x - v) * q - (x - w) * r;
-      q = 2.0 * (q - r);
-      if (q > 0.0) p = -p;
-      else q = -q;
-      r = e;
-      e = d;
-      if (fabs(p) < fabs(0.5 * q * r) && p > q * (a - x) && p < q * (b - x)) {
-        d = p / q;
-        u = x + d;
-        if (u - a < tol2 || b - u < tol2) d = x < xm ? tol1 : -tol1;
-      }
-      else {
-        e = (x < xm ? b : a) - x;
-        d = c * e;
-      }
-    }
-    else {
-      e = (x < xm ? b : a) - x;
-      d = c * e;
-    }
-    u = x + (fabs(d) >= tol1 ? d : (d > 0.0 ? tol1 : -tol1));
-    if ((rc = gcv_at(S, u, &fu, st)) != SPL_OK) return rc;
-    if (fu <= fx) {
-      if (u < x) b = x; else a = x;
-      v = w; fv = fw;
-      w = x; fw = fx;
-      x = u; fx = fu;
-    }
-    else {
-      if (u < x) a = u; else b = u;
-      if (fu <= fw || w == x) {
-        v = w; fv = fw;
-        w = u; fw = fu;
-      }
-      else if (fu <= fv || v == x || v == w) {
-        v = u; fv = fu;
-      }
-    }
-  }
-  *xmin = x;
-  *fmin = fx;
-  return SPL_OK;
-}
-
-
 /* The scaled lambda minimising GCV: a grid of one point per two decades
 ** over the range where it can lie (extended while GCV keeps falling at an
 ** end), then Brent's method between the best point's neighbours; the
@@ -652,40 +583,13 @@ static spl_code brent_min (smoother *S, double x, double h, double fx,
 ** rounding. */
 static spl_code choose_gcv (smoother *S, double *lam, spl_status *st) {
   const double step = 2.0 * LN10;
-  double lo, hi, x, f, best = HUGE_VAL, xbest, fprev = HUGE_VAL, xmin, xmax;
-  double fl = HUGE_VAL, fr = HUGE_VAL;
-  long i, ibest = 0, last;
+  double lo, hi, x, best;
   outcome o;
   spl_code rc;
   grid_ends(S, &lo, &hi);
-  xmin = fmax(log(S->lam0), lo - 2.0 * step);
-  xmax = log(LAMBDA_INF);
-  last = (long)ceil((hi - lo) / step);
-  for (i = 0; i <= last; i++) {
-    if ((rc = gcv_at(S, lo + (double)i * step, &f, st)) != SPL_OK) return rc;
-    if (f < best) { best = f; ibest = i; fl = fprev; fr = HUGE_VAL; }
-    else if (i == ibest + 1) fr = f;
-    fprev = f;
-  }
-  if (ibest == 0 || ibest == last) {  /* still falling at an end: go on */
-    const long di = ibest == 0 ? -1 : 1;
-    for (i = ibest + di;; i += di) {
-      x = lo + (double)i * step;
-      if (x < xmin || x > xmax) break;
-      if ((rc = gcv_at(S, x, &f, st)) != SPL_OK) return rc;
-      if (!(f < best)) {
-        if (di < 0) fl = f; else fr = f;
-        break;
-      }
-      if (di < 0) { fr = best; fl = HUGE_VAL; }
-      else { fl = best; fr = HUGE_VAL; }
-      best = f;
-      ibest = i;
-    }
-  }
-  xbest = lo + (double)ibest * step;
-  if ((rc = brent_min(S, xbest, step, best, fl, fr, &x, &best, st))
-      != SPL_OK)
+  if ((rc = spl__grid_min(gcv_at, S, lo, hi, step,
+                          fmax(log(S->lam0), lo - 2.0 * step),
+                          log(LAMBDA_INF), &x, &best, st)) != SPL_OK)
     return rc;
   line_at(S, 0, &o);
   *lam = gcv_of(S, &o) <= best ? HUGE_VAL : exp(x);
@@ -693,86 +597,39 @@ static spl_code choose_gcv (smoother *S, double *lam, spl_status *st) {
 }
 
 
-static spl_code residual_at (smoother *S, double x, double target, double *f,
-                             spl_status *st) {
+/* What the residual's root finder sees: rss_w(e^x) / target - 1. */
+typedef struct residual_goal {
+  smoother *S;
+  double target;
+} residual_goal;
+
+static spl_code residual_at (void *ctx, double x, double *f, spl_status *st) {
+  const residual_goal *g = (const residual_goal *)ctx;
   outcome o;
-  const spl_code rc = outcome_at(S, exp(x), 0, 0, &o, st);
-  *f = o.rss_w / target - 1.0;
+  const spl_code rc = outcome_at(g->S, exp(x), 0, 0, &o, st);
+  *f = o.rss_w / g->target - 1.0;
   return rc;
 }
 
 
 /* The scaled lambda at which the weighted residual (in the solve's units)
-** is target (0 < target < that of the line): bracket it over x =
-** log(lambda) in steps of two decades, then Brent's root finder
-** ("zeroin"). The residual grows with lambda, from 0 to the line's. */
+** is target (0 < target < that of the line), over x = log(lambda) from
+** the middle of the grid in steps of two decades. The residual grows with
+** lambda, from 0 to the line's. */
 static spl_code choose_residual (smoother *S, double target, double *lam,
                                  spl_status *st) {
-  const double xmax = log(LAMBDA_INF), xmin = log(S->lam0);
-  double lo, hi, a, b, c, fa, fb, fc, d, e;
-  int it;
+  residual_goal g;
+  double lo, hi, x;
+  int beyond;
   spl_code rc;
+  g.S = S;
+  g.target = target;
   grid_ends(S, &lo, &hi);
-  b = 0.5 * (lo + hi);
-  if ((rc = residual_at(S, b, target, &fb, st)) != SPL_OK) return rc;
-  a = b;
-  fa = fb;
-  while (fb < 0.0 && b < xmax) {  /* too close to the data: smooth more */
-    a = b;
-    fa = fb;
-    b = fmin(b + 2.0 * LN10, xmax);
-    if ((rc = residual_at(S, b, target, &fb, st)) != SPL_OK) return rc;
-  }
-  while (fb > 0.0 && b > xmin) {  /* too smooth: less */
-    a = b;
-    fa = fb;
-    b = fmax(b - 2.0 * LN10, xmin);
-    if ((rc = residual_at(S, b, target, &fb, st)) != SPL_OK) return rc;
-  }
-  if (fb == 0.0 || a == b) {  /* met, or out of range at an end */
-    *lam = fb < 0.0 && b >= xmax ? HUGE_VAL : exp(b);
-    return SPL_OK;
-  }
-  if ((fa > 0.0) == (fb > 0.0)) {  /* the range ran out before the target */
-    *lam = fb < 0.0 ? HUGE_VAL : exp(xmin);
-    return SPL_OK;
-  }
-  c = a; fc = fa;
-  d = e = b - a;
-  for (it = 0; it < 200; it++) {
-    double tol1, xm;
-    if ((fb > 0.0) == (fc > 0.0)) { c = a; fc = fa; d = e = b - a; }
-    if (fabs(fc) < fabs(fb)) {
-      a = b; b = c; c = a;
-      fa = fb; fb = fc; fc = fa;
-    }
-    tol1 = 4.0 * DBL_EPSILON * fabs(b) + 1e-15;
-    xm = 0.5 * (c - b);
-    if (fabs(xm) <= tol1 || fabs(fb) <= 1e-14) break;
-    if (fabs(e) >= tol1 && fabs(fa) > fabs(fb)) {  /* interpolate */
-      double s = fb / fa, p, q, r;
-      if (a == c) { p = 2.0 * xm * s; q = 1.0 - s; }
-      else {
-        q = fa / fc;
-        r = fb / fc;
-        p = s * (2.0 * xm * q * (q - r) - (b - a) * (r - 1.0));
-        q = (q - 1.0) * (r - 1.0) * (s - 1.0);
-      }
-      if (p > 0.0) q = -q;
-      else p = -p;
-      if (2.0 * p < fmin(3.0 * xm * q - fabs(tol1 * q), fabs(e * q))) {
-        e = d;
-        d = p / q;
-      }
-      else { d = xm; e = d; }
-    }
-    else { d = xm; e = d; }
-    a = b;
-    fa = fb;
-    b += fabs(d) > tol1 ? d : (xm > 0.0 ? tol1 : -tol1);
-    if ((rc = residual_at(S, b, target, &fb, st)) != SPL_OK) return rc;
-  }
-  *lam = exp(b);
+  if ((rc = spl__root_up(residual_at, &g, 0.5 * (lo + hi), 2.0 * LN10,
+                         log(S->lam0), log(LAMBDA_INF), &x, &beyond, st))
+      != SPL_OK)
+    return rc;
+  *lam = beyond > 0 ? HUGE_VAL : exp(x);
   return SPL_OK;
 }
 
