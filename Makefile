@@ -59,7 +59,7 @@ CORE_OBJ = $(CORE_SRC:src/core/%.c=$(B)/obj/%.o)
 CORE_HDR = $(wildcard src/core/*.h)
 C_TESTS = scipy identities eval errors memory blend rules edit index numbers \
           threads big geometry attach semantics null energy length bvh frames \
-          tess paths smooth
+          tess paths smooth ties
 C_TEST_BIN = $(C_TESTS:%=$(B)/test_%)
 
 .PHONY: all lib module test check env test-c test-lua test-rock demo run-demo \
@@ -115,7 +115,7 @@ $(B)/lib$(LUALIB).so: $(LUA_OBJ) $(B)/libspline.so
 	$(CC) $(LIBFLAG) -Wl,-soname,lib$(LUALIB).so.0 $(LUA_OBJ) -L$(B) \
 	  -l:libspline.so -lm -o $@
 
-$(B)/test_%: tests/c/test_%.c tests/c/helpers.h tests/c/scipy_ref.h tests/c/scipy_rules.h tests/c/scipy_geom.h tests/c/scipy_smooth.h $(B)/libspline.a
+$(B)/test_%: tests/c/test_%.c tests/c/helpers.h tests/c/scipy_ref.h tests/c/scipy_rules.h tests/c/scipy_geom.h tests/c/scipy_smooth.h tests/c/tied_smooth.h tests/c/smooth_helpers.h $(B)/libspline.a
 	$(CC) $(ALL_CFLAGS) -Isrc/core $< $(B)/libspline.a -lcmocka -lm -lpthread -o $@
 
 # The module under a failing allocator, in a C host (tests/c/test_lua_oom.c).

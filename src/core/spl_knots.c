@@ -83,7 +83,9 @@ static spl_code given_knots (const double *k, size_t n, double *knots,
     if (i > 0 && !(k[i] > k[i - 1]))
       return spl__fail(st, SPL_EKNOTS, at, NULL,
                        "knots must be strictly increasing: knot %zu (%g) "
-                       "<= knot %zu (%g)", i + 1, k[i], i, k[i - 1]);
+                       "<= knot %zu (%g)%s", i + 1, k[i], i, k[i - 1],
+                       k[i] == k[i - 1] ? " (spline.smooth takes repeated "
+                       "knots)" : "");
     if (i > 0 && !isfinite(k[i] - k[i - 1]))
       return spl__fail(st, SPL_ENONFINITE,
                        spl__at(SPL_FIELD_KNOTS, SPL_ITEM_SEGMENT, i - 1), NULL,

@@ -40,6 +40,7 @@
 #include "spl_band.h"
 #include "spl_knots.h"
 #include "spl_minimize.h"
+#include "spl_pool.h"
 #include "spl_solve.h"
 
 
@@ -83,17 +84,24 @@ static size_t block_spare (size_t n, size_t d) {
   return 2 * n * d + spl__slack(n, d) + spl__index_doubles(n);
 }
 
-/* Each of the arrays (right-hand sides d N, band 4 N, border nb N) goes in
-** the block's spare doubles if it still fits there, else in the caller's
-** scratch. off[k] is its offset in the one or the other, inblock[k] which.
-** Returns the caller's doubles needed. */
-static size_t lay_out (size_t n, size_t d, int per, size_t off[3],
-                       int inblock[3]) {
+/* The pooled observations' arrays (repeated knots): knots, weights and
+** first observations of at most n runs, then their points. */
+static size_t pool_doubles (size_t n, size_t d) { return (d + 3) * n + 1; }
+
+/* Each of the arrays (right-hand sides d N, band 4 N, border nb N, and
+** when pooled the runs') goes in the block's spare doubles if it still
+** fits there, else in the caller's scratch; N is that of the n points
+** placed, which bounds that of their distinct knots. off[k] is its offset
+** in the one or the other, inblock[k] which. Returns the caller's doubles
+** needed. */
+static size_t lay_out (size_t n, size_t d, int per, int pooled,
+                       size_t off[4], int inblock[4]) {
   const size_t N = columns(n, per);
-  const size_t len[3] = {d * N, 4 * N, border(per) * N};
+  const size_t len[4] = {d * N, 4 * N, border(per) * N,
+                         pooled ? pool_doubles(n, d) : 0};
   const size_t room = block_spare(n, d);
   size_t used = 0, outside = 0, k;
-  for (k = 0; k < 3; k++) {
+  for (k = 0; k < 4; k++) {
     inblock[k] = len[k] <= room - used;
     if (inblock[k]) { off[k] = used; used += len[k]; }
     else { off[k] = outside; outside += len[k]; }
@@ -107,12 +115,22 @@ static int closes (const spl_fit_opts *o) {
 }
 
 
+static size_t scratch_bytes (size_t n, size_t d, const spl_fit_opts *opts,
+                             int pooled) {
+  size_t off[4];
+  int inblock[4];
+  if (spl_size(n, d) == 0) return 0;
+  return lay_out(n, d, closes(opts), pooled, off, inblock) * sizeof(double);
+}
+
 size_t spl_smooth_scratch_size (size_t n, size_t d,
                                 const spl_fit_opts *opts) {
-  size_t off[3];
-  int inblock[3];
-  if (spl_size(n, d) == 0) return 0;
-  return lay_out(n, d, closes(opts), off, inblock) * sizeof(double);
+  return scratch_bytes(n, d, opts, 0);
+}
+
+size_t spl_smooth_pool_scratch_size (size_t n, size_t d,
+                                     const spl_fit_opts *opts) {
+  return scratch_bytes(n, d, opts, 1);
 }
 
 /* }====================================================== */
@@ -126,11 +144,20 @@ size_t spl_smooth_scratch_size (size_t n, size_t d,
 
 typedef struct smoother {
   spl_spline *s;
-  size_t n, d;
+  size_t n, d;           /* the points smoothed: the block's, or the runs' */
   size_t m;              /* distinct points: n, or n - 1 closed */
   size_t neff;           /* those of nonzero weight */
   int per;
-  const double *w;       /* the user's weights, or NULL */
+  int cv;                /* the criterion minimised: CV, else GCV */
+  const double *T;       /* the knots smoothed */
+  double *P;             /* their points, the smoothed ones once written */
+  const double *w;       /* their weights: the user's, the runs', or NULL */
+  /* Repeated knots: the observations, which the residuals and CV sum
+  ** over: run j's are start[j] .. start[j+1] - 1. NULL: none. */
+  const double *start;
+  const double *obs;     /* their points (the block's) */
+  const double *obs_w;   /* their weights (the user's), or NULL */
+  size_t nobs;           /* the observations of nonzero weight */
   /* The solve sees weights, knots and coordinates times powers of 2 (as
   ** factors: scale_by): 1 / W, W the power of 2 just above the weights;
   ** 1 / L, L that above the domain; the one that takes coordinates to
@@ -147,6 +174,7 @@ typedef struct smoother {
 typedef struct outcome {
   double rss_w, rss_u;   /* weighted and unweighted residual sums */
   double dof, rdof;      /* tr A, and n - tr A summed from each 1 - A_ii */
+  double cv;             /* sum w_i (e_i / (1 - A_ii))^2 (with the dof) */
 } outcome;
 
 
@@ -177,7 +205,7 @@ static double user_rss (const smoother *S, double r, int weighted) {
 /* The scaled length of segment j (from T_j), cyclic when closed, 0 past
 ** the ends of an open curve. */
 static double seg (const smoother *S, ptrdiff_t j) {
-  const double *T = SPL__KNOTS(S->s);
+  const double *T = S->T;
   const ptrdiff_t m = (ptrdiff_t)S->m;
   if (S->per) j = ((j % m) + m) % m;
   else if (j < 0 || j >= m - 1) return 0.0;
@@ -195,7 +223,7 @@ static double scaled_weight (const smoother *S, size_t j) {
 }
 
 static double scaled_offset (const smoother *S, size_t j) {
-  const double *T = SPL__KNOTS(S->s);
+  const double *T = S->T;
   return scale_by(T[j] - T[0], S->ts);
 }
 
@@ -288,7 +316,7 @@ static void border_at (const smoother *S, size_t j, double b[3]) {
 
 /* The row of the point at knot j. */
 static void data_row (smoother *S, size_t j, const knot *k, double a) {
-  const double *P = SPL__POINTS(S->s) + j * S->d;
+  const double *P = S->P + j * S->d;
   double b[3];
   size_t c;
   border_at(S, j, b);
@@ -380,6 +408,33 @@ static void penalty_leverage (smoother *S, size_t o, double delta,
 }
 
 
+/* The residuals of run j's observations from the fitted point (scaled, in
+** S->row) into o, and with leverage (want) their CV terms: an
+** observation's leverage is its share w_i / W_j of the run's, lev (W the
+** run's scaled weight). */
+static void add_run (const smoother *S, size_t j, double lev, double W,
+                     int want, outcome *o) {
+  const size_t d = S->d, end = (size_t)S->start[j + 1];
+  size_t i, c;
+  for (i = (size_t)S->start[j]; i < end; i++) {
+    const double w = scale_by(S->obs_w ? S->obs_w[i] : 1.0, S->ws);
+    double e2 = 0.0;
+    if (!(w > 0.0)) continue;
+    for (c = 0; c < d; c++) {
+      const double e = scale_by(S->obs[i * d + c] - S->off[c], S->ys)
+                       - S->row[c];
+      e2 += e * e;
+    }
+    o->rss_u += e2;
+    o->rss_w += w * e2;
+    if (want) {
+      const double r = 1.0 - lev * (w / W);
+      o->cv += w * e2 / (r * r);
+    }
+  }
+}
+
+
 /* The smoothing at scaled lambda (0 < lam < LAMBDA_INF): the outcome,
 ** with the degrees of freedom if want_dof, the smoothed points written
 ** over the data if write. */
@@ -404,7 +459,7 @@ static spl_code solve_at (smoother *S, double lam, int want_dof, int write,
   memset(o, 0, sizeof *o);
   window_at(S, 0, &W);
   for (j = 0; j < S->m; j++) {
-    double *P = SPL__POINTS(S->s) + j * d, e2 = 0.0, x[5];
+    double *P = S->P + j * d, e2 = 0.0, x[5], lev = 0.0;
     const double w = scaled_weight(S, j);
     size_t col[5], k = 0;
     knot_at(W.h, &kn);
@@ -418,20 +473,25 @@ static spl_code solve_at (smoother *S, double lam, int want_dof, int write,
       g = 0.0;
       for (i = 0; i < k; i++) g += x[i] * S->A.rhs[col[i] * d + c];
       e = scale_by(P[c] - S->off[c], S->ys) - g;
+      S->row[c] = g;
       g = S->off[c] + unscale_by(g, S->ys);
       if (w > 0.0) e2 += e * e;
       if (write) P[c] = g;
     }
     if (w > 0.0) {
-      o->rss_u += e2;
-      o->rss_w += w * e2;
       if (want_dof) {
         double mag;
         const double f = a * w;
-        const double lev = f * spl__lsq_quad(&S->A, col, x, k, &mag);
+        lev = f * spl__lsq_quad(&S->A, col, x, k, &mag);
         o->dof += lev;
         o->rdof += 1.0 - lev;
         err += f * mag;
+      }
+      if (S->start != NULL) add_run(S, j, lev, w, want_dof, o);
+      else {
+        o->rss_u += e2;
+        o->rss_w += w * e2;
+        if (want_dof) o->cv += w * e2 / ((1.0 - lev) * (1.0 - lev));
       }
     }
     window_next(S, j, &W);
@@ -453,6 +513,8 @@ static spl_code solve_at (smoother *S, double lam, int want_dof, int write,
     const double lo = S->per ? 1.0 : 2.0, n = (double)S->neff;
     o->dof = fmin(fmax(o->dof, lo), n);
     o->rdof = fmin(fmax(o->rdof, 0.0), n - lo);
+    /* n - tr A over the observations: the repeats are n's too */
+    if (S->start != NULL) o->rdof += (double)(S->nobs - S->neff);
   }
   return SPL_OK;
 }
@@ -469,7 +531,7 @@ static void line_at (smoother *S, int write, outcome *o) {
   memset(mean, 0, 2 * d * sizeof(double));
   for (j = 0; j < S->m; j++) {
     const double w = scaled_weight(S, j);
-    const double *P = SPL__POINTS(S->s) + j * d;
+    const double *P = S->P + j * d;
     sw += w;
     su += w * scaled_offset(S, j);
     for (c = 0; c < d; c++) mean[c] += w * scale_by(P[c] - S->off[c], S->ys);
@@ -480,7 +542,7 @@ static void line_at (smoother *S, int write, outcome *o) {
     for (j = 0; j < S->m; j++) {
       const double w = scaled_weight(S, j);
       const double u = scaled_offset(S, j) - ubar;
-      const double *P = SPL__POINTS(S->s) + j * d;
+      const double *P = S->P + j * d;
       suu += w * u * u;
       for (c = 0; c < d; c++)
         slope[c] += w * u * (scale_by(P[c] - S->off[c], S->ys) - mean[c]);
@@ -491,20 +553,26 @@ static void line_at (smoother *S, int write, outcome *o) {
   for (j = 0; j < S->m; j++) {
     const double w = scaled_weight(S, j);
     const double u = scaled_offset(S, j) - ubar;
-    double *P = SPL__POINTS(S->s) + j * d, e2 = 0.0;
+    double *P = S->P + j * d, e2 = 0.0;
     for (c = 0; c < d; c++) {
       const double g = mean[c] + (S->per ? 0.0 : slope[c] * u);
       const double e = scale_by(P[c] - S->off[c], S->ys) - g;
       e2 += e * e;
+      S->row[c] = g;
       if (write) P[c] = S->off[c] + unscale_by(g, S->ys);
     }
-    if (w > 0.0) {
-      o->rss_u += e2;
-      o->rss_w += w * e2;
+    if (w > 0.0) {  /* the line's leverage: w_j (1 / W + u_j^2 / Suu) */
+      const double lev = w * (1.0 / sw + (S->per ? 0.0 : u * u / suu));
+      if (S->start != NULL) add_run(S, j, lev, w, 1, o);
+      else {
+        o->rss_u += e2;
+        o->rss_w += w * e2;
+        o->cv += w * e2 / ((1.0 - lev) * (1.0 - lev));
+      }
     }
   }
   o->dof = S->per ? 1.0 : 2.0;
-  o->rdof = (double)S->neff - o->dof;
+  o->rdof = (double)S->nobs - o->dof;
 }
 
 
@@ -521,9 +589,20 @@ static spl_code outcome_at (smoother *S, double lam, int want_dof, int write,
   }
   if (lam < S->lam0) {
     spl_code rc = SPL_OK;
+    size_t j, c;
     if (S->neff < S->m) rc = solve_at(S, S->lam0, 0, write, o, st);
     memset(o, 0, sizeof *o);
     o->dof = (double)S->neff;
+    if (S->start != NULL && rc == SPL_OK) {  /* the runs' means, leverage 1 */
+      for (j = 0; j < S->m; j++) {
+        const double w = scaled_weight(S, j);
+        if (!(w > 0.0)) continue;
+        for (c = 0; c < S->d; c++)
+          S->row[c] = scale_by(S->P[j * S->d + c] - S->off[c], S->ys);
+        add_run(S, j, 1.0, w, 1, o);
+      }
+      o->rdof = (double)(S->nobs - S->neff);
+    }
     return rc;
   }
   return solve_at(S, lam, want_dof, write, o, st);
@@ -541,20 +620,26 @@ static spl_code outcome_at (smoother *S, double lam, int want_dof, int write,
 /* GCV in the solve's units: the caller's times a power of 2, so the same
 ** minimiser, with no underflow for coordinates near 1e-160. */
 static double gcv_of (const smoother *S, const outcome *o) {
-  return (double)S->neff * o->rss_u / (o->rdof * o->rdof);
+  return (double)S->nobs * o->rss_u / (o->rdof * o->rdof);
+}
+
+/* The criterion minimised: GCV, or CV (weighted, in the same units). */
+static double criterion_of (const smoother *S, const outcome *o) {
+  return S->cv ? o->cv : gcv_of(S, o);
 }
 
 
-/* GCV at lambda e^x: not defined (HUGE_VAL) where the spline interpolates
-** to working precision. */
-static spl_code gcv_at (void *ctx, double x, double *f, spl_status *st) {
+/* The criterion at lambda e^x: not defined (HUGE_VAL) where the spline
+** interpolates to working precision. */
+static spl_code criterion_at (void *ctx, double x, double *f,
+                              spl_status *st) {
   smoother *S = (smoother *)ctx;
   outcome o;
   spl_code rc;
   *f = HUGE_VAL;
   if (exp(x) < S->lam0) return SPL_OK;
   rc = solve_at(S, exp(x), 1, 0, &o, st);
-  *f = gcv_of(S, &o);
+  *f = criterion_of(S, &o);
   if (!(*f == *f)) *f = HUGE_VAL;
   return rc;
 }
@@ -574,60 +659,69 @@ static void grid_ends (const smoother *S, double *lo, double *hi) {
 }
 
 
-/* The scaled lambda minimising GCV: a grid of one point per two decades
-** over the range where it can lie (extended while GCV keeps falling at an
-** end), then Brent's method between the best point's neighbours; the
-** straight line (HUGE_VAL) when its GCV, the limit, is no larger. Towards
-** interpolation the grid stops four decades below its start: GCV is at its
-** limit there, and n - tr A, a difference of numbers near n, would soon be
-** rounding. */
-static spl_code choose_gcv (smoother *S, double *lam, spl_status *st) {
+/* The scaled lambda minimising GCV (or CV): a grid of one point per two
+** decades over the range where it can lie (extended while it keeps
+** falling at an end), then Brent's method between the best point's
+** neighbours (spl_minimize.h); the straight line (HUGE_VAL) when its
+** value, the limit, is no larger. Towards interpolation the grid stops
+** four decades below its start: GCV is at its limit there, and n - tr A,
+** a difference of numbers near n, would soon be rounding. */
+static spl_code choose_criterion (smoother *S, double *lam,
+                                  spl_status *st) {
   const double step = 2.0 * LN10;
   double lo, hi, x, best;
   outcome o;
   spl_code rc;
   grid_ends(S, &lo, &hi);
-  if ((rc = spl__grid_min(gcv_at, S, lo, hi, step,
+  if ((rc = spl__grid_min(criterion_at, S, lo, hi, step,
                           fmax(log(S->lam0), lo - 2.0 * step),
                           log(LAMBDA_INF), &x, &best, st)) != SPL_OK)
     return rc;
   line_at(S, 0, &o);
-  *lam = gcv_of(S, &o) <= best ? HUGE_VAL : exp(x);
+  *lam = criterion_of(S, &o) <= best ? HUGE_VAL : exp(x);
   return SPL_OK;
 }
 
 
-/* What the residual's root finder sees: rss_w(e^x) / target - 1. */
-typedef struct residual_goal {
+/* A target that a root finder over x = log(lambda) meets: the residual
+** (rss_w(e^x) / target - 1) or the dof (1 - tr A(e^x) / target), both
+** growing with lambda. */
+typedef struct goal {
   smoother *S;
   double target;
-} residual_goal;
+} goal;
 
 static spl_code residual_at (void *ctx, double x, double *f, spl_status *st) {
-  const residual_goal *g = (const residual_goal *)ctx;
+  const goal *g = (const goal *)ctx;
   outcome o;
   const spl_code rc = outcome_at(g->S, exp(x), 0, 0, &o, st);
   *f = o.rss_w / g->target - 1.0;
   return rc;
 }
 
+static spl_code dof_at (void *ctx, double x, double *f, spl_status *st) {
+  const goal *g = (const goal *)ctx;
+  outcome o;
+  const spl_code rc = outcome_at(g->S, exp(x), 1, 0, &o, st);
+  *f = 1.0 - o.dof / g->target;
+  return rc;
+}
 
-/* The scaled lambda at which the weighted residual (in the solve's units)
-** is target (0 < target < that of the line), over x = log(lambda) from
-** the middle of the grid in steps of two decades. The residual grows with
-** lambda, from 0 to the line's. */
-static spl_code choose_residual (smoother *S, double target, double *lam,
-                                 spl_status *st) {
-  residual_goal g;
+
+/* The scaled lambda at which f meets target (the residual in the solve's
+** units, 0 < target < that of the line; the dof, lo < target < n): from
+** the middle of the grid in steps of two decades. */
+static spl_code choose_root (smoother *S, spl__fn f, double target,
+                             double *lam, spl_status *st) {
+  goal g;
   double lo, hi, x;
   int beyond;
   spl_code rc;
   g.S = S;
   g.target = target;
   grid_ends(S, &lo, &hi);
-  if ((rc = spl__root_up(residual_at, &g, 0.5 * (lo + hi), 2.0 * LN10,
-                         log(S->lam0), log(LAMBDA_INF), &x, &beyond, st))
-      != SPL_OK)
+  if ((rc = spl__root_up(f, &g, 0.5 * (lo + hi), 2.0 * LN10, log(S->lam0),
+                         log(LAMBDA_INF), &x, &beyond, st)) != SPL_OK)
     return rc;
   *lam = beyond > 0 ? HUGE_VAL : exp(x);
   return SPL_OK;
@@ -684,8 +778,13 @@ static spl_code check_number (double v, spl_field field, const char *name,
 
 static spl_code check_smooth_opts (const spl_smooth_opts *o,
                                    spl_status *st) {
+  spl_code rc = check_number(o->tie_tolerance, SPL_FIELD_TIE_TOLERANCE,
+                             "tie_tolerance", st);
+  if (rc != SPL_OK) return rc;
   switch (o->mode) {
-    case SPL_SMOOTH_GCV: return SPL_OK;
+    case SPL_SMOOTH_GCV: case SPL_SMOOTH_CV: return SPL_OK;
+    case SPL_SMOOTH_DOF:  /* its range once the knots are known: check_dof */
+      return check_number(o->dof, SPL_FIELD_DOF, "dof", st);
     case SPL_SMOOTH_LAMBDA:
       return check_number(o->lambda, SPL_FIELD_LAMBDA, "lambda", st);
     case SPL_SMOOTH_RESIDUAL:
@@ -693,6 +792,19 @@ static spl_code check_smooth_opts (const spl_smooth_opts *o,
   }
   return spl__fail(st, SPL_EARG, spl__at(SPL_FIELD_LAMBDA, SPL_ITEM_NONE, 0),
                    NULL, "unknown smoothing mode %d", (int)o->mode);
+}
+
+
+/* The dof target: above that of the line (periodic: the mean), at most
+** the distinct knots of nonzero weight. */
+static spl_code check_dof (const smoother *S, double k, spl_status *st) {
+  const double lo = S->per ? 1.0 : 2.0;
+  if (k > lo && k <= (double)S->neff) return SPL_OK;
+  return spl__fail(st, SPL_EARG,
+                   spl__at_value(SPL_FIELD_DOF, SPL_ITEM_NONE, 0,
+                                 SPL_NO_COORD, k), "dof",
+                   " must be above %g and at most %zu, the distinct knots "
+                   "of nonzero weight (got %g)", lo, S->neff, k);
 }
 
 
@@ -754,11 +866,12 @@ static spl_code check_weights (smoother *S, spl_status *st) {
 }
 
 
-/* The powers of 2 that scale weights, knots and coordinates, and the
-** coordinates' offsets. */
+/* The powers of 2 that scale weights, knots and coordinates (the
+** observations' range), and the coordinates' offsets. */
 static void set_scales (smoother *S) {
-  const double *T = SPL__KNOTS(S->s), *P = SPL__POINTS(S->s);
-  const size_t d = S->d;
+  const double *T = S->T;
+  const double *P = S->start ? S->obs : S->P;
+  const size_t d = S->d, np = S->start ? (size_t)S->start[S->m] : S->m;
   double wmax = 0.0, ymax = 0.0, *lo = S->off, *hi = S->row;
   size_t j, c;
   int e;
@@ -769,7 +882,7 @@ static void set_scales (smoother *S) {
   (void)frexp(T[S->n - 1] - T[0], &S->et);
   set_factors(S->ts, -S->et);
   for (c = 0; c < d; c++) lo[c] = hi[c] = P[c];
-  for (j = 0; j < S->m; j++)
+  for (j = 0; j < np; j++)
     for (c = 0; c < d; c++) {
       if (P[j * d + c] < lo[c]) lo[c] = P[j * d + c];
       if (P[j * d + c] > hi[c]) hi[c] = P[j * d + c];
@@ -794,26 +907,29 @@ static void set_scales (smoother *S) {
 }
 
 
-/* The scratch arrays: in the block's spare doubles or the caller's. */
-static spl_code set_memory (smoother *S, void *scratch, size_t bytes,
-                            spl_status *st) {
-  double *base[2], *arr[3];
-  size_t off[3], need;
-  int inblock[3], k;
-  need = lay_out(S->n, S->d, S->per, off, inblock);
+/* The scratch arrays: in the block's spare doubles or the caller's; with
+** pooled (repeated knots) the runs' too, into *pool. */
+static spl_code set_memory (smoother *S, int pooled, void *scratch,
+                            size_t bytes, double **pool, spl_status *st) {
+  double *base[2], *arr[4];
+  size_t off[4], need;
+  int inblock[4], k;
+  need = lay_out(S->s->n, S->d, S->per, pooled, off, inblock);
   if (need > 0 && (scratch == NULL || bytes / sizeof(double) < need))
     return spl__fail(st, SPL_ESIZE,
                      spl__at(SPL_FIELD_MEMORY, SPL_ITEM_NONE, 0), NULL,
                      "smoothing %zu points of dimension %zu needs %zu bytes "
-                     "of scratch (spl_smooth_scratch_size), got %zu", S->n,
-                     S->d, need * sizeof(double), scratch ? bytes : 0);
+                     "of scratch (spl_smooth_%sscratch_size), got %zu",
+                     S->s->n, S->d, need * sizeof(double),
+                     pooled ? "pool_" : "", scratch ? bytes : 0);
   if (need > 0 && (uintptr_t)scratch % sizeof(double) != 0)
     return spl__fail(st, SPL_ESIZE,
                      spl__at(SPL_FIELD_MEMORY, SPL_ITEM_NONE, 0), NULL,
                      "the scratch is not aligned for double");
   base[0] = (double *)scratch;
   base[1] = SPL__TOUT(S->s);
-  for (k = 0; k < 3; k++) arr[k] = base[inblock[k]] + off[k];
+  for (k = 0; k < 4; k++) arr[k] = base[inblock[k]] + off[k];
+  if (pool != NULL) *pool = arr[3];
   S->A.N = columns(S->n, S->per);
   S->A.nb = border(S->per);
   S->A.p = S->A.N - S->A.nb;
@@ -830,6 +946,7 @@ static spl_code smooth (smoother *S, const spl_smooth_opts *so,
   double lam, target;
   outcome o;
   spl_code rc;
+  int interpolates;
   switch (so->mode) {
     case SPL_SMOOTH_LAMBDA:
       lam = ldexp(so->lambda, -(S->ew + 3 * S->et));
@@ -849,11 +966,18 @@ static spl_code smooth (smoother *S, const spl_smooth_opts *so,
       if (target == 0.0) lam = 0.0;  /* 0, or below the solve's range */
       else if (target >= o.rss_w * (1.0 - 64.0 * DBL_EPSILON))
         lam = HUGE_VAL;  /* the line, to rounding */
-      else if ((rc = choose_residual(S, target, &lam, st)) != SPL_OK)
+      else if ((rc = choose_root(S, residual_at, target, &lam, st)) != SPL_OK)
+        return rc;
+      break;
+    case SPL_SMOOTH_DOF:
+      if ((rc = check_dof(S, so->dof, st)) != SPL_OK) return rc;
+      if (so->dof >= (double)S->neff) lam = 0.0;  /* the interpolant */
+      else if ((rc = choose_root(S, dof_at, so->dof, &lam, st)) != SPL_OK)
         return rc;
       break;
     default:
-      if ((rc = choose_gcv(S, &lam, st)) != SPL_OK) return rc;
+      S->cv = so->mode == SPL_SMOOTH_CV;
+      if ((rc = choose_criterion(S, &lam, st)) != SPL_OK) return rc;
       break;
   }
   if ((rc = outcome_at(S, lam, 1, 1, &o, st)) != SPL_OK) return rc;
@@ -863,9 +987,107 @@ static spl_code smooth (smoother *S, const spl_smooth_opts *so,
                  : lam < S->lam0 ? 0.0 : ldexp(lam, S->ew + 3 * S->et);
     info->dof = o.dof;
     info->residual = user_rss(S, o.rss_w, 1);
-    info->gcv = lam < S->lam0 ? NAN : user_rss(S, gcv_of(S, &o), 0);
+    /* 0 / 0 where the spline interpolates, unless knots repeat */
+    interpolates = lam < S->lam0 && S->start == NULL;
+    info->gcv = interpolates ? NAN : user_rss(S, gcv_of(S, &o), 0);
+    info->cv = interpolates ? NAN : user_rss(S, o.cv, 1);
   }
   return SPL_OK;
+}
+
+
+/* Given knots that repeat, which the fit's check refuses: finite,
+** nondecreasing, spanning a finite domain. */
+static spl_code repeated_knots (const double *k, size_t n, double *T,
+                                spl_status *st) {
+  size_t i;
+  for (i = 0; i < n; i++) {
+    const spl__where at = spl__at_value(SPL_FIELD_KNOTS, SPL_ITEM_KNOT, i,
+                                        SPL_NO_COORD, k[i]);
+    if (!isfinite(k[i]))
+      return spl__fail(st, SPL_ENONFINITE, at, NULL,
+                       "knot %zu is not finite (%g)", i + 1, k[i]);
+    if (i > 0 && k[i] < k[i - 1])
+      return spl__fail(st, SPL_EKNOTS, at, NULL,
+                       "knots must be nondecreasing: knot %zu (%g) < knot "
+                       "%zu (%g)", i + 1, k[i], i, k[i - 1]);
+    T[i] = k[i];
+  }
+  if (isfinite(T[n - 1] - T[0])) return SPL_OK;
+  return spl__fail(st, SPL_ENONFINITE,
+                   spl__at(SPL_FIELD_KNOTS, SPL_ITEM_NONE, 0), NULL,
+                   "the knots span more than the largest double (%g to %g)",
+                   T[0], T[n - 1]);
+}
+
+
+/* Whether knots may repeat: a tolerance, or given knots not increasing.
+** (Smoothing then needs the runs' memory too.) */
+static int may_pool (size_t n, const spl_fit_opts *fo,
+                     const spl_smooth_opts *so) {
+  size_t i;
+  if (so != NULL && so->tie_tolerance > 0.0) return 1;
+  if (fo == NULL || fo->param != SPL_PARAM_KNOTS || fo->knots == NULL)
+    return 0;
+  for (i = 1; i < n; i++)
+    if (!(fo->knots[i] > fo->knots[i - 1])) return 1;
+  return 0;
+}
+
+
+/* Repeated knots: the S->m observations' runs (spl_pool.h) pooled into
+** the arrays at pool, and S made to smooth them, the observations kept
+** for the residuals and CV (closed: the closing point appended as run 1's,
+** at the closing knot). */
+static spl_code pool_runs (smoother *S, double tol, double *pool,
+                           size_t runs, spl_status *st) {
+  const size_t nb = S->s->n, d = S->d;
+  const double *T = SPL__KNOTS(S->s);
+  double *Tp = pool, *Wp = pool + nb, *start = pool + 2 * nb;
+  double *Pp = pool + 3 * nb + 1;
+  size_t j;
+  spl__pool(T, SPL__POINTS(S->s), S->w, S->m, d, tol, Tp, Pp, Wp, start);
+  if (S->per) {
+    Tp[runs] = T[nb - 1];
+    Wp[runs] = Wp[0];
+    memcpy(Pp + runs * d, Pp, d * sizeof(double));
+    if (!(Tp[runs] > Tp[runs - 1]))
+      return spl__fail(st, SPL_EKNOTS,
+                       spl__at_value(SPL_FIELD_KNOTS, SPL_ITEM_KNOT, nb - 1,
+                                     SPL_NO_COORD, T[nb - 1]), NULL,
+                       "the closing knot %zu (%g) must be above the last "
+                       "distinct knot (%g)", nb, T[nb - 1], Tp[runs - 1]);
+  }
+  S->obs = SPL__POINTS(S->s);
+  S->obs_w = S->w;
+  S->start = start;
+  S->nobs = S->neff;
+  S->T = Tp;
+  S->P = Pp;
+  S->w = Wp;
+  S->m = runs;
+  S->n = runs + (S->per ? 1 : 0);
+  S->A.N = columns(S->n, S->per);  /* the solve's, within set_memory's */
+  S->A.p = S->A.N - S->A.nb;
+  S->neff = 0;
+  for (j = 0; j < runs; j++)
+    if (Wp[j] > 0.0) S->neff++;
+  if (S->neff < 3)
+    return spl__fail(st, SPL_EARG,
+                     spl__at(S->obs_w ? SPL_FIELD_WEIGHTS : SPL_FIELD_KNOTS,
+                             SPL_ITEM_NONE, 0), NULL,
+                     "smoothing needs at least 3 distinct knots with a "
+                     "nonzero weight (got %zu)", S->neff);
+  return SPL_OK;
+}
+
+
+/* The block becomes that of the distinct knots: their knots and smoothed
+** points moved to where a block of S->n points keeps them. */
+static void keep_distinct (spl_spline *s, const smoother *S) {
+  memmove(SPL__KNOTS(s), S->T, S->n * sizeof(double));
+  s->n = S->n;
+  memmove(SPL__POINTS(s), S->P, S->n * S->d * sizeof(double));
 }
 
 
@@ -876,6 +1098,8 @@ spl_code spl_smooth_solve (spl_spline *s, const spl_fit_opts *opts,
   spl_fit_opts fo;
   spl_smooth_opts so;
   smoother S;
+  double *pool = NULL;
+  size_t runs;
   spl_code rc;
   if (s == NULL)
     return spl__fail(st, SPL_EARG, spl__at(SPL_FIELD_SPLINE, SPL_ITEM_NONE, 0),
@@ -892,9 +1116,12 @@ spl_code spl_smooth_solve (spl_spline *s, const spl_fit_opts *opts,
   S.per = closes(&fo);
   S.m = S.per ? s->n - 1 : s->n;
   S.w = so.weights;
-  if ((rc = spl__make_knots(SPL__POINTS(s), S.n, S.d, &fo, SPL__KNOTS(s), st))
-      != SPL_OK)
-    return rc;
+  S.T = SPL__KNOTS(s);
+  S.P = SPL__POINTS(s);
+  rc = spl__make_knots(SPL__POINTS(s), S.n, S.d, &fo, SPL__KNOTS(s), st);
+  if (rc == SPL_EKNOTS && fo.param == SPL_PARAM_KNOTS)
+    rc = repeated_knots(fo.knots, S.n, SPL__KNOTS(s), st);
+  if (rc != SPL_OK) return rc;
   spl__store_recipe(s, &fo);
   if (S.per) {
     if (S.n < 4)  /* fewer than 3 distinct points: said as for weights */
@@ -902,14 +1129,21 @@ spl_code spl_smooth_solve (spl_spline *s, const spl_fit_opts *opts,
     if ((rc = spl__close_curve(s, st)) != SPL_OK) return rc;
   }
   if ((rc = check_weights(&S, st)) != SPL_OK) return rc;
-  if ((rc = set_memory(&S, scratch, scratch_size, st)) != SPL_OK) return rc;
+  S.nobs = S.neff;
+  runs = spl__pool_count(SPL__KNOTS(s), S.m, so.tie_tolerance);
+  if ((rc = set_memory(&S, runs < S.m, scratch, scratch_size, &pool, st))
+      != SPL_OK)
+    return rc;
+  if (runs < S.m
+      && (rc = pool_runs(&S, so.tie_tolerance, pool, runs, st)) != SPL_OK)
+    return rc;
   S.off = SPL__ENDVAL(s);
   S.row = SPL__ENDVAL(s) + S.d;
   set_scales(&S);
   if ((rc = smooth(&S, &so, info, st)) != SPL_OK) return rc;
   if (S.per)
-    memcpy(SPL__POINTS(s) + (S.n - 1) * S.d, SPL__POINTS(s),
-           S.d * sizeof(double));
+    memcpy(S.P + (S.n - 1) * S.d, S.P, S.d * sizeof(double));
+  if (S.start != NULL) keep_distinct(s, &S);
   /* what it is now: the C2 spline through the smoothed points at the
   ** data's knots */
   fo.param = SPL_PARAM_KNOTS;
@@ -926,7 +1160,9 @@ spl_code spl_smooth (const double *points, size_t n, size_t d,
                      const spl_fit_opts *opts, const spl_smooth_opts *sopts,
                      spl_alloc_fn alloc, void *ud, spl_spline **out,
                      spl_smooth_info *info, spl_status *st) {
-  const size_t extra = spl_smooth_scratch_size(n, d, opts);
+  const size_t extra = may_pool(n, opts, sopts)
+                     ? spl_smooth_pool_scratch_size(n, d, opts)
+                     : spl_smooth_scratch_size(n, d, opts);
   void *scratch = NULL;
   spl_spline *s;
   spl_code rc;

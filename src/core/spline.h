@@ -106,7 +106,9 @@ typedef enum spl_field {
   SPL_FIELD_COUNT,        /* a number of samples m                            */
   SPL_FIELD_WEIGHTS,      /* smoothing: the weights (item: a point)           */
   SPL_FIELD_LAMBDA,       /* smoothing: lambda, or the mode choosing it       */
-  SPL_FIELD_RESIDUAL      /* smoothing: the residual target                   */
+  SPL_FIELD_RESIDUAL,     /* smoothing: the residual target                   */
+  SPL_FIELD_DOF,          /* smoothing: the degrees of freedom target         */
+  SPL_FIELD_TIE_TOLERANCE /* smoothing: the distance under which knots pool   */
 } spl_field;
 
 /* What spl_status.index counts. */
@@ -617,6 +619,14 @@ SPL_API void spl_recipe (const spl_spline *s, spl_fit_opts *opts);
 ** periodic at both (the last point equal to the first, as a fit needs;
 ** weights then has n entries too, the last equal to the first), and the
 ** rule C2 (the default): anything else is SPL_EARG.
+**
+** Repeated knots (opts.knots nondecreasing, or knots within
+** sopts.tie_tolerance of the first of their run) are observations at one
+** knot: the sum above runs over every observation, which is the smoothing
+** of the distinct knots with the summed weight W_j and the weighted mean
+** point (plus a constant). The spline then has the distinct knots (the
+** first of each run), fewer points than given (spl_count); GCV and CV
+** count every observation of nonzero weight.
 ** ---------------------------------------------------------------------- */
 
 typedef enum spl_smooth_mode {
@@ -624,10 +634,17 @@ typedef enum spl_smooth_mode {
                            n RSS / (n - tr A)^2 with the unweighted RSS, as
                            SciPy (default) */
   SPL_SMOOTH_LAMBDA,    /* opts.lambda: a finite number >= 0 */
-  SPL_SMOOTH_RESIDUAL   /* the lambda whose weighted residual sum of squares
+  SPL_SMOOTH_RESIDUAL,  /* the lambda whose weighted residual sum of squares
                            is opts.residual (Reinsch's form): between 0 and
                            that of the weighted least-squares straight line
                            (periodic: the weighted mean) */
+  SPL_SMOOTH_CV,        /* lambda minimising ordinary leave-one-out
+                           cross-validation, sum_i w_i ((P_i - S(T_i)) /
+                           (1 - A_ii))^2 over the observations (at a
+                           repeated knot A_ii is w_i / W_j of the knot's) */
+  SPL_SMOOTH_DOF        /* the lambda with tr A = opts.dof: 2 < dof <= the
+                           distinct knots of nonzero weight (periodic:
+                           1 < dof) */
 } spl_smooth_mode;
 
 typedef struct spl_smooth_opts {
@@ -638,10 +655,15 @@ typedef struct spl_smooth_opts {
                               0 and none of those below 1e-16 times the
                               largest (borrowed), or NULL: all 1. A point
                               of weight 0 is only a knot. */
+  double dof;              /* SPL_SMOOTH_DOF */
+  double tie_tolerance;    /* knots within this of the first of their run
+                              are one knot: a finite number >= 0 (0: equal
+                              knots only) */
 } spl_smooth_opts;
 
-/* What a smoothing chose and what it gives. n below counts the points of
-** nonzero weight (on a closed curve the closing point is point 1). */
+/* What a smoothing chose and what it gives. n below counts the
+** observations of nonzero weight (on a closed curve the closing point is
+** point 1). */
 typedef struct spl_smooth_info {
   double lambda;    /* the lambda used; HUGE_VAL for the straight-line
                        (periodic: weighted-mean) limit; 0 also where it
@@ -652,13 +674,16 @@ typedef struct spl_smooth_info {
                        interpolates to working precision: lambda = 0, or
                        below about 1e-12 w h^3 (the smallest weight and
                        segment) */
-  double dof;       /* the effective degrees of freedom, tr A: n at
-                       lambda = 0, 2 (periodic 1) in the limit */
+  double dof;       /* the effective degrees of freedom, tr A: the
+                       distinct knots of nonzero weight at lambda = 0, 2
+                       (periodic 1) in the limit */
   double residual;  /* sum_i w_i |P_i - S(T_i)|^2 (HUGE_VAL beyond the
                        largest double) */
+  double cv;        /* sum_i w_i ((P_i - S(T_i)) / (1 - A_ii))^2; NaN
+                       where gcv is */
 } spl_smooth_info;
 
-/* GCV, lambda 0, residual 0, weights NULL. */
+/* GCV, lambda 0, residual 0, weights NULL, dof 0, tie_tolerance 0. */
 SPL_API spl_smooth_opts spl_smooth_opts_default (void);
 
 /* Bytes of caller memory spl_smooth_solve needs beside a block of
@@ -668,6 +693,11 @@ SPL_API spl_smooth_opts spl_smooth_opts_default (void);
 ** spl_size(n, d) is 0 too. */
 SPL_API size_t spl_smooth_scratch_size (size_t n, size_t d,
                                         const spl_fit_opts *opts);
+
+/* The same for any knots, repeated ones included (more than
+** spl_smooth_scratch_size when the points' dimension is small). */
+SPL_API size_t spl_smooth_pool_scratch_size (size_t n, size_t d,
+                                             const spl_fit_opts *opts);
 
 /* Smooth n points of dimension d (row-major, copied) into a new spline in
 ** *out, allocated with alloc(ud, ...) (the block, and the scratch when
@@ -685,8 +715,10 @@ SPL_API spl_code spl_smooth (const double *points, size_t n, size_t d,
 /* spl_solve's counterpart: smooth the points written into a placed
 ** spline's spl_points_buffer, replacing them with the smoothed ones.
 ** scratch: spl_smooth_scratch_size(n, d, opts) bytes aligned for double
-** (may be NULL when that is 0). No allocation. On failure the spline is
-** left unsolved.
+** (may be NULL when that is 0), spl_smooth_pool_scratch_size for knots
+** that repeat. No allocation. On success with repeated knots the spline
+** has the distinct knots, fewer points than placed (its block keeps its
+** size). On failure the spline is left unsolved.
 ** @return as spl_smooth, without SPL_ENOMEM */
 SPL_API spl_code spl_smooth_solve (spl_spline *s, const spl_fit_opts *opts,
                                    const spl_smooth_opts *sopts,

@@ -12,7 +12,7 @@
 #include <float.h>
 #include <stdlib.h>
 
-#include "helpers.h"
+#include "smooth_helpers.h"
 #include "scipy_smooth.h"
 
 
@@ -46,21 +46,6 @@ static spl_smooth_opts lambda_opts (double lambda, const double *w) {
   so.lambda = lambda;
   so.weights = w;
   return so;
-}
-
-
-/* Smooth or fail the test. */
-static spl_spline *smooth_ok (const double *p, size_t n, size_t d,
-                              const spl_fit_opts *o,
-                              const spl_smooth_opts *so,
-                              spl_smooth_info *info) {
-  spl_spline *s = NULL;
-  spl_status st;
-  if (spl_smooth(p, n, d, o, so, NULL, NULL, &s, info, &st) != SPL_OK) {
-    print_error("smooth failed: %s\n", st.message);
-    fail();
-  }
-  return s;
 }
 
 
@@ -563,24 +548,9 @@ static void memory_through_the_hook (void **state) {
 }
 
 
-/* spl_smooth that must fail with want, in field, with part in the
-** message. */
-static void smooth_fails (const double *p, size_t n, const spl_fit_opts *o,
-                          const spl_smooth_opts *so, spl_code want,
-                          spl_field field, const char *part) {
-  spl_spline *s = (spl_spline *)&s;
-  spl_status st;
-  memset(&st, 0, sizeof st);
-  assert_fails(spl_smooth(p, n, 1, o, so, NULL, NULL, &s, NULL, &st), st,
-               want, part);
-  assert_int_equal(st.field, field);
-  assert_null(s);
-}
-
-
 static void bad_input (void **state) {
   const double x[6] = {0, 1, 2, 3, 4, 5}, y[6] = {1, 2, 0, 1, 3, 2};
-  const double bad_x[6] = {0, 1, 2, 2, 4, 5};
+  const double bad_x[6] = {0, 1, 2, 1.5, 4, 5};
   double w[6] = {1, 1, 1, 1, 1, 1};
   spl_fit_opts o = knots_opts(x, 0);
   spl_smooth_opts so = lambda_opts(0.1, w);
@@ -588,7 +558,7 @@ static void bad_input (void **state) {
   (void)state;
   o.knots = bad_x;
   smooth_fails(y, 6, &o, &so, SPL_EKNOTS, SPL_FIELD_KNOTS,
-               "knots must be strictly increasing: knot 4 (2) <= knot 3");
+               "knots must be nondecreasing: knot 4 (1.5) < knot 3 (2)");
   o.knots = x;
   w[2] = -0.5;
   smooth_fails(y, 6, &o, &so, SPL_EARG, SPL_FIELD_WEIGHTS,
