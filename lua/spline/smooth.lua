@@ -1,6 +1,7 @@
 --- spline.smooth: the cubic smoothing spline of measured points (a mouse
--- or touch trail, a sensor log), with lambda given, chosen by generalised
--- cross-validation, or chosen to leave a given residual (docs/lua.md). The
+-- or touch trail, a sensor log, observations that repeat x), with lambda
+-- given, chosen by generalised or leave-one-out cross-validation, or chosen
+-- to leave a given residual or degrees of freedom (docs/lua.md). The
 -- option table is checked key by key (by the core, as a fit's, naming the
 -- key a typo meant), a scripted parameterisation runs
 -- here as for a fit, and the core (core.smooth) does the rest. The result

@@ -128,10 +128,24 @@ size_t spl_smooth_scratch_size (size_t n, size_t d,
   return scratch_bytes(n, d, opts, 0);
 }
 
-size_t spl_smooth_pool_scratch_size (size_t n, size_t d,
-                                     const spl_fit_opts *opts) {
-  return scratch_bytes(n, d, opts, 1);
+/* Whether knots may repeat: a tolerance, or given knots not increasing. */
+static int may_pool (size_t n, const spl_fit_opts *fo,
+                     const spl_smooth_opts *so) {
+  size_t i;
+  if (so != NULL && so->tie_tolerance > 0.0) return 1;
+  if (fo == NULL || fo->param != SPL_PARAM_KNOTS || fo->knots == NULL)
+    return 0;
+  for (i = 1; i < n; i++)
+    if (!(fo->knots[i] > fo->knots[i - 1])) return 1;
+  return 0;
 }
+
+size_t spl_smooth_scratch_size_for (size_t n, size_t d,
+                                    const spl_fit_opts *opts,
+                                    const spl_smooth_opts *sopts) {
+  return scratch_bytes(n, d, opts, may_pool(n, opts, sopts));
+}
+
 
 /* }====================================================== */
 
@@ -919,9 +933,9 @@ static spl_code set_memory (smoother *S, int pooled, void *scratch,
     return spl__fail(st, SPL_ESIZE,
                      spl__at(SPL_FIELD_MEMORY, SPL_ITEM_NONE, 0), NULL,
                      "smoothing %zu points of dimension %zu needs %zu bytes "
-                     "of scratch (spl_smooth_%sscratch_size), got %zu",
+                     "of scratch (spl_smooth_scratch_size%s), got %zu",
                      S->s->n, S->d, need * sizeof(double),
-                     pooled ? "pool_" : "", scratch ? bytes : 0);
+                     pooled ? "_for" : "", scratch ? bytes : 0);
   if (need > 0 && (uintptr_t)scratch % sizeof(double) != 0)
     return spl__fail(st, SPL_ESIZE,
                      spl__at(SPL_FIELD_MEMORY, SPL_ITEM_NONE, 0), NULL,
@@ -1021,18 +1035,6 @@ static spl_code repeated_knots (const double *k, size_t n, double *T,
 }
 
 
-/* Whether knots may repeat: a tolerance, or given knots not increasing.
-** (Smoothing then needs the runs' memory too.) */
-static int may_pool (size_t n, const spl_fit_opts *fo,
-                     const spl_smooth_opts *so) {
-  size_t i;
-  if (so != NULL && so->tie_tolerance > 0.0) return 1;
-  if (fo == NULL || fo->param != SPL_PARAM_KNOTS || fo->knots == NULL)
-    return 0;
-  for (i = 1; i < n; i++)
-    if (!(fo->knots[i] > fo->knots[i - 1])) return 1;
-  return 0;
-}
 
 
 /* Repeated knots: the S->m observations' runs (spl_pool.h) pooled into
@@ -1160,9 +1162,7 @@ spl_code spl_smooth (const double *points, size_t n, size_t d,
                      const spl_fit_opts *opts, const spl_smooth_opts *sopts,
                      spl_alloc_fn alloc, void *ud, spl_spline **out,
                      spl_smooth_info *info, spl_status *st) {
-  const size_t extra = may_pool(n, opts, sopts)
-                     ? spl_smooth_pool_scratch_size(n, d, opts)
-                     : spl_smooth_scratch_size(n, d, opts);
+  const size_t extra = spl_smooth_scratch_size_for(n, d, opts, sopts);
   void *scratch = NULL;
   spl_spline *s;
   spl_code rc;

@@ -694,10 +694,12 @@ SPL_API spl_smooth_opts spl_smooth_opts_default (void);
 SPL_API size_t spl_smooth_scratch_size (size_t n, size_t d,
                                         const spl_fit_opts *opts);
 
-/* The same for any knots, repeated ones included (more than
-** spl_smooth_scratch_size when the points' dimension is small). */
-SPL_API size_t spl_smooth_pool_scratch_size (size_t n, size_t d,
-                                             const spl_fit_opts *opts);
+/* The same for these options, knots that may repeat included: more than
+** spl_smooth_scratch_size (when the dimension is small) if they may:
+** opts->knots not increasing, or sopts->tie_tolerance > 0. */
+SPL_API size_t spl_smooth_scratch_size_for (size_t n, size_t d,
+                                            const spl_fit_opts *opts,
+                                            const spl_smooth_opts *sopts);
 
 /* Smooth n points of dimension d (row-major, copied) into a new spline in
 ** *out, allocated with alloc(ud, ...) (the block, and the scratch when
@@ -715,8 +717,8 @@ SPL_API spl_code spl_smooth (const double *points, size_t n, size_t d,
 /* spl_solve's counterpart: smooth the points written into a placed
 ** spline's spl_points_buffer, replacing them with the smoothed ones.
 ** scratch: spl_smooth_scratch_size(n, d, opts) bytes aligned for double
-** (may be NULL when that is 0), spl_smooth_pool_scratch_size for knots
-** that repeat. No allocation. On success with repeated knots the spline
+** (may be NULL when that is 0), spl_smooth_scratch_size_for(n, d, opts,
+** sopts) for knots that may repeat. No allocation. On success with repeated knots the spline
 ** has the distinct knots, fewer points than placed (its block keeps its
 ** size). On failure the spline is left unsolved.
 ** @return as spl_smooth, without SPL_ENOMEM */

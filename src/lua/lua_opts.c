@@ -307,7 +307,8 @@ static const char *const fit_keys[] = {"_names", "param", "knots", "ends",
                                        "continuity", "bias", NULL};
 static const char *const smooth_keys[] = {"_names", "param", "knots", "ends",
                                           "extrapolate", "weights", "lambda",
-                                          "residual", NULL};
+                                          "residual", "dof", "criterion",
+                                          "tie_tolerance", NULL};
 const char *const *const lspl_fit_keys = fit_keys;
 const char *const *const lspl_smooth_keys = smooth_keys;
 
@@ -364,6 +365,8 @@ static const char *input_name (lua_State *L, const lspl_who *who,
              : "opts.weights";
     case SPL_FIELD_LAMBDA: return "opts.lambda";
     case SPL_FIELD_RESIDUAL: return "opts.residual";
+    case SPL_FIELD_DOF: return "opts.dof";
+    case SPL_FIELD_TIE_TOLERANCE: return "opts.tie_tolerance";
     default: *arg = who->points; return NULL;
   }
 }

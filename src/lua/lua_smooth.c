@@ -4,31 +4,86 @@
 ** the smoothing chose. The Lua layer (lua/spline/smooth.lua) checks the
 ** option keys and resolves scripted parameterisations first; here the
 ** fit options are read as core.fit reads them, plus opts.weights,
-** opts.lambda and opts.residual.
+** opts.lambda, opts.residual, opts.dof, opts.criterion and
+** opts.tie_tolerance.
 **
 ** The report lives with the block's caches (LSPL_CACHE_SMOOTHING), so
 ** that an edit, which makes the spline an interpolating spline of edited
 ** points rather than a smoothing spline of data, drops it.
 */
+#include <string.h>
+
 #include "lua_binding.h"
+
+
+/* opts.criterion: "gcv" (the default) or "cv", which choose lambda, so
+** that any of lambda, residual, dof excludes it. */
+static spl_smooth_mode read_criterion (lua_State *L, const lspl_who *who,
+                                       const char *chosen) {
+  static const char *const names[] = {"gcv", "cv", NULL};
+  const char *name;
+  int i, t = lspl_rawfield(L, who->opts, "criterion");
+  if (t == LUA_TNIL) {
+    lua_pop(L, 1);
+    return SPL_SMOOTH_GCV;
+  }
+  name = t == LUA_TSTRING ? lua_tostring(L, -1) : NULL;  /* not a number's */
+  for (i = 0; name != NULL && names[i] != NULL; i++)
+    if (strcmp(name, names[i]) == 0) break;
+  if (name == NULL || names[i] == NULL)
+    lspl_argfail(L, who->opts, who->fname, "opts.criterion: unknown "
+                 "criterion %s (gcv or cv)", name != NULL
+                 ? lua_pushfstring(L, "'%s'", name) : luaL_typename(L, -1));
+  if (chosen != NULL)
+    lspl_argfail(L, who->opts, who->fname, "opts.criterion and opts.%s "
+                 "exclude each other (the criterion chooses lambda)", chosen);
+  lua_pop(L, 1);
+  return i == 0 ? SPL_SMOOTH_GCV : SPL_SMOOTH_CV;
+}
 
 
 static void read_smooth_opts (lua_State *L, const lspl_who *who, size_t n,
                               spl_smooth_opts *so) {
-  int lam, res;
+  static const char *const keys[] = {"lambda", "residual", "dof"};
+  static const spl_smooth_mode modes[] = {SPL_SMOOTH_LAMBDA,
+                                          SPL_SMOOTH_RESIDUAL, SPL_SMOOTH_DOF};
+  double *at[3];
+  const char *chosen = NULL;
+  int i;
   *so = spl_smooth_opts_default();
   if (lua_isnoneornil(L, who->opts)) return;
   /* opts.weights: n numbers (the core checks their values), kept on the
   ** stack */
   so->weights = lspl_opt_numbers(L, who, who->opts, "weights", n, "weights",
                                  " (one per point)");
-  lam = lspl_opt_number(L, who, who->opts, "lambda", &so->lambda);
-  res = lspl_opt_number(L, who, who->opts, "residual", &so->residual);
-  if (lam && res)
-    lspl_argfail(L, who->opts, who->fname, "opts.lambda and opts.residual "
-                 "exclude each other (give one, or neither for GCV)");
-  so->mode = lam ? SPL_SMOOTH_LAMBDA
-           : res ? SPL_SMOOTH_RESIDUAL : SPL_SMOOTH_GCV;
+  (void)lspl_opt_number(L, who, who->opts, "tie_tolerance",
+                        &so->tie_tolerance);
+  at[0] = &so->lambda;
+  at[1] = &so->residual;
+  at[2] = &so->dof;
+  for (i = 0; i < 3; i++) {  /* at most one of them chooses lambda */
+    if (!lspl_opt_number(L, who, who->opts, keys[i], at[i])) continue;
+    if (chosen != NULL)
+      lspl_argfail(L, who->opts, who->fname, "opts.%s and opts.%s exclude "
+                   "each other (give one, or neither for GCV)", chosen,
+                   keys[i]);
+    chosen = keys[i];
+    so->mode = modes[i];
+  }
+  i = (int)read_criterion(L, who, chosen);
+  if (chosen == NULL) so->mode = (spl_smooth_mode)i;
+}
+
+
+/* The name of what chose lambda, as s:smoothing() reports it. */
+static const char *criterion_name (spl_smooth_mode mode) {
+  switch (mode) {
+    case SPL_SMOOTH_LAMBDA: return "lambda";
+    case SPL_SMOOTH_RESIDUAL: return "residual";
+    case SPL_SMOOTH_DOF: return "dof";
+    case SPL_SMOOTH_CV: return "cv";
+    default: return "gcv";
+  }
 }
 
 
@@ -60,18 +115,21 @@ static int l_smooth (lua_State *L) {
   /* temporaries stay on the stack */
   lspl_read_opts(L, &who, n, d, &fo, lspl_smooth_keys);
   read_smooth_opts(L, &who, n, &so);
-  bytes = spl_smooth_scratch_size(n, d, &fo);
+  bytes = spl_smooth_scratch_size_for(n, d, &fo, &so);
   scratch = bytes ? lspl_scratch(L, bytes / sizeof(double)) : NULL;
   if (spl_smooth_solve(s, &fo, &so, scratch, bytes, &info, &st) != SPL_OK)
     return lspl_fit_error(L, &who, &st);
   spl_recipe(s, &recipe);  /* what it is now: a spline through its points */
   lspl_set_label(L, obj, &recipe);
   lua_getiuservalue(L, obj, LSPL_UV_BLOCK);  /* the report, with the block */
-  lua_createtable(L, 0, 4);
+  lua_createtable(L, 0, 6);
   set_number(L, "lambda", info.lambda);
   set_number(L, "gcv", info.gcv);
+  set_number(L, "cv", info.cv);
   set_number(L, "dof", info.dof);
   set_number(L, "residual", info.residual);
+  lua_pushstring(L, criterion_name(so.mode));
+  lua_setfield(L, -2, "criterion");
   lua_setiuservalue(L, -2, LSPL_CACHE_SMOOTHING);
   lua_settop(L, obj);
   luaL_setmetatable(L, SPLINE_T);
@@ -79,10 +137,12 @@ static int l_smooth (lua_State *L) {
 }
 
 
-/* s:smoothing() -> {lambda =, gcv =, dof =, residual =} for a spline made
-** by spline.smooth and not edited since, else nil. A copy each time. */
+/* s:smoothing() -> {lambda =, gcv =, cv =, dof =, residual =, criterion =}
+** for a spline made by spline.smooth and not edited since, else nil. A
+** copy each time. */
 static int m_smoothing (lua_State *L) {
-  static const char *const keys[] = {"lambda", "gcv", "dof", "residual"};
+  static const char *const keys[] = {"lambda", "gcv", "cv", "dof",
+                                     "residual", "criterion"};
   int i;
   tolspline(L, 1);
   lua_getiuservalue(L, 1, LSPL_UV_BLOCK);
@@ -90,8 +150,8 @@ static int m_smoothing (lua_State *L) {
     lua_pushnil(L);
     return 1;
   }
-  lua_createtable(L, 0, 4);
-  for (i = 0; i < 4; i++) {
+  lua_createtable(L, 0, 6);
+  for (i = 0; i < 6; i++) {
     lua_getfield(L, -2, keys[i]);
     lua_setfield(L, -2, keys[i]);
   }

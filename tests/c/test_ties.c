@@ -410,14 +410,14 @@ static void fit_says_smooth_takes_them (void **state) {
 }
 
 
-/* A placed spline: the pool's scratch size, and the block of 10 points
+/* A placed spline: the scratch for repeated knots, and the block of 10 points
 ** becomes one of 7. */
 static void placed_tied (void **state) {
-  const spl_fit_opts o = knots_opts(X);
+  const spl_fit_opts o = knots_opts(X), od = knots_opts(XD);
   const spl_smooth_opts so = mode_opts(SPL_SMOOTH_LAMBDA, 0.3, W);
   const size_t bytes = spl_size(NOBS, 1);
   const size_t small = spl_smooth_scratch_size(NOBS, 1, &o);
-  const size_t need = spl_smooth_pool_scratch_size(NOBS, 1, &o);
+  const size_t need = spl_smooth_scratch_size_for(NOBS, 1, &o, &so);
   double *mem = (double *)malloc(bytes), v, c;
   double *scratch = (double *)malloc(need);
   spl_smooth_info info;
@@ -425,11 +425,13 @@ static void placed_tied (void **state) {
   spl_status st;
   size_t j;
   (void)state;
-  assert_true(need > small);
+  assert_true(need > small);  /* and the same when knots cannot repeat */
+  assert_int_equal(spl_smooth_scratch_size_for(NRUN, 1, &od, &so),
+                   spl_smooth_scratch_size(NRUN, 1, &od));
   assert_int_equal(spl_place(mem, bytes, NOBS, 1, &p, &st), SPL_OK);
   memcpy(spl_points_buffer(p), Y, sizeof Y);
   assert_fails(spl_smooth_solve(p, &o, &so, scratch, small, &info, &st), st,
-               SPL_ESIZE, "spl_smooth_pool_scratch_size");
+               SPL_ESIZE, "spl_smooth_scratch_size_for");
   memcpy(spl_points_buffer(p), Y, sizeof Y);
   assert_int_equal(spl_smooth_solve(p, &o, &so, scratch, need, &info, &st),
                    SPL_OK);

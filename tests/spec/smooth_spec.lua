@@ -185,6 +185,114 @@ describe("spline.smooth", function()
   end)
 end)
 
+-- Measured data with repeated x (tests/data/, sources named there) and
+-- their 45-digit references (tests/tools/tied_smoothing.py).
+local TIED = require "tied_smooth"
+
+local function measured(file)
+  local x, y = {}, {}
+  for line in io.lines("tests/data/" .. file) do
+    local a, b = line:match("^([%d.]+),([-%d.]+)$")
+    if a then
+      x[#x + 1], y[#y + 1] = tonumber(a), tonumber(b)
+    end
+  end
+  return x, y
+end
+
+describe("spline.smooth of repeated knots", function()
+  local X = { 0, 1, 1, 2, 3, 3, 3, 4, 5, 6 }
+  local V = { 0.1, 1.0, 1.4, 0.5, 2.0, 2.2, 1.7, 1.1, 0.4, 0.9 }
+
+  it("equals the smoothing of the means with the summed weights", function()
+    local s = spline.smooth(V, { knots = X, lambda = 0.3 })
+    local p = spline.smooth({ 0.1, 1.2, 0.5, 5.9 / 3, 1.1, 0.4, 0.9 },
+                            { knots = { 0, 1, 2, 3, 4, 5, 6 }, lambda = 0.3,
+                              weights = { 1, 2, 1, 3, 1, 1, 1 } })
+    assert.are.equal(7, #s)
+    assert.are.same({ 0, 1, 2, 3, 4, 5, 6 }, s:knots())
+    for t = 0, 6, 0.25 do near(s:eval(t), p:eval(t), 1e-13) end
+    near(s:smoothing().dof, p:smoothing().dof, 1e-12)
+    -- the residual over every observation: the means' plus the spread
+    near(s:smoothing().residual, p:smoothing().residual + 0.08 + 0.38 / 3,
+         1e-12)
+    local r = 0
+    for i = 1, #X do r = r + (V[i] - s:eval(X[i])) ^ 2 end
+    near(s:smoothing().residual, r, 1e-12)
+    -- GCV over the 10 observations
+    local d = s:smoothing().dof
+    near(s:smoothing().gcv, 10 * r / (10 - d) ^ 2, 1e-12)
+  end)
+
+  it("pools knots within the tie tolerance", function()
+    local xn = { 0, 1, 1 + 1e-10, 2, 3, 3 + 1e-10, 3 + 2e-10, 4, 5, 6 }
+    assert.are.equal(10, #spline.smooth(V, { knots = xn, lambda = 0.3 }))
+    local s = spline.smooth(V, { knots = xn, lambda = 0.3,
+                                 tie_tolerance = 1e-9 })
+    local p = spline.smooth(V, { knots = X, lambda = 0.3 })
+    assert.are.same(p:knots(), s:knots())
+    for t = 0, 6, 0.5 do near(s:eval(t), p:eval(t), 1e-13) end
+  end)
+
+  it("meets a dof target, and reports its criterion", function()
+    for _, k in ipairs { 2.5, 4, 6.5 } do
+      local r = spline.smooth(V, { knots = X, dof = k }):smoothing()
+      near(r.dof, k, 1e-9)
+      assert.are.equal("dof", r.criterion)
+    end
+    local r = spline.smooth(V, { knots = X, dof = 7 }):smoothing()
+    assert.are.equal(0, r.lambda)
+    assert.are.equal("gcv", spline.smooth(V, { knots = X }):smoothing()
+                              .criterion)
+    assert.are.equal("lambda", spline.smooth(V, { knots = X, lambda = 1 })
+                                 :smoothing().criterion)
+  end)
+
+  it("takes CV as its criterion: leave-one-out over observations", function()
+    local s = spline.smooth(V, { knots = X, criterion = "cv" })
+    local r = s:smoothing()
+    assert.are.equal("cv", r.criterion)
+    -- CV is the sum of the residuals of the smoothings without each point
+    local cv = 0
+    for i = 1, #X do
+      local w = ones(#X)
+      w[i] = 0
+      local o = spline.smooth(V, { knots = X, lambda = r.lambda, weights = w })
+      cv = cv + (V[i] - o:eval(X[i])) ^ 2
+    end
+    near(r.cv / cv, 1, 1e-9)
+    for _, f in ipairs { 0.9, 1.1 } do  -- and a minimum
+      local o = spline.smooth(V, { knots = X, lambda = r.lambda * f })
+      assert.is_true(o:smoothing().cv >= r.cv)
+    end
+  end)
+
+  for name, c in pairs(TIED) do
+    it("smooths the " .. name .. " data as the 45-digit reference", function()
+      local x, y = measured(c.file)
+      assert.are.equal(c.n, #x)
+      local r = spline.smooth(y, { knots = x, lambda = c.lambda }):smoothing()
+      near(r.dof, c.dof, 1e-11)
+      near(r.gcv / c.gcv, 1, 1e-11)
+      near(r.cv / c.cv, 1, 1e-11)
+      near(r.residual / c.residual, 1, 1e-11)
+      local s = spline.smooth(y, { knots = x, dof = c.dof_target })
+      assert.are.equal(c.m, #s)
+      near(s:smoothing().dof, c.dof_target, 1e-9)
+      near(s:smoothing().lambda / c.dof_lambda, 1, 1e-8)
+      r = spline.smooth(y, { knots = x, criterion = "cv" }):smoothing()
+      assert.is_true(r.cv <= c.cv_min * (1 + 1e-10))
+      near(r.lambda / c.cv_lambda, 1, 2e-3)
+    end)
+  end
+
+  it("is refused by spline.fit, which says that smooth takes them", function()
+    fails_with("bad argument #2 to 'fit' (opts.knots: knots must be strictly "
+               .. "increasing: knot 3 (1) <= knot 2 (1) (spline.smooth takes "
+               .. "repeated knots))", spline.fit, V, { knots = X })
+  end)
+end)
+
 describe("bad input to spline.smooth", function()
   local PTS = trail(10, 0.1)
   local X = { 0, 1, 2, 3, 4, 5, 6, 7, 8, 9 }
@@ -196,17 +304,53 @@ describe("bad input to spline.smooth", function()
                { lamda = 1 })
     fails_with("unknown option 'weight' (did you mean 'weights'?)",
                spline.smooth, PTS, { weight = ones(10) })
-    fails_with("unknown option 'tangents' (known: ends, extrapolate, "
-               .. "knots, lambda, param, residual, weights)", spline.smooth,
-               PTS, { tangents = "pchip" })
-    fails_with("unknown option [1] (keys are names: ends, extrapolate, ",
+    fails_with("unknown option 'tangents' (known: criterion, dof, ends, "
+               .. "extrapolate, knots, lambda, param, residual, "
+               .. "tie_tolerance, weights)", spline.smooth, PTS,
+               { tangents = "pchip" })
+    fails_with("unknown option [1] (keys are names: criterion, dof, ends, ",
                spline.smooth, PTS, { 0.5 })
   end)
 
-  it("rejects knots that do not increase", function()
+  it("rejects knots that decrease", function()
     fails_with("bad argument #2 to 'smooth' (opts.knots: knots must be "
-               .. "strictly increasing: knot 4 (2) <= knot 3 (2))",
-               spline.smooth, Y, { knots = { 0, 1, 2, 2, 4, 5, 6, 7, 8, 9 } })
+               .. "nondecreasing: knot 4 (1.5) < knot 3 (2))",
+               spline.smooth, Y,
+               { knots = { 0, 1, 2, 1.5, 4, 5, 6, 7, 8, 9 } })
+  end)
+
+  it("rejects a bad dof, criterion or tie tolerance", function()
+    local x = { 0, 1, 1, 2, 3, 3, 4, 5, 6, 7 }
+    local K = { 0, 1, 2, 3, 4, 5, 6, 7, 8, 9 }
+    fails_with("bad argument #2 to 'smooth' (opts.dof must be above 2 and "
+               .. "at most 8, the distinct knots of nonzero weight (got 8.5))",
+               spline.smooth, Y, { knots = x, dof = 8.5 })
+    fails_with("opts.dof must be above 2 and at most 10", spline.smooth, Y,
+               { knots = K, dof = 2 })
+    fails_with("opts.dof must be a finite number >= 0 (got inf)",
+               spline.smooth, Y, { knots = K, dof = math.huge })
+    fails_with("opts.dof: number expected, got string", spline.smooth, Y,
+               { knots = K, dof = "5" })
+    fails_with("opts.lambda and opts.dof exclude each other", spline.smooth,
+               Y, { knots = K, dof = 5, lambda = 1 })
+    fails_with("opts.residual and opts.dof exclude each other",
+               spline.smooth, Y, { knots = K, dof = 5, residual = 1 })
+    fails_with("opts.criterion: unknown criterion 'aic' (gcv or cv)",
+               spline.smooth, Y, { knots = K, criterion = "aic" })
+    fails_with("opts.criterion: unknown criterion number (gcv or cv)",
+               spline.smooth, Y, { knots = K, criterion = 1 })
+    fails_with("opts.criterion and opts.dof exclude each other (the "
+               .. "criterion chooses lambda)", spline.smooth, Y,
+               { knots = K, criterion = "cv", dof = 4 })
+    fails_with("opts.criterion and opts.lambda exclude each other",
+               spline.smooth, Y, { knots = K, criterion = "gcv", lambda = 4 })
+    fails_with("opts.tie_tolerance must be a finite number >= 0 (got -1)",
+               spline.smooth, Y, { knots = x, tie_tolerance = -1 })
+    fails_with("opts.tie_tolerance must be a finite number >= 0 (got inf)",
+               spline.smooth, Y, { knots = K, tie_tolerance = math.huge })
+    fails_with("smoothing needs at least 3 distinct knots with a nonzero "
+               .. "weight (got 2)", spline.smooth, { 1, 2, 3, 4 },
+               { knots = { 0, 0, 1, 1 } })
   end)
 
   it("rejects bad weights", function()
