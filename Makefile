@@ -369,6 +369,8 @@ pictures: module
 	  --vary param=uniform,chord,centripetal --vary tangents=c2,pchip \
 	  --width 300 --height 190 --columns 3 -o ../../docs/img/compare.svg >/dev/null
 	rsvg-convert docs/img/compare.svg -o docs/img/compare.png
+	cd tests/data && $(LUA) ../../bin/spline plot mcycle.csv --knots-col times \
+	  --dof 12 -o ../../docs/img/smooth_mcycle.svg 2>/dev/null
 
 # ---------------------------------------------------------------- bench
 

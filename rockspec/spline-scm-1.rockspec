@@ -86,6 +86,7 @@ build = {
     ["spline.cli.main"] = "lua/spline/cli/main.lua",
     ["spline.cli.metrics"] = "lua/spline/cli/metrics.lua",
     ["spline.cli.report"] = "lua/spline/cli/report.lua",
+    ["spline.cli.smoothing"] = "lua/spline/cli/smoothing.lua",
   },
   install = {
     bin = { spline = "bin/spline" },  -- the command (docs/cli.md)

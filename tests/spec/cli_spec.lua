@@ -474,6 +474,80 @@ describe("bad data", function()
   end)
 end)
 
+describe("spline plot smoothing", function()
+  -- The data's markers (circles) and the report's lines of the one panel.
+  local function smoothed(argv)
+    local path = OUT .. "/smoothed.svg"
+    os.remove(path)
+    local _, err, rc = run(argv .. " -o " .. path)
+    assert.are.equal(0, rc, err)
+    local text = read(path)
+    local _, circles = text:gsub("<circle ", "")
+    return panels(text)[1], circles
+  end
+
+  it("smooths tied data by GCV, and draws data, curve and report",
+     function()
+    local p, circles = smoothed("plot tests/data/mcycle.csv --knots-col "
+                                .. "times --smooth")
+    local x, y = {}, {}
+    for line in io.lines("tests/data/mcycle.csv") do
+      local a, b = line:match("^([%d.]+),([-%d.]+)$")
+      if a then x[#x + 1], y[#y + 1] = tonumber(a), tonumber(b) end
+    end
+    local r = spline.smooth(y, { knots = x }):smoothing()
+    assert.are.equal(133, circles)  -- every reading, repeated times too
+    assert.are.equal(("smoothed: lambda %.4g (by GCV), dof %.4g")
+                     :format(r.lambda, r.dof), p[1])
+    assert.are.equal(("GCV %.4g, CV %.4g, residual %.4g; 133 points at 94 "
+                      .. "knots"):format(r.gcv, r.cv, r.residual), p[2])
+  end)
+
+  it("takes --cv, --dof and --lambda", function()
+    local p = smoothed("plot tests/data/cars.csv --knots-col speed --cv")
+    assert.is_truthy(p[1]:find("(by CV)", 1, true))
+    assert.is_truthy(p[2]:find("50 points at 19 knots", 1, true))
+    p = smoothed("plot tests/data/cars.csv --knots-col speed --dof 5")
+    assert.are.equal(" (for the dof), dof 5", p[1]:sub(-21))
+    p = smoothed("plot tests/data/cars.csv --knots-col speed --lambda 40")
+    assert.is_truthy(p[1]:find("^smoothed: lambda 40 %(given%)"))
+    local _, circles = smoothed("plot tests/data/points.csv --smooth")
+    assert.is_true(circles > 0)  -- 2-D points: smoothed as a curve
+  end)
+
+  it("refuses repeated knots to a fit, saying that --smooth takes them",
+     function()
+    local _, err, rc = run("plot tests/data/cars.csv --knots-col speed -o "
+                           .. OUT .. "/no.svg")
+    assert.are.equal(1, rc)
+    assert.are.equal("spline: tests/data/cars.csv:7:1: the knots must "
+                     .. "increase: 4 is not above 4 (line 6); --smooth takes "
+                     .. "repeated knots\n", err)
+  end)
+
+  it("names bad smoothing flags, exit status 2", function()
+    for _, case in ipairs {
+      { "--cv --dof 3", "--dof and --cv exclude each other: give one, or "
+                        .. "--smooth for GCV" },
+      { "--lambda 1 --dof 3", "--lambda and --dof exclude each other" },
+      { "--lambda x", "--lambda: expected a finite number, got 'x'" },
+      { "--dof inf", "--dof: expected a finite number, got 'inf'" },
+      { "--dof 1", "opts.dof must be above 2 and at most 19, the distinct "
+                   .. "knots of nonzero weight (got 1)" },
+      { "--lambda -1", "opts.lambda must be a finite number >= 0 (got -1)" },
+      { "--smooth --tangents pchip", "--tangents does not go with "
+                                     .. "smoothing, which makes the c2 spline" },
+    } do
+      local out, err, rc = run("plot tests/data/cars.csv --knots-col speed "
+                               .. case[1] .. " -o " .. OUT .. "/no.svg")
+      assert.are.equal("", out)
+      assert.are.equal(2, rc)
+      assert.is_truthy(err:find(case[2], 1, true),
+                       ("%q lacks %q"):format(err, case[2]))
+    end
+  end)
+end)
+
 describe("bad options", function()
   it("are named, with the closest flag or value, exit status 2", function()
     for _, case in ipairs {

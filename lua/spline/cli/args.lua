@@ -6,6 +6,7 @@
 local fail = require "spline.cli.fail"
 local fitopts = require "spline.cli.fitopts"
 local metrics = require "spline.cli.metrics"
+local smoothing = require "spline.cli.smoothing"
 
 local args = {}
 
@@ -120,6 +121,7 @@ local O = {
   help = { short = "h", examples = { "spline compare --help" },
     help = "Describe the command and every option." },
 }
+for k, o in pairs(smoothing.OPTIONS) do O[k] = o end
 args.OPTIONS = O
 
 local FIT = { "param", "ends", "tangents", "tension", "continuity", "bias",
@@ -141,7 +143,7 @@ args.COMMANDS = {
     usage = "spline plot DATA [fit options] [-o OUT]",
     summary = "Draw one fit: the curve, its points, knots and tangents.",
     example = "spline plot points.csv --param centripetal --ends notaknot -o curve.png",
-    options = concat(FIT, DATA, { "output", "watch" }, SHEET) },
+    options = concat(FIT, smoothing.KEYS, DATA, { "output", "watch" }, SHEET) },
   { name = "compare", operand = "DATA",
     usage = "spline compare DATA --vary KEY=V1,V2,... [--vary ...] [-o OUT] [--sort METRIC]",
     summary = "Fit every combination of the varied options and draw them as "

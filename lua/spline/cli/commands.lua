@@ -10,6 +10,7 @@ local data = require "spline.cli.data"
 local fitopts = require "spline.cli.fitopts"
 local metrics = require "spline.cli.metrics"
 local report = require "spline.cli.report"
+local smoothing = require "spline.cli.smoothing"
 
 local commands = {}
 
@@ -146,7 +147,8 @@ local function table_out(r, variants)
 end
 
 local function read_data(r)
-  return data.read(r.operand, { cols = r.cols, knots_col = r.knots_col })
+  return data.read(r.operand, { cols = r.cols, knots_col = r.knots_col,
+                                ties = smoothing.wanted(r) })
 end
 
 -- Data a picture can show: 1, 2 or 3 coordinates.
@@ -173,6 +175,11 @@ end
 --- spline plot DATA
 function commands.plot(r)
   local d = drawable(read_data(r))
+  if smoothing.wanted(r) then
+    write_picture(r.output or default_output(r, ".svg"), smoothing.sheet(
+      r, d, data_opts(fitopts.build(r.fit, d.dim), d), describe(d)))
+    return { r.operand }
+  end
   local s = fit(d, data_opts(fitopts.build(r.fit, d.dim), d))
   local label = fixed_label(r)
   local v = { name = label ~= "" and label or "defaults", s = s, m = metrics.of(s) }

@@ -173,7 +173,8 @@ end
 --- The points of a data text: { name, points (numbers for d = 1, else
 -- arrays), dim, knots (or nil), names (the chosen columns' names), where
 -- (for point i: { line, column of each coordinate }) }. opts.cols: a
--- list of column names or numbers; opts.knots_col: one.
+-- list of column names or numbers; opts.knots_col: one; opts.ties: the
+-- knots may repeat (for smoothing).
 function data.parse(name, text, opts)
   opts = opts or {}
   local t
@@ -204,10 +205,13 @@ function data.parse(name, text, opts)
         fail.data("%s:%d:%d: '%s' %s", name, r.line, r.cols[kcol],
                   r.fields[kcol], why)
       end
-      if i > 1 and not (v > knots[i - 1]) then
+      if i > 1 and not (v > knots[i - 1] or opts.ties and v == knots[i - 1])
+      then
         fail.data("%s:%d:%d: the knots must increase: %s is not above %s "
-                  .. "(line %d)", name, r.line, r.cols[kcol], r.fields[kcol],
-                  t.rows[i - 1].fields[kcol], t.rows[i - 1].line)
+                  .. "(line %d)%s", name, r.line, r.cols[kcol], r.fields[kcol],
+                  t.rows[i - 1].fields[kcol], t.rows[i - 1].line,
+                  v == knots[i - 1] and "; --smooth takes repeated knots"
+                  or "")
       end
       knots[i] = v
     end

@@ -67,7 +67,7 @@ local function prepare(spec)
         error(("svg: a curve of dimension %d cannot be drawn (1, 2 or 3)")
               :format(d), 3)
       end
-      c.view = d == 1 and graph.of(c.spline) or c.spline
+      c.view = c.view or d == 1 and graph.of(c.spline) or c.spline
       if dim and dim ~= math.max(d, 2) then
         error("svg: every curve of a sheet needs the same dimension", 3)
       end
@@ -233,7 +233,8 @@ end
 --- The SVG text of a sheet (module header). spec: panels (each with
 -- title, a string or lines; curves, each with spline, color, label,
 -- width, points (true, or a colour), arrows (true, or how many at most),
--- knots (true: a strip of ticks)); title; columns; width and height of a
+-- knots (true: a strip of ticks), view (what is drawn instead of the
+-- spline: bounds, flatten, points, tangents, as a spline's)); title; columns; width and height of a
 -- panel's plot area (for 3-D, of each projection); aspect ("equal" or
 -- "free"; default: free for 1-D, equal otherwise); axes (default true);
 -- names (the axes' names, default x, y, z).
