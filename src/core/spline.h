@@ -673,7 +673,7 @@ typedef struct spl_smooth_info {
                        unweighted; NaN (0 / 0) where the spline
                        interpolates to working precision: lambda = 0, or
                        below about 1e-12 w h^3 (the smallest weight and
-                       segment) */
+                       segment), unless knots repeat */
   double dof;       /* the effective degrees of freedom, tr A: the
                        distinct knots of nonzero weight at lambda = 0, 2
                        (periodic 1) in the limit */
