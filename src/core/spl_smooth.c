@@ -1085,11 +1085,15 @@ static spl_code pool_runs (smoother *S, double tol, double *pool,
 
 
 /* The block becomes that of the distinct knots: their knots and smoothed
-** points moved to where a block of S->n points keeps them. */
+** points moved to where a block of S->n points keeps them, which is the
+** first spl_size(S->n, d) bytes of it. A placed block is then that size
+** (what spl_copy copies and spl_attach checks); one made by spl_smooth
+** keeps the size it was allocated with until moved (shrink_block). */
 static void keep_distinct (spl_spline *s, const smoother *S) {
   memmove(SPL__KNOTS(s), S->T, S->n * sizeof(double));
   s->n = S->n;
   memmove(SPL__POINTS(s), S->P, S->n * S->d * sizeof(double));
+  if (s->alloc == NULL) s->bytes = spl_size(s->n, s->d);
 }
 
 
@@ -1158,6 +1162,24 @@ spl_code spl_smooth_solve (spl_spline *s, const spl_fit_opts *opts,
 }
 
 
+/* A block that smoothing shrank to its distinct knots, moved into one of
+** its own size through its hook, so that its size matches its shape. */
+static spl_code shrink_block (spl_spline **out, spl_status *st) {
+  spl_spline *s = *out, *c;
+  const size_t bytes = spl_size(s->n, s->d);
+  if (s->bytes == bytes) return SPL_OK;
+  if ((c = (spl_spline *)s->alloc(s->ud, NULL, 0, bytes)) == NULL)
+    return spl__fail(st, SPL_ENOMEM, spl__at(SPL_FIELD_NONE, SPL_ITEM_NONE, 0),
+                     NULL, "out of memory: %zu bytes for the smoothing of "
+                     "%zu distinct knots", bytes, s->n);
+  memcpy(c, s, bytes);
+  c->bytes = bytes;
+  spl_free(s);
+  *out = c;
+  return SPL_OK;
+}
+
+
 spl_code spl_smooth (const double *points, size_t n, size_t d,
                      const spl_fit_opts *opts, const spl_smooth_opts *sopts,
                      spl_alloc_fn alloc, void *ud, spl_spline **out,
@@ -1176,8 +1198,9 @@ spl_code spl_smooth (const double *points, size_t n, size_t d,
   else
     rc = spl_smooth_solve(s, opts, sopts, scratch, extra, info, st);
   if (scratch != NULL) s->alloc(s->ud, scratch, extra, 0);
+  if (rc == SPL_OK) rc = shrink_block(out, st);
   if (rc != SPL_OK) {
-    spl_free(s);
+    spl_free(*out);
     *out = NULL;
   }
   return rc;

@@ -1,9 +1,11 @@
 /*
 ** smooth_helpers.h -- what the smoothing suites share: smooth or fail the
-** test, and a smoothing that must fail.
+** test, a smoothing that must fail, and a counting allocator hook.
 */
 #ifndef SMOOTH_HELPERS_H
 #define SMOOTH_HELPERS_H
+
+#include <stdlib.h>
 
 #include "helpers.h"
 
@@ -34,6 +36,31 @@ static inline void smooth_fails (const double *p, size_t n,
                want, part);
   assert_int_equal(st.field, field);
   assert_null(s);
+}
+
+/* An allocator hook that counts its calls, the blocks and bytes alive
+** (freed by the size they were allocated with) and fails the fail_at-th
+** call. */
+typedef struct counter {
+  int calls, live, fail_at;
+  size_t bytes;
+} counter;
+
+static inline void *count_alloc (void *ud, void *ptr, size_t osize,
+                                 size_t nsize) {
+  counter *c = (counter *)ud;
+  if (nsize == 0) {
+    if (ptr != NULL) {
+      c->live--;
+      c->bytes -= osize;
+    }
+    free(ptr);
+    return NULL;
+  }
+  if (++c->calls == c->fail_at) return NULL;
+  c->live++;
+  c->bytes += nsize;
+  return realloc(ptr, nsize);
 }
 
 #endif

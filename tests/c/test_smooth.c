@@ -444,9 +444,6 @@ static void recipe_and_placement (void **state) {
 
 
 /* An allocator that counts, and fails the n-th allocation. */
-typedef struct counter {
-  int calls, live, fail_at;
-} counter;
 
 /* The smoother works in powers of 2 of the domain, the weights and the
 ** coordinates; below the normal range (a domain of 1e-310, weights of
@@ -498,20 +495,6 @@ static void subnormal_domain_weights_and_points (void **state) {
   spl_free(s1);
   spl_free(s2);
   spl_free(s3);
-}
-
-
-static void *count_alloc (void *ud, void *ptr, size_t osize, size_t nsize) {
-  counter *c = (counter *)ud;
-  (void)osize;
-  if (nsize == 0) {
-    if (ptr != NULL) c->live--;
-    free(ptr);
-    return NULL;
-  }
-  if (++c->calls == c->fail_at) return NULL;
-  c->live++;
-  return realloc(ptr, nsize);
 }
 
 

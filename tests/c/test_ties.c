@@ -418,7 +418,7 @@ static void placed_tied (void **state) {
   const size_t bytes = spl_size(NOBS, 1);
   const size_t small = spl_smooth_scratch_size(NOBS, 1, &o);
   const size_t need = spl_smooth_scratch_size_for(NOBS, 1, &o, &so);
-  double *mem = (double *)malloc(bytes), v, c;
+  double *mem = (double *)malloc(bytes), v, c, c0;
   double *scratch = (double *)malloc(need);
   spl_smooth_info info;
   spl_spline *p = NULL, *s;
@@ -443,9 +443,49 @@ static void placed_tied (void **state) {
     assert_true(*eval_ok(p, XD[j] + 0.25, 1, &v)
                 == *eval_ok(s, XD[j] + 0.25, 1, &c));
   }
+  {  /* a block of its shape: copied and attached as any other */
+    const size_t small_bytes = spl_size(NRUN, 1);
+    double *copy = (double *)malloc(small_bytes);
+    spl_spline *cp = NULL, *a = NULL;
+    assert_int_equal(spl_copy(p, copy, small_bytes, &cp, &st), SPL_OK);
+    assert_int_equal(spl_attach(copy, small_bytes, &a, &st), SPL_OK);
+    assert_true(*eval_ok(a, 2.5, 0, &v) == *eval_ok(s, 2.5, 0, &c0));
+    assert_int_equal(spl_copy(s, copy, small_bytes, &cp, &st), SPL_OK);
+    assert_int_equal(spl_attach(copy, small_bytes, &a, &st), SPL_OK);
+    free(copy);
+  }
   spl_free(s);
   free(scratch);
   free(mem);
+}
+
+
+/* spl_smooth of tied data: two allocations and the block moved into one
+** of its shape (three), none left but the result; each failing frees all. */
+static void memory_of_tied_smoothing (void **state) {
+  const spl_fit_opts o = knots_opts(X);
+  const spl_smooth_opts so = mode_opts(SPL_SMOOTH_LAMBDA, 0.3, NULL);
+  counter k;
+  spl_spline *s = NULL;
+  spl_status st;
+  int fail;
+  (void)state;
+  memset(&k, 0, sizeof k);
+  assert_int_equal(spl_smooth(Y, NOBS, 1, &o, &so, count_alloc, &k, &s, NULL,
+                              &st), SPL_OK);
+  assert_int_equal(k.calls, 3);
+  assert_int_equal(k.live, 1);
+  assert_int_equal(k.bytes, spl_size(NRUN, 1));
+  spl_free(s);
+  assert_int_equal(k.live, 0);
+  for (fail = 1; fail <= 3; fail++) {
+    memset(&k, 0, sizeof k);
+    k.fail_at = fail;
+    assert_fails(spl_smooth(Y, NOBS, 1, &o, &so, count_alloc, &k, &s, NULL,
+                            &st), st, SPL_ENOMEM, "out of memory");
+    assert_null(s);
+    assert_int_equal(k.live, 0);
+  }
 }
 
 
@@ -534,6 +574,7 @@ int main (void) {
     cmocka_unit_test(tie_tolerance),
     cmocka_unit_test(fit_says_smooth_takes_them),
     cmocka_unit_test(placed_tied),
+    cmocka_unit_test(memory_of_tied_smoothing),
     cmocka_unit_test(bad_tied_input),
     cmocka_unit_test(measured_data_against_45_digits),
   };
