@@ -490,6 +490,47 @@ static void report_ref (const char *name, double ours, double ref,
 }
 
 
+/* Smoothing the 1-D data at the knots x with so (allocating). */
+static double ours_smooth_with (const data *D, const double *x,
+                                const spl_smooth_opts *so) {
+  spl_fit_opts o = spl_fit_opts_default();
+  spl_spline *s;
+  double t;
+  o.param = SPL_PARAM_KNOTS;
+  o.knots = x;
+  t = now();
+  if (spl_smooth(D->y, D->n, 1, &o, so, NULL, NULL, &s, NULL, NULL) != SPL_OK)
+    exit(4);
+  sink = spl_tangents_out(s)[spl_count(s) / 2];
+  spl_free(s);
+  return now() - t;
+}
+
+
+/* Repeated knots (each knot twice: 1e6 observations at 5e5 knots) by GCV,
+** the dof search and CV, each against GCV on the 1e6 distinct knots. */
+static void bench_ties (const data *D) {
+  spl_smooth_opts so = spl_smooth_opts_default();
+  double *tied = malloc(D->n * sizeof(double)), ours, ref;
+  size_t i;
+  if (tied == NULL) { fprintf(stderr, "oom\n"); exit(1); }
+  for (i = 0; i < D->n; i++) tied[i] = D->x[i - i % 2];
+  BEST(ref, ours_smooth_with(D, D->x, &so));
+  BEST(ours, ours_smooth_with(D, tied, &so));
+  report_ref("smooth_1e6_tied_gcv_vs_gcv", ours, ref, D->n);
+  so.mode = SPL_SMOOTH_DOF;
+  so.dof = 2000.0;
+  BEST(ours, ours_smooth_with(D, D->x, &so));
+  report_ref("smooth_1e6_dof_vs_gcv", ours, ref, D->n);
+  BEST(ours, ours_smooth_with(D, tied, &so));
+  report_ref("smooth_1e6_tied_dof_vs_gcv", ours, ref, D->n);
+  so.mode = SPL_SMOOTH_CV;
+  BEST(ours, ours_smooth_with(D, D->x, &so));
+  report_ref("smooth_1e6_cv_vs_gcv", ours, ref, D->n);
+  free(tied);
+}
+
+
 static void bench_smoothing (void) {
   data D;
   spl_fit_opts o = spl_fit_opts_default();
@@ -514,6 +555,7 @@ static void bench_smoothing (void) {
   report_ref("smooth_1e6_lambda_warm", ours, ref, D.n);
   BEST(ours, ours_smooth(&D, SPL_SMOOTH_GCV, mem, bytes, scratch, extra));
   report_ref("smooth_1e6_gcv_warm", ours, ref, D.n);
+  bench_ties(&D);
   printf("bench: smoothing memory: the block and %.1f bytes per point of "
          "scratch (d = 1, open)\n", (double)extra / (double)D.n);
   free(mem);
