@@ -119,6 +119,32 @@ static void tied_equals_pooled (void **state) {
 }
 
 
+/* A run whose every weight is 0 is a knot only, as a point of weight 0. */
+static void weightless_run_is_a_knot (void **state) {
+  double w[NOBS], yp[NRUN], wp[NRUN];
+  const spl_fit_opts o = knots_opts(X), op = knots_opts(XD);
+  const spl_smooth_opts so = mode_opts(SPL_SMOOTH_LAMBDA, 0.3, w);
+  const spl_smooth_opts sp = mode_opts(SPL_SMOOTH_LAMBDA, 0.3, wp);
+  spl_smooth_info a, b;
+  spl_spline *s, *t;
+  size_t j;
+  (void)state;
+  memcpy(w, W, sizeof w);
+  w[4] = w[5] = w[6] = 0.0;  /* the run of 3 at knot 3 */
+  pool_by_hand(Y, w, yp, wp);
+  yp[3] = 0.0;  /* 0 / 0 by hand: any value, it weighs nothing */
+  s = smooth_ok(Y, NOBS, 1, &o, &so, &a);
+  t = smooth_ok(yp, NRUN, 1, &op, &sp, &b);
+  assert_int_equal(spl_count(s), NRUN);
+  for (j = 0; j < NRUN; j++)
+    assert_near(spl_points(s)[j], spl_points(t)[j], 1e-13);
+  assert_near(a.dof, b.dof, 1e-12);
+  assert_near(a.residual, rss_of(s, X, Y, w, NOBS, 1), 1e-12);
+  spl_free(s);
+  spl_free(t);
+}
+
+
 /* Two coordinates and a closed curve: the same. */
 static void tied_vector_and_closed (void **state) {
   const double x[8] = {0, 1, 1, 2, 3, 3, 4, 5};
@@ -565,6 +591,7 @@ static void measured_data_against_45_digits (void **state) {
 int main (void) {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(tied_equals_pooled),
+    cmocka_unit_test(weightless_run_is_a_knot),
     cmocka_unit_test(tied_vector_and_closed),
     cmocka_unit_test(tied_minimises_the_full_objective),
     cmocka_unit_test(gcv_and_cv_over_observations),
