@@ -508,25 +508,34 @@ static double ours_smooth_with (const data *D, const double *x,
 
 
 /* Repeated knots (each knot twice: 1e6 observations at 5e5 knots) by GCV,
-** the dof search and CV, each against GCV on the 1e6 distinct knots. */
+** the dof search and CV, each against GCV on the 1e6 distinct knots, the
+** two runs alternating (best of RUNS each) so that a change of load on a
+** shared machine falls on both. */
+static void tie_pair (const char *name, const data *D, const double *x,
+                      const spl_smooth_opts *so) {
+  const spl_smooth_opts gcv = spl_smooth_opts_default();
+  double ours = 1e30, ref = 1e30;
+  int r;
+  for (r = 0; r < RUNS; r++) {
+    ref = fmin(ref, ours_smooth_with(D, D->x, &gcv));
+    ours = fmin(ours, ours_smooth_with(D, x, so));
+  }
+  report_ref(name, ours, ref, D->n);
+}
+
 static void bench_ties (const data *D) {
   spl_smooth_opts so = spl_smooth_opts_default();
-  double *tied = malloc(D->n * sizeof(double)), ours, ref;
+  double *tied = malloc(D->n * sizeof(double));
   size_t i;
   if (tied == NULL) { fprintf(stderr, "oom\n"); exit(1); }
   for (i = 0; i < D->n; i++) tied[i] = D->x[i - i % 2];
-  BEST(ref, ours_smooth_with(D, D->x, &so));
-  BEST(ours, ours_smooth_with(D, tied, &so));
-  report_ref("smooth_1e6_tied_gcv_vs_gcv", ours, ref, D->n);
+  tie_pair("smooth_1e6_tied_gcv_vs_gcv", D, tied, &so);
   so.mode = SPL_SMOOTH_DOF;
   so.dof = 2000.0;
-  BEST(ours, ours_smooth_with(D, D->x, &so));
-  report_ref("smooth_1e6_dof_vs_gcv", ours, ref, D->n);
-  BEST(ours, ours_smooth_with(D, tied, &so));
-  report_ref("smooth_1e6_tied_dof_vs_gcv", ours, ref, D->n);
+  tie_pair("smooth_1e6_dof_vs_gcv", D, D->x, &so);
+  tie_pair("smooth_1e6_tied_dof_vs_gcv", D, tied, &so);
   so.mode = SPL_SMOOTH_CV;
-  BEST(ours, ours_smooth_with(D, D->x, &so));
-  report_ref("smooth_1e6_cv_vs_gcv", ours, ref, D->n);
+  tie_pair("smooth_1e6_cv_vs_gcv", D, D->x, &so);
   free(tied);
 }
 
