@@ -65,7 +65,7 @@ CORE_OBJ = $(CORE_SRC:src/core/%.c=$(B)/obj/%.o)
 CORE_HDR = $(wildcard src/core/*.h)
 C_TESTS = rot scipy identities eval errors memory blend rules edit index numbers \
           threads big geometry attach semantics null energy length bvh frames \
-          tess paths smooth surface bezier
+          tess paths smooth surface bezier ties
 C_TEST_BIN = $(C_TESTS:%=$(B)/test_%)
 
 .PHONY: all lib module test check env test-c test-lua test-rock demo run-demo \
@@ -121,7 +121,7 @@ $(B)/lib$(LUALIB).so: $(LUA_OBJ) $(B)/libspline.so
 	$(CC) $(LIBFLAG) -Wl,-soname,lib$(LUALIB).so.0 $(LUA_OBJ) -L$(B) \
 	  -l:libspline.so -lm -o $@
 
-$(B)/test_%: tests/c/test_%.c tests/c/helpers.h tests/c/scipy_ref.h tests/c/scipy_rules.h tests/c/scipy_geom.h tests/c/scipy_smooth.h tests/c/scipy_rot.h $(B)/libspline.a
+$(B)/test_%: tests/c/test_%.c tests/c/helpers.h tests/c/scipy_ref.h tests/c/scipy_rules.h tests/c/scipy_geom.h tests/c/scipy_smooth.h tests/c/scipy_rot.h tests/c/tied_smooth.h tests/c/smooth_helpers.h $(B)/libspline.a
 	$(CC) $(ALL_CFLAGS) -Isrc/core $< $(B)/libspline.a -lcmocka -lm -lpthread -o $@
 
 # The module under a failing allocator, in a C host (tests/c/test_lua_oom.c).
@@ -414,6 +414,8 @@ pictures: module
 	  --vary param=uniform,chord,centripetal --vary tangents=c2,pchip \
 	  --width 300 --height 190 --columns 3 -o ../../docs/img/compare.svg >/dev/null
 	rsvg-convert docs/img/compare.svg -o docs/img/compare.png
+	cd tests/data && $(LUA) ../../bin/spline plot mcycle.csv --knots-col times \
+	  --dof 12 -o ../../docs/img/smooth_mcycle.svg 2>/dev/null
 
 # ---------------------------------------------------------------- bench
 

@@ -53,7 +53,9 @@ build = {
         "src/core/spl_kinds.c",
         "src/core/spl_knots.c",
         "src/core/spl_length.c",
+        "src/core/spl_minimize.c",
         "src/core/spl_poly.c",
+        "src/core/spl_pool.c",
         "src/core/spl_ribbon.c",
         "src/core/spl_rules.c",
         "src/core/spl_segment.c",
@@ -100,6 +102,7 @@ build = {
     ["spline.cli.metrics"] = "lua/spline/cli/metrics.lua",
     ["spline.cli.report"] = "lua/spline/cli/report.lua",
     ["spline.cli.tiled"] = "lua/spline/cli/tiled.lua",
+    ["spline.cli.smoothing"] = "lua/spline/cli/smoothing.lua",
   },
   install = {
     bin = { spline = "bin/spline" },  -- the command (docs/cli.md)

@@ -341,7 +341,8 @@ static const char *const fit_keys[] = {"_names", "param", "knots", "ends",
                                        "continuity", "bias", NULL};
 static const char *const smooth_keys[] = {"_names", "param", "knots", "ends",
                                           "extrapolate", "weights", "lambda",
-                                          "residual", NULL};
+                                          "residual", "dof", "criterion",
+                                          "tie_tolerance", NULL};
 const char *const *const lspl_fit_keys = fit_keys;
 const char *const *const lspl_smooth_keys = smooth_keys;
 
@@ -403,6 +404,8 @@ static const char *input_name (lua_State *L, const lspl_who *who,
       break;
     case SPL_FIELD_LAMBDA: *key = "lambda"; break;
     case SPL_FIELD_RESIDUAL: *key = "residual"; break;
+    case SPL_FIELD_DOF: *key = "dof"; break;
+    case SPL_FIELD_TIE_TOLERANCE: *key = "tie_tolerance"; break;
     default: *key = "points"; *arg = who->points; return NULL;
   }
   return lua_pushfstring(L, "opts.%s", *key);
