@@ -106,7 +106,10 @@ static const char *const field_names[] = {
   [SPL_FIELD_ROLL] = "roll", [SPL_FIELD_FRAMES] = "closed",
   [SPL_FIELD_WIDTH] = "width", [SPL_FIELD_TOLERANCE] = "tolerance",
   [SPL_FIELD_COUNT] = "m", [SPL_FIELD_WEIGHTS] = "weights",
-  [SPL_FIELD_LAMBDA] = "lambda", [SPL_FIELD_RESIDUAL] = "residual"
+  [SPL_FIELD_LAMBDA] = "lambda", [SPL_FIELD_RESIDUAL] = "residual",
+  [SPL_FIELD_TIMES] = "times", [SPL_FIELD_ROTATIONS] = "quats",
+  [SPL_FIELD_SEQUENCE] = "sequence", [SPL_FIELD_METHOD] = "method",
+  [SPL_FIELD_DOF] = "dof", [SPL_FIELD_TIE_TOLERANCE] = "tie_tolerance"
 };
 #define NAME_IN(list, i) \
   ((size_t)(i) < sizeof list / sizeof list[0] ? list[i] : NULL)
