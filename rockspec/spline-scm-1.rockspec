@@ -51,6 +51,7 @@ build = {
         "src/core/spl_length.c",
         "src/core/spl_poly.c",
         "src/core/spl_ribbon.c",
+        "src/core/spl_sweep.c",
         "src/core/spl_rules.c",
         "src/core/spl_segment.c",
         "src/core/spl_smooth.c",

@@ -106,7 +106,11 @@ typedef enum spl_field {
   SPL_FIELD_COUNT,        /* a number of samples m                            */
   SPL_FIELD_WEIGHTS,      /* smoothing: the weights (item: a point)           */
   SPL_FIELD_LAMBDA,       /* smoothing: lambda, or the mode choosing it       */
-  SPL_FIELD_RESIDUAL      /* smoothing: the residual target                   */
+  SPL_FIELD_RESIDUAL,     /* smoothing: the residual target                   */
+  SPL_FIELD_PROFILE,      /* a sweep's profile (item: a point)                */
+  SPL_FIELD_SCALE,        /* a sweep's scale (item: a ring)                   */
+  SPL_FIELD_TWIST,        /* a sweep's twist                                  */
+  SPL_FIELD_CAPS          /* a sweep's caps                                   */
 } spl_field;
 
 /* What spl_status.index counts. */
@@ -895,6 +899,121 @@ SPL_API spl_code spl_ribbon (const spl_spline *s, const double *cum,
                              const spl_frame_opts *o, double *ts,
                              double *left, double *right, size_t cap,
                              size_t *count, spl_status *st);
+
+/* ------------------------------------------------------------------------
+** Sweeps: meshes along a path (d = 2 or 3). A profile is np 2-D points
+** {x, y} in the frame at each point of the path: x to the right of travel
+** (T x N, the binormal B), y up (N, the frame's normal); a vertex is
+** P + scale (x B + y N). A 2-D path sweeps the profile's x into a strip in
+** its plane (x = -w/2 is spl_ribbon's left edge); its normals are +-z.
+** The rings: the path flattened to tol (spl_flatten's subdivision),
+** halved further until the profile's reach r (the largest |p| times the
+** largest scale) bent with the path stays within tol (path's departure +
+** 2 r sin^2(a/4) <= tol, a the tangent's and the frame's turn over a
+** piece), until a twisted profile edge e (the longest) stays within tol
+** (e dphi / 4 <= tol, dphi the frame's turn about the tangent: twist,
+** roll, up, closing counted at its bound pi over the loop), and until a
+** varying scale is linear to tol. docs/math.md, "Sweeps".
+** u is the arc length from the range's start, v the length along the
+** unscaled profile; normals are smooth per vertex (across the profile from
+** its shape, along the path from the neighbouring rings), split where the
+** profile repeats a point, or at every profile point with hard. Triangles
+** are counter-clockwise seen from outside: the side a closed profile given
+** counter-clockwise (seen looking along the path) faces. On a closed path
+** whose frames close the last ring is the first, bit for bit, but for u.
+** Sizes first (spl_sweep_size), then spl_sweep into caller memory. No
+** allocation; the spline is only read.
+** ---------------------------------------------------------------------- */
+
+typedef enum spl_profile_closing {
+  SPL_PROFILE_AUTO = 0,  /* closed when the last point equals the first */
+  SPL_PROFILE_OPEN,
+  SPL_PROFILE_CLOSED     /* the first point repeats at the end (a seam)  */
+} spl_profile_closing;
+
+typedef enum spl_caps {
+  SPL_CAPS_AUTO = 0,     /* caps on a closed profile swept along an open
+                            path (or a range of a closed one), d = 3      */
+  SPL_CAPS_NO,
+  SPL_CAPS_YES           /* SPL_EARG for an open profile or a 2-D path    */
+} spl_caps;
+
+typedef struct spl_sweep_opts {
+  spl_frame_opts frames;     /* as spl_frames; angles: one per ring         */
+  spl_profile_closing closed_profile;
+  spl_caps caps;             /* fan on a convex profile, ear clipping else  */
+  int hard;                  /* split the normals at every profile point    */
+  int uv_normalised;         /* u and v both in [0, 1]                      */
+  const double *range;       /* NULL, or {l0, l1}: arc lengths from the
+                                path's start, 0 <= l0 < l1 <= L: a clip     */
+  double scale;              /* a constant factor; 0 (zeroed) means 1       */
+  const spl_spline *scale_by;/* NULL, or a 1-D spline of the arc length
+                                from the path's start (its domain covering
+                                the range): a factor >= 0                   */
+  const double *scales;      /* NULL, or one factor >= 0 per ring (the
+                                rings spl_sweep_rings gives): what a caller
+                                computed at the rings. The rings are placed
+                                without them                                */
+  double twist;              /* radians per unit of arc length from the
+                                path's start, right-handed about T (as
+                                roll); d = 3                                */
+} spl_sweep_opts;
+
+/* Zeroed options with scale 1. */
+SPL_API spl_sweep_opts spl_sweep_opts_default (void);
+
+typedef struct spl_sweep_sizes {
+  size_t rings;              /* rings along the path                        */
+  size_t ring_vertices;      /* vertices per ring                           */
+  size_t vertices;           /* rings * ring_vertices + both caps'          */
+  size_t triangles;          /* indices = 3 * triangles                     */
+} spl_sweep_sizes;
+
+/* Where spl_sweep writes: any pointer may be NULL (not written) but
+** ring_t and ring_l. Doubles: positions[vertices * d], normals[vertices
+** * 3], uvs[vertices * 2]. Floats (vertex buffers, as spl_eval_many_float):
+** vertex i's position (d floats) at floats[i * stride + position_at], its
+** normal (3) at + normal_at, its uv (2) at + uv_at; an offset of
+** SPL_NO_COORD skips that attribute; the other floats are not touched.
+** indices[3 * triangles] (32-bit). ring_t[rings], ring_l[rings]: each
+** ring's t and its arc length from the path's start. Vertices: ring i's
+** vertex j at i * ring_vertices + j; then the first cap's, the last's. */
+typedef struct spl_mesh {
+  double *positions, *normals, *uvs;
+  float *floats;
+  size_t stride, position_at, normal_at, uv_at;
+  unsigned int *indices;
+  double *ring_t, *ring_l;
+} spl_mesh;
+
+/* The sizes of the sweep of profile[np * 2] along s within tol. cum from
+** spl_length_table. @return SPL_OK, SPL_EARG (np < 2, tol, d not 2 or 3,
+** options), SPL_ENONFINITE (a profile point), SPL_EDOMAIN (range),
+** SPL_ESIZE (more than 2^32 - 1 vertices) */
+SPL_API spl_code spl_sweep_size (const spl_spline *s, const double *cum,
+                                 const double *profile, size_t np,
+                                 double tol, const spl_sweep_opts *o,
+                                 spl_sweep_sizes *sizes, spl_status *st);
+
+/* The rings alone: their t into ts[cap] and arc lengths into ls[cap]
+** (either may be NULL); *count is how many (cap = 0 first to learn it).
+** What a caller needs to compute o->scales or frames.angles at them.
+** @return as spl_sweep_size */
+SPL_API spl_code spl_sweep_rings (const spl_spline *s, const double *cum,
+                                  const double *profile, size_t np,
+                                  double tol, const spl_sweep_opts *o,
+                                  double *ts, double *ls, size_t cap,
+                                  size_t *count, spl_status *st);
+
+/* The mesh into out, whose arrays hold room (from spl_sweep_size with the
+** same arguments). @return as spl_sweep_size; SPL_ESIZE when room is
+** smaller than the sweep, or a stride below the attributes it holds;
+** SPL_EARG (SPL_FIELD_SCALE) for a scale below 0 or not finite */
+SPL_API spl_code spl_sweep (const spl_spline *s, const double *cum,
+                            const double *profile, size_t np, double tol,
+                            const spl_sweep_opts *o,
+                            const spl_sweep_sizes *room,
+                            const spl_mesh *out, spl_status *st);
 
 #ifdef __cplusplus
 }
