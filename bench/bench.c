@@ -522,6 +522,80 @@ static void bench_smoothing (void) {
 }
 
 
+/* -------------------------------------------------------------- sweeps */
+
+/* A 16-sided tube (17 profile points: the seam) along a 1e4-point helix,
+** into an interleaved float buffer of position, normal and uv, the size
+** call included: the cost per vertex. */
+static double ours_sweep (const spl_spline *s, const double *cum,
+                          const double *profile, float *buf, size_t cap,
+                          double *rings, size_t *vertices) {
+  spl_sweep_sizes z;
+  spl_mesh out;
+  double t = now();
+  if (spl_sweep_size(s, cum, profile, 17, 1e-3, NULL, &z, NULL) != SPL_OK
+      || z.vertices > cap)
+    exit(5);
+  memset(&out, 0, sizeof out);
+  out.floats = buf;
+  out.stride = 8;
+  out.position_at = 0;
+  out.normal_at = 3;
+  out.uv_at = 6;
+  out.ring_t = rings;
+  out.ring_l = rings + z.rings;
+  out.indices = (unsigned int *)(buf + 8 * z.vertices);
+  if (spl_sweep(s, cum, profile, 17, 1e-3, NULL, &z, &out, NULL) != SPL_OK)
+    exit(5);
+  t = now() - t;
+  sink = buf[8 * (z.vertices / 2)];
+  *vertices = z.vertices;
+  return t;
+}
+
+
+static void bench_sweep (void) {
+  const size_t n = 10000;
+  double *p = malloc(3 * n * sizeof(double)), *cum = malloc(n * sizeof(double));
+  double profile[34], ours, *rings;
+  size_t i, vertices, cap;
+  spl_sweep_sizes z;
+  spl_spline *s;
+  float *buf;
+  if (p == NULL || cum == NULL) { fprintf(stderr, "oom\n"); exit(1); }
+  for (i = 0; i < n; i++) {
+    const double a = 2.0 * 3.141592653589793 * (double)i / 100.0;
+    p[3 * i] = cos(a);
+    p[3 * i + 1] = sin(a);
+    p[3 * i + 2] = 0.05 * a;
+  }
+  for (i = 0; i <= 16; i++) {
+    const double a = 2.0 * 3.141592653589793 * (double)(i % 16) / 16.0;
+    profile[2 * i] = 0.02 * cos(a);
+    profile[2 * i + 1] = 0.02 * sin(a);
+  }
+  if (spl_fit(p, n, 3, NULL, NULL, NULL, &s, NULL) != SPL_OK
+      || spl_length_table(s, cum, NULL) != SPL_OK
+      || spl_sweep_size(s, cum, profile, 17, 1e-3, NULL, &z, NULL) != SPL_OK)
+    exit(5);
+  cap = z.vertices;
+  buf = malloc((8 * cap + 3 * z.triangles) * sizeof(float));
+  rings = malloc(2 * z.rings * sizeof(double));
+  if (buf == NULL || rings == NULL) { fprintf(stderr, "oom\n"); exit(1); }
+  BEST(ours, ours_sweep(s, cum, profile, buf, cap, rings, &vertices));
+  printf("bench: sweep_tube16_1e4 ns_per_vertex=%.2f (vertices=%zu rings=%zu "
+         "triangles=%zu, floats with normals and uvs, the size call "
+         "included; target <= 40)\n", 1e9 * ours / (double)vertices,
+         vertices, z.rings, z.triangles);
+  fflush(stdout);
+  free(buf);
+  free(rings);
+  free(cum);
+  free(p);
+  spl_free(s);
+}
+
+
 int main (int argc, char **argv) {
   data D;
   double ours, gsl = 0.0, *out;
@@ -536,6 +610,10 @@ int main (int argc, char **argv) {
   }
   if (argc > 1 && strcmp(argv[1], "smooth") == 0) {
     bench_smoothing();
+    return 0;
+  }
+  if (argc > 1 && strcmp(argv[1], "sweep") == 0) {
+    bench_sweep();
     return 0;
   }
 #ifndef HAVE_GSL
@@ -610,5 +688,6 @@ int main (int argc, char **argv) {
 
   closest_benches();
   bench_smoothing();
+  bench_sweep();
   return 0;
 }

@@ -34,10 +34,11 @@
 
 #include "spl_frames.h"
 #include "spl_geometry.h"
+#include "spl_knots.h"
 #include "spl_segment.h"
 
-#define DEPTH 40          /* the deepest subdivision of a segment, as flatten's */
-#define CACHE 256         /* profile vertices whose tangent is kept on the stack */
+#define DEPTH 40    /* the deepest subdivision of a segment, as flatten's */
+#define CACHE 256   /* profile vertices whose data is kept on the stack */
 #define PI 3.14159265358979323846
 #define MAX_INDEX 4294967295.0  /* indices are 32-bit */
 
@@ -67,9 +68,9 @@ static double angle3 (const double *a, const double *b) {
 
 /* a / |a| into r; 0 (r untouched) for a zero a. */
 static int unit3 (const double *a, double *r) {
-  const double n = sqrt(dot3(a, a));
-  if (!(n > 0.0) || !(n < INFINITY)) return 0;
-  r[0] = a[0] / n; r[1] = a[1] / n; r[2] = a[2] / n;
+  const double n = sqrt(dot3(a, a)), k = 1.0 / n;
+  if (!(n > 0.0) || !(k > 0.0)) return 0;
+  r[0] = a[0] * k; r[1] = a[1] * k; r[2] = a[2] * k;
   return 1;
 }
 
@@ -313,6 +314,29 @@ static spl_code check_range (const spl_sweep_opts *o, plan *W,
   return SPL_OK;
 }
 
+/* The diagonal of the box of every segment's Bezier control points: at
+** least the curve's size, so that a tolerance of 1e-10 of it passes
+** spl_flatten's floor without the exact box being made. */
+static double control_size (const spl_spline *s) {
+  const size_t n = s->n, d = s->d;
+  const double *T = SPL__KNOTS(s), *P = SPL__POINTS(s);
+  const double *Vo = SPL__TOUT(s), *Vi = SPL__TIN(s);
+  double lo[3] = {INFINITY, INFINITY, INFINITY};
+  double hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+  size_t k, j;
+  for (k = 0; k < n; k++)
+    for (j = 0; j < d; j++) {
+      const double x = P[k * d + j];
+      const double a = k + 1 < n ? x + (T[k + 1] - T[k]) / 3.0 * Vo[k * d + j]
+                                 : x;
+      const double b = k > 0 ? x - (T[k] - T[k - 1]) / 3.0 * Vi[k * d + j]
+                             : x;
+      lo[j] = fmin(lo[j], fmin(x, fmin(a, b)));
+      hi[j] = fmax(hi[j], fmax(x, fmax(a, b)));
+    }
+  return spl__norm(lo, hi, d);
+}
+
 static spl_code check_opts (const spl_spline *s, const double *cum,
                             const prof *P, double tol,
                             const spl_sweep_opts *o, plan *W,
@@ -322,9 +346,10 @@ static spl_code check_opts (const spl_spline *s, const double *cum,
   spl_code rc;
   memset(W, 0, sizeof *W);
   W->L = cum[spl_count(s) - 1];
-  if ((rc = spl_flatten(s, tol, NULL, NULL, 0, &m, st)) != SPL_OK
-      || (rc = check_range(o, W, st)) != SPL_OK)
-    return rc;
+  if ((!(tol >= 1e-10 * control_size(s)) || !(tol < INFINITY))
+      && (rc = spl_flatten(s, tol, NULL, NULL, 0, &m, st)) != SPL_OK)
+    return rc;  /* the tolerance as spl_flatten takes it */
+  if ((rc = check_range(o, W, st)) != SPL_OK) return rc;
   W->scale = o->scale == 0.0 ? 1.0 : o->scale;
   if (!(W->scale > 0.0) || !(W->scale < INFINITY))
     return spl__fail(st, SPL_EARG,
@@ -538,7 +563,12 @@ static int fine (const placer *R, const node *a, const node *b) {
     return path <= R->tol;
   r = R->reach * R->W->smax;
   turn = frame_turn(R, a, b);
-  {
+  if (turn == 0.0) {  /* sin^2(a / 4) from cos a, without the angle */
+    const double vv = dot3(a->v, a->v) * dot3(b->v, b->v);
+    const double c = vv > 0.0 ? dot3(a->v, b->v) / sqrt(vv) : 1.0;
+    bend = r * (1.0 - sqrt(0.5 * (1.0 + fmax(-1.0, fmin(c, 1.0)))));
+  }
+  else {
     const double a2 = fmin(hypot(angle3(a->v, b->v), turn), PI);
     const double sn = sin(0.25 * a2);
     bend = 2.0 * r * sn * sn;
@@ -583,7 +613,8 @@ static spl_code place_rings (const spl_spline *s, const double *cum,
   node a, b;
   spl_code rc;
   if (o->range != NULL
-      && ((W->l0 > 0.0 && (rc = spl_at_length(s, cum, W->l0, &t0, st)) != SPL_OK)
+      && ((W->l0 > 0.0
+           && (rc = spl_at_length(s, cum, W->l0, &t0, st)) != SPL_OK)
           || (W->l1 < W->L
               && (rc = spl_at_length(s, cum, W->l1, &t1, st)) != SPL_OK)))
     return rc;
@@ -623,7 +654,8 @@ static spl_code sizes_of (const prof *P, const plan *W, size_t rings,
   for (e = 0; e + 1 < P->q; e++) edges += !same(P, e, e + 1);
   z->rings = rings;
   z->ring_vertices = P->nv;
-  v = (double)rings * (double)P->nv + (W->caps ? 2.0 * (double)(P->q - 1) : 0.0);
+  v = (double)rings * (double)P->nv
+      + (W->caps ? 2.0 * (double)(P->q - 1) : 0.0);
   t = (double)(rings - 1) * 2.0 * (double)edges
       + (W->caps ? 2.0 * (double)(W->cap_k - 2) : 0.0);
   if (v > MAX_INDEX || 3.0 * t > (double)(size_t)-1)
@@ -646,7 +678,8 @@ spl_code spl_sweep_rings (const spl_spline *s, const double *cum,
   prof P;
   plan W;
   spl_code rc;
-  if ((rc = check_all(s, cum, profile, np, tol, &o, &none, &P, &W, st)) != SPL_OK
+  if ((rc = check_all(s, cum, profile, np, tol, &o, &none, &P, &W, st))
+      != SPL_OK
       || (rc = spl__need(count, SPL_FIELD_OUTPUT, "count", st)) != SPL_OK)
     return rc;
   return place_rings(s, cum, &P, tol, o, &W, ts, ls, cap, count, st);
@@ -662,7 +695,8 @@ spl_code spl_sweep_size (const spl_spline *s, const double *cum,
   plan W;
   size_t rings;
   spl_code rc;
-  if ((rc = check_all(s, cum, profile, np, tol, &o, &none, &P, &W, st)) != SPL_OK
+  if ((rc = check_all(s, cum, profile, np, tol, &o, &none, &P, &W, st))
+      != SPL_OK
       || (rc = spl__need(sizes, SPL_FIELD_OUTPUT, "sizes", st)) != SPL_OK
       || (rc = place_rings(s, cum, &P, tol, o, &W, NULL, NULL, 0, &rings,
                            st)) != SPL_OK)
@@ -683,21 +717,26 @@ typedef struct ring {
   double s, l;
 } ring;
 
+/* A ring vertex's profile data: its point, unit tangent, v (normalised
+** if asked). */
+typedef struct vtx {
+  double x, y, tx, ty, v;
+} vtx;
+
 typedef struct builder {
   const prof *P;
   const plan *W;
   const spl_sweep_opts *o;
   const spl_mesh *out;
   size_t d, rings;
-  double tan[2 * CACHE];   /* the first vertices' profile tangents */
-  double v[CACHE];         /* and their lengths along the profile */
+  vtx cache[CACHE];        /* the first vertices' */
   ring first, second, prev, cur;
   size_t bad;              /* the ring of a bad scale, or (size_t)-1 */
   double bad_value;
 } builder;
 
 /* Vertex vi's attributes into the outputs. */
-static void put (const builder *B, size_t vi, const double *pos,
+static inline void put (const builder *B, size_t vi, const double *pos,
                  const double *nrm, double u, double v) {
   const spl_mesh *o = B->out;
   const size_t d = B->d;
@@ -736,66 +775,87 @@ static double v_norm (const builder *B, double v) {
   return B->o->uv_normalised && B->P->length > 0.0 ? v / B->P->length : v;
 }
 
-/* Vertex j's tangent and length along the profile (run: the running
-** length past the cache, kept by the caller's loop over j). */
-static void vertex_data (const builder *B, size_t j, double *t, double *v,
-                         double *run) {
+/* Vertex j's profile data into w; run is the length along the profile
+** at the vertex before (0 before the first), carried by the caller's loop
+** over j. */
+static void vertex_at (const builder *B, size_t j, double *run, vtx *w) {
   const prof *P = B->P;
-  if (j < CACHE) {
-    t[0] = B->tan[2 * j];
-    t[1] = B->tan[2 * j + 1];
-    *run = *v = B->v[j];
-    return;
-  }
+  const size_t k = point_of(P, j);
+  double t[2];
+  if (j > 0 && k != point_of(P, j - 1)) *run += edge_length(P, k - 1);
   vertex_tangent(P, j, t);
-  if (point_of(P, j) != point_of(P, j - 1))
-    *run += edge_length(P, point_of(P, j - 1));
-  *v = *run;
+  w->x = px(P, k);
+  w->y = py(P, k);
+  w->tx = t[0];
+  w->ty = t[1];
+  w->v = v_norm(B, *run);
 }
 
 static void fill_cache (builder *B) {
-  const prof *P = B->P;
   size_t j;
   double run = 0.0;
-  for (j = 0; j < P->nv && j < CACHE; j++) {
-    vertex_tangent(P, j, B->tan + 2 * j);
-    if (j > 0 && point_of(P, j) != point_of(P, j - 1))
-      run += edge_length(P, point_of(P, j - 1));
-    B->v[j] = run;
+  for (j = 0; j < B->P->nv && j < CACHE; j++)
+    vertex_at(B, j, &run, B->cache + j);
+}
+
+/* The surface's derivative along the path at a profile point (x, y) of
+** ring c is G[0] + x G[1] + y G[2] (up to a positive factor): from its
+** neighbours p (h1 before it in arc length) and n (h2 after it), either
+** NULL, by the three-point difference of uneven steps,
+** h1^2 (S_n - S_c) + h2^2 (S_c - S_p), second order; one-sided at an end. */
+static void along (const ring *p, const ring *c, const ring *n, double h1,
+                   double h2, double G[3][3]) {
+  const int back = p != NULL && h1 > 0.0, fwd = n != NULL && h2 > 0.0;
+  const double w1 = fwd ? (back ? h1 * h1 : 1.0) : 0.0;
+  const double w2 = back ? (fwd ? h2 * h2 : 1.0) : 0.0;
+  int q;
+  for (q = 0; q < 3; q++) {
+    if (!back && !fwd) {
+      G[0][q] = c->T[q];
+      G[1][q] = G[2][q] = 0.0;
+      continue;
+    }
+    G[0][q] = (fwd ? w1 * (n->P[q] - c->P[q]) : 0.0)
+              + (back ? w2 * (c->P[q] - p->P[q]) : 0.0);
+    G[1][q] = (fwd ? w1 * (n->s * n->B[q] - c->s * c->B[q]) : 0.0)
+              + (back ? w2 * (c->s * c->B[q] - p->s * p->B[q]) : 0.0);
+    G[2][q] = (fwd ? w1 * (n->s * n->N[q] - c->s * c->N[q]) : 0.0)
+              + (back ? w2 * (c->s * c->N[q] - p->s * p->N[q]) : 0.0);
   }
 }
 
-/* Ring i's vertices from its ring c and its neighbours p (h1 before it in
-** arc length) and n (h2 after it); either may be NULL. u: its u. */
+/* Ring i's vertices from its ring c and its neighbours (along). u: its u. */
 static void put_ring (const builder *B, size_t i, const ring *p,
                       const ring *c, const ring *n, double h1, double h2,
                       double u) {
-  const prof *P = B->P;
-  const int back = p != NULL && h1 > 0.0, fwd = n != NULL && h2 > 0.0;
-  const double w1 = h1 * h1, w2 = h2 * h2;
-  double run = 0.0;
+  const size_t nv = B->P->nv;
+  double G[3][3], run = 0.0;
   size_t j;
-  for (j = 0; j < P->nv; j++) {
-    const size_t k = point_of(P, j);
-    const double x = px(P, k), y = py(P, k);
-    double pos[3], sp[3], sn[3], Dl[3], Dv[3], nrm[3], t[2], v;
-    int q;
-    vertex_data(B, j, t, &v, &run);
-    place(c, x, y, pos);
-    if (back) place(p, x, y, sp);
-    if (fwd) place(n, x, y, sn);
-    for (q = 0; q < 3; q++) {
-      if (back && fwd)  /* second order on uneven rings */
-        Dl[q] = w1 * (sn[q] - pos[q]) + w2 * (pos[q] - sp[q]);
-      else if (fwd) Dl[q] = sn[q] - pos[q];
-      else if (back) Dl[q] = pos[q] - sp[q];
-      else Dl[q] = c->T[q];
-      Dv[q] = t[0] * c->B[q] + t[1] * c->N[q];
+  along(p, c, n, h1, h2, G);
+  if (nv > CACHE) {  /* the run up to the first vertex past the cache */
+    vtx w;
+    for (j = 0; j < CACHE; j++) vertex_at(B, j, &run, &w);
+  }
+  for (j = 0; j < nv; j++) {
+    vtx w;
+    const vtx *q = j < CACHE ? B->cache + j : (vertex_at(B, j, &run, &w), &w);
+    const double sx = c->s * q->x, sy = c->s * q->y;
+    double pos[3], Dl[3], Dv[3], nrm[3], ss;
+    int k;
+    for (k = 0; k < 3; k++) {
+      pos[k] = c->P[k] + sx * c->B[k] + sy * c->N[k];
+      Dl[k] = G[0][k] + q->x * G[1][k] + q->y * G[2][k];
+      Dv[k] = q->tx * c->B[k] + q->ty * c->N[k];
     }
     cross3(Dl, Dv, nrm);
-    if (!unit3(nrm, nrm))  /* the surface stands still: the profile's side */
-      for (q = 0; q < 3; q++) nrm[q] = t[1] * c->B[q] - t[0] * c->N[q];
-    put(B, i * P->nv + j, pos, nrm, u, v_norm(B, v));
+    ss = dot3(nrm, nrm);
+    if (ss > 0.0 && ss < INFINITY) {  /* inline: a division per vertex */
+      const double f = 1.0 / sqrt(ss);
+      nrm[0] *= f; nrm[1] *= f; nrm[2] *= f;
+    }
+    else  /* the surface stands still: the profile's side */
+      for (k = 0; k < 3; k++) nrm[k] = q->ty * c->B[k] - q->tx * c->N[k];
+    put(B, i * nv + j, pos, nrm, u, q->v);
   }
 }
 
@@ -1001,10 +1061,10 @@ static spl_code check_room (const spl_sweep_sizes *need,
                             const spl_sweep_sizes *room, const spl_mesh *out,
                             size_t d, spl_status *st) {
   spl_code rc;
-  if ((rc = spl__need(room, SPL_FIELD_OUTPUT, "room", st)) != SPL_OK
-      || (rc = spl__need(out, SPL_FIELD_OUTPUT, "out", st)) != SPL_OK
-      || (rc = spl__need(out->ring_t, SPL_FIELD_OUTPUT, "ring_t", st)) != SPL_OK
-      || (rc = spl__need(out->ring_l, SPL_FIELD_OUTPUT, "ring_l", st)) != SPL_OK)
+  if ((rc = spl__need(out->ring_t, SPL_FIELD_OUTPUT, "ring_t", st))
+      != SPL_OK
+      || (rc = spl__need(out->ring_l, SPL_FIELD_OUTPUT, "ring_l", st))
+      != SPL_OK)
     return rc;
   if (room->rings < need->rings || room->vertices < need->vertices
       || room->triangles < need->triangles)
@@ -1045,13 +1105,14 @@ spl_code spl_sweep (const spl_spline *s, const double *cum,
   builder B;
   size_t rings;
   spl_code rc;
-  if ((rc = check_all(s, cum, profile, np, tol, &o, &none, &P, &W, st)) != SPL_OK
-      || (rc = place_rings(s, cum, &P, tol, o, &W, NULL, NULL, 0, &rings,
-                           st)) != SPL_OK
-      || (rc = sizes_of(&P, &W, rings, &need, st)) != SPL_OK
-      || (rc = check_room(&need, room, out, s->d, st)) != SPL_OK
+  if ((rc = check_all(s, cum, profile, np, tol, &o, &none, &P, &W, st))
+      != SPL_OK
+      || (rc = spl__need(room, SPL_FIELD_OUTPUT, "room", st)) != SPL_OK
+      || (rc = spl__need(out, SPL_FIELD_OUTPUT, "out", st)) != SPL_OK
       || (rc = place_rings(s, cum, &P, tol, o, &W, out->ring_t, out->ring_l,
-                           rings, &rings, st)) != SPL_OK)
+                           room->rings, &rings, st)) != SPL_OK
+      || (rc = sizes_of(&P, &W, rings, &need, st)) != SPL_OK
+      || (rc = check_room(&need, room, out, s->d, st)) != SPL_OK)
     return rc;
   memset(&B, 0, sizeof B);
   B.P = &P;

@@ -413,7 +413,8 @@ static void scale_and_twist (void **state) {
     sub3(M.pos + 27 * i + 3, c, d);
     assert_near(sqrt(dot(d, d)), 0.1 * (1.0 - 0.5 * M.rl[i] / L), 1e-12);
   }
-  /* the normals lean back as the tube narrows: n . T = slope / sqrt(1 + slope^2) */
+  /* the normals lean back as the tube narrows:
+     n . T = slope / sqrt(1 + slope^2) */
   {
     spl_pose f;
     double cum[5], Tn;
@@ -528,7 +529,7 @@ static void hard_and_float_output (void **state) {
   sweep_ok(s, sq, 5, 1e-2, &o, &M);
   assert_int_equal(M.z.ring_vertices, 8);
   for (i = 0; i < M.z.rings; i++)
-    for (j = 0; j < 8; j += 2) {  /* both vertices of a face: about one normal */
+    for (j = 0; j < 8; j += 2) {  /* a face's two vertices: about one normal */
       const double *a = M.nrm + 3 * (i * 8 + j), *b = a + 3;
       double e[3], c[3];
       assert_true(dot(a, b) > 0.99);
