@@ -22,6 +22,7 @@ local spline = {
   linspace = core.linspace,
   ends = presets.ends,       -- scripted end conditions, by name
   params = presets.params,   -- scripted parameterisations, by name
+  profile = require "spline.profile",  -- profiles for s:sweep
 }
 
 -- The names the core gives whole: parameterisations that need no data,

@@ -8,6 +8,7 @@
 **   lua_opts.c     option tables into spl_fit_opts; statuses into messages
 **   lua_geom.c     the geometry methods
 **   lua_rail.c     frames, ribbons and split (objects on a rail)
+**   lua_sweep.c    s:sweep: meshes along the curve
 **   lua_recipe.c   s:recipe()
 **   lua_array.c    spline.array
 **   lua_smooth.c   spline.smooth's C half, s:smoothing()
@@ -144,8 +145,27 @@ const double *lspl_cached (lua_State *L, int blk, const spl_spline *s,
 const double *lspl_length_table (lua_State *L, int blk, const spl_spline *s,
                                  const char *fname);
 
-/* lua_rail.c: frames, ribbons, split */
+/* lua_rail.c: frames, ribbons, split; the frame options and the roll
+** function as lua_sweep.c reads them */
 extern const luaL_Reg lspl_rail_methods[];
+typedef struct lspl_rail {
+  spl_frame_opts o;
+  double normal[3], up[3];
+  int positional;  /* the normal as argument #3: s:frames(m, mode, normal) */
+  int arg;         /* the options' argument, for messages */
+  int roll_fn;     /* the stack index of a roll function, or 0 */
+  int by_t;        /* frames evenly spaced in t, not in length */
+} lspl_rail;
+void lspl_read_rail (lua_State *L, int idx, const spl_spline *s,
+                     lspl_rail *R, const char *fname);
+int lspl_rail_error (lua_State *L, const lspl_rail *R, const char *fname,
+                     const spl_status *st);
+double lspl_call_roll (lua_State *L, int fn, double t, const char *fname,
+                       int arg);
+const spl_spline *lspl_snapshot (lua_State *L, const spl_spline *s);
+
+/* lua_sweep.c: s:sweep */
+extern const luaL_Reg lspl_sweep_methods[];
 
 /* lua_recipe.c */
 extern const luaL_Reg lspl_recipe_methods[];

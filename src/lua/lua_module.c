@@ -135,6 +135,7 @@ LUAMOD_API int luaopen_spline_core (lua_State *L) {
   luaL_setfuncs(L, lspl_edit_methods, 0);
   luaL_setfuncs(L, lspl_geometry_methods, 0);
   luaL_setfuncs(L, lspl_rail_methods, 0);
+  luaL_setfuncs(L, lspl_sweep_methods, 0);
   luaL_setfuncs(L, lspl_recipe_methods, 0);
   luaL_setfuncs(L, lspl_smooth_methods, 0);
   new_metatable(L, SPLINE_T);

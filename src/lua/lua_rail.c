@@ -20,14 +20,7 @@ static int is_closed (const spl_spline *s) {
 }
 
 
-typedef struct rail {
-  spl_frame_opts o;
-  double normal[3], up[3];
-  int positional;  /* the normal as argument #3: s:frames(m, mode, normal) */
-  int arg;         /* the options' argument, for messages */
-  int roll_fn;     /* the stack index of a roll function, or 0 */
-  int by_t;        /* frames evenly spaced in t, not in length */
-} rail;
+typedef lspl_rail rail;
 
 
 /* A value as a message shows it: numbers and strings as themselves (NaN
@@ -476,6 +469,27 @@ static int m_split (lua_State *L) {
   finish_object(L, lo, l);
   finish_object(L, lo + 1, r);
   return 2;
+}
+
+
+/* What a sweep (lua_sweep.c) reads and raises as frames and ribbons do. */
+void lspl_read_rail (lua_State *L, int idx, const spl_spline *s, rail *R,
+                     const char *fname) {
+  read_rail(L, idx, s, 0, R, fname);
+}
+
+int lspl_rail_error (lua_State *L, const rail *R, const char *fname,
+                     const spl_status *st) {
+  return rail_error(L, R, fname, st);
+}
+
+double lspl_call_roll (lua_State *L, int fn, double t, const char *fname,
+                       int arg) {
+  return call_roll(L, fn, t, fname, arg);
+}
+
+const spl_spline *lspl_snapshot (lua_State *L, const spl_spline *s) {
+  return snapshot(L, s);
 }
 
 
