@@ -65,7 +65,7 @@ C_TEST_BIN = $(C_TESTS:%=$(B)/test_%)
 .PHONY: all lib module test check env test-c test-lua test-rock demo run-demo \
         layers-check eval-only-check \
         test-compat sanitize san-check tsan-check memcheck fuzz embed \
-        plots-check pictures \
+        plots-check mesh-check pictures \
         bench bench-lua install hostlib love test-love \
         uninstall clean
 
@@ -172,7 +172,8 @@ check: all $(C_TEST_BIN) $(B)/test_lua_oom $(B)/test_lua_host \
 	  "sh tests/install_check.sh '$(MAKE)' $(LUA)" \
 	  "$(MAKE) --no-print-directory embed" \
 	  "sh tools/check-env.sh '$(MAKE)' $(LUA)" \
-	  "$(MAKE) --no-print-directory plots-check"
+	  "$(MAKE) --no-print-directory plots-check" \
+	  "$(MAKE) --no-print-directory mesh-check"
 
 test-c: $(C_TEST_BIN)
 	@sh tools/run-tests.sh $(C_TEST_BIN:%=./%)
@@ -351,6 +352,26 @@ embed: $(B)/embed_host
 # The pictures: examples/plot.lua writes SVGs, and `spline compare` the
 # README's contact sheet; `make pictures` renders the committed PNGs
 # (Debian's librsvg2-bin); `make test` checks the script runs.
+# mesh-check: the glTF that `spline mesh` writes (a tube, and a rail of
+# rect profile) through the Khronos glTF validator, npm's gltf-validator,
+# installed into build/npm; when npm or its registry cannot be reached, a
+# notice, and tests/spec/mesh_spec.lua's structural check of the file is
+# the check.
+mesh-check: module
+	@mkdir -p $(B)/npm
+	@[ -d $(B)/npm/node_modules/gltf-validator ] || ! command -v npm \
+	  >/dev/null 2>&1 || timeout 300 npm install --prefix $(B)/npm --no-audit \
+	  --no-fund gltf-validator >$(B)/npm/install.log 2>&1 || true
+	@if [ -d $(B)/npm/node_modules/gltf-validator ] \
+	    && command -v node >/dev/null 2>&1; then \
+	  for p in circle:0.2 rect:0.4:0.1; do \
+	    LUA_PATH="./lua/?.lua;./lua/?/init.lua" LUA_CPATH="./$(B)/?.so" \
+	      $(LUA) bin/spline mesh tests/data/helix.tsv --profile $$p \
+	      -o $(B)/npm/mesh.glb && node tests/mesh_validate.js \
+	      $(CURDIR)/$(B)/npm $(B)/npm/mesh.glb || exit 1; done; \
+	else echo "mesh-check: skipped: gltf-validator could not be installed" \
+	  "from npm (tests/spec/mesh_spec.lua checks the file's structure)"; fi
+
 plots-check: module
 	@mkdir -p $(B)/plots
 	@LUA_PATH="./lua/?.lua;./lua/?/init.lua" LUA_CPATH="./$(B)/?.so" \

@@ -81,6 +81,7 @@ build = {
     ["spline.draw.svg"] = "lua/spline/draw/svg.lua",
     ["spline.cli.args"] = "lua/spline/cli/args.lua",
     ["spline.cli.commands"] = "lua/spline/cli/commands.lua",
+    ["spline.cli.mesh"] = "lua/spline/cli/mesh.lua",
     ["spline.cli.data"] = "lua/spline/cli/data.lua",
     ["spline.cli.fail"] = "lua/spline/cli/fail.lua",
     ["spline.cli.fitopts"] = "lua/spline/cli/fitopts.lua",

@@ -40,6 +40,14 @@ function support.ellipse(m, rx, ry, z)
   return pts
 end
 
+-- A file's bytes.
+function support.read(path)
+  local f = assert(io.open(path, "rb"))
+  local s = f:read("a")
+  f:close()
+  return s
+end
+
 -- Pack multiple returns (the coordinates of a point) into an array.
 function support.pack(...) return { ... } end
 

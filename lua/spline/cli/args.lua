@@ -117,6 +117,15 @@ local O = {
   title = { arg = "TEXT", examples = { '--title "Three parameterisations"' },
     help = "The sheet's title (default: the data file and the fixed "
            .. "options)." },
+  profile = { arg = "SHAPE", examples = { "--profile circle:0.2",
+                                          "--profile circle:0.2:32",
+                                          "--profile rect:1:0.2" },
+    help = "The profile swept along the curve: circle:R[:SIDES] (16 "
+           .. "sides unless given) or rect:W:H, in the frame (x to the "
+           .. "right of travel, y up). Default circle:0.1." },
+  tol = { arg = "TOL", examples = { "--tol 1e-4" },
+    help = "How far the mesh may depart from the exact sweep (default "
+           .. "1e-3 of the data's size)." },
   help = { short = "h", examples = { "spline compare --help" },
     help = "Describe the command and every option." },
 }
@@ -172,6 +181,13 @@ args.COMMANDS = {
               .. "compare.",
     example = "spline run experiment.lua -o sheet.png --sort energy",
     options = concat({ "output", "sort", "csv", "json", "watch" }, SHEET) },
+  { name = "mesh", operand = "DATA",
+    usage = "spline mesh DATA [fit options] [--profile SHAPE] [--tol TOL] -o OUT.glb|OUT.obj",
+    summary = "Sweep a profile along the fitted curve into a mesh with "
+              .. "normals and texture coordinates (u the arc length, v "
+              .. "along the profile): glTF 2.0 binary or Wavefront OBJ.",
+    example = "spline mesh track.csv --profile circle:0.2 -o tube.glb",
+    options = concat(FIT, DATA, { "profile", "tol", "output", "watch" }) },
 }
 
 local function command(name)
@@ -275,6 +291,18 @@ local function take(r, cmd, key, v, flag)
                  fail.hint(v, metrics.NAMES), list(metrics.NAMES))
     end
     r.sort = v
+  elseif key == "tol" then
+    local x = tonumber(v)
+    if not x or not (x > 0 and x < math.huge) then
+      fail.usage("--tol: expected a positive number, got '%s'", v)
+    end
+    r.tol = x
+  elseif key == "output" and cmd.name == "mesh" then
+    if not (v:match("%.glb$") or v:match("%.obj$")) then
+      fail.usage("%s: the mesh's name must end in .glb or .obj, got '%s'",
+                 flag, v)
+    end
+    r.output = v
   elseif key == "output" then
     if cmd.name ~= "sample" and v ~= "-" and not (v:match("%.svg$") or v:match("%.png$")) then
       fail.usage("%s: the picture's name must end in .svg or .png, got '%s'",

@@ -345,4 +345,6 @@ function commands.run(r)
   return watched
 end
 
+commands.mesh = require("spline.cli.mesh").run  --- spline mesh DATA
+
 return commands
