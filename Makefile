@@ -390,6 +390,10 @@ pictures: module
 	  --vary param=uniform,chord,centripetal --vary tangents=c2,pchip \
 	  --width 300 --height 190 --columns 3 -o ../../docs/img/compare.svg >/dev/null
 	rsvg-convert docs/img/compare.svg -o docs/img/compare.png
+	LUA_PATH="./lua/?.lua;./lua/?/init.lua" LUA_CPATH="./$(B)/?.so" \
+	  $(LUA) examples/sweep.lua docs/img
+	for f in tube road horn; do \
+	  rsvg-convert -w 520 docs/img/sweep_$$f.svg -o docs/img/sweep_$$f.png; done
 
 # ---------------------------------------------------------------- bench
 

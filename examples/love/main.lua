@@ -11,8 +11,10 @@
 -- It draws the curve (a batch evaluation into a float buffer, as an
 -- engine fills a vertex buffer), each point's tangent as the Bezier
 -- handles P +- h P'/3, tick marks at equal arc length (s:at_length), the
--- point of the curve nearest the mouse (s:closest), and an object moving
--- at constant speed, its heading from the tangent.
+-- point of the curve nearest the mouse (s:closest), an object moving at
+-- constant speed, its heading from the tangent, and under the curve a
+-- road: s:sweep of a segment across it, its float32 vertices and 32-bit
+-- indices handed to a LÖVE Mesh as they are.
 --
 -- `love examples/love` from the repository (after `make love` built the
 -- module for LuaJIT) or `make love`; `--selftest FILE` runs the scripted
@@ -36,6 +38,8 @@ local W, H = 800, 600
 local CURVE = { 0.2, 0.8, 1.0 }      -- the curve's colour (the self-test's)
 local SAMPLES = 400                  -- vertices of the drawn curve
 local TICK = 40                      -- pixels of arc length between ticks
+local ROAD = { { -14, 0 }, { 14, 0 } } -- the road's profile, left to right
+local ROAD_COLOUR = { 0.24, 0.25, 0.3 }
 local SPEED = 150                    -- the object's pixels per second
 
 -- The game's own parameterisation: chord lengths, but never below 60
@@ -65,6 +69,20 @@ local ed = {
 local ts = ffi.new("double[?]", SAMPLES)
 local xy = ffi.new("float[?]", 2 * SAMPLES)
 local line = {}
+local road  -- the road's Mesh
+
+-- A 2-D curve's sweep: per vertex 2 floats of position, 3 of normal, 2 of
+-- uv (u the arc length); indices 0-based, as Mesh:setVertexMap takes them.
+local ROAD_FORMAT = { { "VertexPosition", "float", 2 },
+                      { "VertexNormal", "float", 3 },
+                      { "VertexTexCoord", "float", 2 } }
+local function road_mesh(s)
+  local vertices, indices, count = s:sweep(ROAD, 0.25, { output = "float" })
+  local m = love.graphics.newMesh(ROAD_FORMAT, count, "triangles", "static")
+  m:setVertices(love.data.newByteData(vertices))
+  m:setVertexMap(love.data.newByteData(indices), "uint32")
+  return m, count
+end
 
 local function closed() return ENDS[ed.ends] == "periodic" end
 local function own_ends()
@@ -141,6 +159,8 @@ local function update(dt)
       line[2 * i + 1], line[2 * i + 2] = s:eval(ts[i])
     end
   end
+  if road then road:release() end
+  road = road_mesh(s)
   local total = s:length()
   if ed.moving then ed.distance = (ed.distance + SPEED * dt) % total end
   if ed.distance > total then ed.distance = 0 end
@@ -160,6 +180,9 @@ local function draw()
   g.setLineStyle("rough")
   local s = ed.s
   if s then
+    -- the road under the curve: the sweep's Mesh
+    g.setColor(ROAD_COLOUR)
+    g.draw(road)
     -- each point's tangent, as its Bezier handles P -+ h P'/3
     local T, P = s:knots(), s:points()
     local out, arrive = s:tangents()
@@ -280,8 +303,17 @@ local function on_curve(img, x, y)
   return false
 end
 
+-- The road's colour at (x, y), exactly.
+local function on_road(img, x, y)
+  local r, g, b = img:getPixel(math.floor(x + 0.5), math.floor(y + 0.5))
+  return math.abs(r - ROAD_COLOUR[1]) < 0.02
+         and math.abs(g - ROAD_COLOUR[2]) < 0.02
+         and math.abs(b - ROAD_COLOUR[3]) < 0.02
+end
+
 -- The frame just drawn: wherever s:eval puts the curve, away from what is
--- drawn over it, its colour is there; 30 pixels off it, it is not.
+-- drawn over it, its colour is there, and the road's 9 pixels to either
+-- side; 30 pixels off it, neither.
 local function check_pixels(img)
   local s = ed.s
   check(s ~= nil, "a spline to draw (" .. tostring(ed.err) .. ")")
@@ -291,7 +323,7 @@ local function check_pixels(img)
   for _, p in ipairs(ed.points) do covered[#covered + 1] = p end
   covered[#covered + 1] = { s:eval(s:closest(ed.mouse)) }
   covered[#covered + 1] = { s:eval(s:at_length(ed.distance)) }
-  local hits, off, tried = 0, 0, 0
+  local hits, off, tried, roads = 0, 0, 0, 0
   for i = 0, 96 do
     local t = t0 + (t1 - t0) * (i + 0.37) / 97.37
     local x, y = s:eval(t)
@@ -303,6 +335,10 @@ local function check_pixels(img)
       tried = tried + 1
       if on_curve(img, x, y) then hits = hits + 1 end
       local nx, ny = normal(s, t)
+      if on_road(img, x + 9 * nx, y + 9 * ny)
+         and on_road(img, x - 9 * nx, y - 9 * ny) then
+        roads = roads + 1
+      end
       local qx, qy = x + 30 * nx, y + 30 * ny
       local _, dist = s:closest({ qx, qy })
       if dist > 12 and not on_curve(img, qx, qy) then off = off + 1
@@ -314,6 +350,8 @@ local function check_pixels(img)
                        :format(hits, tried))
   check(off == tried, ("nothing drawn in the curve's colour off it: %d of %d")
                       :format(off, tried))
+  check(roads >= tried - 4, ("the road on both sides of the curve: %d of %d")
+                            :format(roads, tried))
 end
 
 -- What the frame's spline must be: the options the script chose, tick
