@@ -526,13 +526,14 @@ static void bench_smoothing (void) {
 
 /* A 16-sided tube (17 profile points: the seam) along a 1e4-point helix,
 ** into an interleaved float buffer of position, normal and uv, the size
-** call included: the cost per vertex. */
+** call included: the cost per vertex, in CPU time (as the scalar lines:
+** the machine's other work stretches wall time, not this). */
 static double ours_sweep (const spl_spline *s, const double *cum,
                           const double *profile, float *buf, size_t cap,
                           double *rings, size_t *vertices) {
   spl_sweep_sizes z;
   spl_mesh out;
-  double t = now();
+  double t = cpu_now();
   if (spl_sweep_size(s, cum, profile, 17, 1e-3, NULL, &z, NULL) != SPL_OK
       || z.vertices > cap)
     exit(5);
@@ -547,7 +548,7 @@ static double ours_sweep (const spl_spline *s, const double *cum,
   out.indices = (unsigned int *)(buf + 8 * z.vertices);
   if (spl_sweep(s, cum, profile, 17, 1e-3, NULL, &z, &out, NULL) != SPL_OK)
     exit(5);
-  t = now() - t;
+  t = cpu_now() - t;
   sink = buf[8 * (z.vertices / 2)];
   *vertices = z.vertices;
   return t;

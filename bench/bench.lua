@@ -167,4 +167,29 @@ ours = common.best(N, 5, function() c:eval(cta, cout) end)
 ref = floor.eval_many_ns(package.searchpath("spline.core", package.cpath), c,
                          cta, cout, 5)
 common.ratio("lua54_eval_array_3d_vs_c_eval_many", ours, ref)
+
+-- A 16-sided tube along a 1e4-point helix: s:sweep into spline.arrays
+-- (positions, normals, uvs, indices: opts.into, the arrays of a first
+-- call) per vertex, against the C calls spl_sweep_size and spl_sweep into
+-- doubles made once (bench/floor.c); target 1.5. The line after it: into
+-- new arrays (the default), which pays for their fresh memory.
+local pts = {}
+for i = 0, 9999 do
+  local a = 2 * math.pi * i / 100
+  pts[#pts + 1] = { math.cos(a), math.sin(a), 0.05 * a }
+end
+local tube = spline.fit(pts)
+local ring = spline.profile.circle(0.02, 16)
+local arrays = { tube:sweep(ring, 1e-3, { output = "array" }) }
+local vertices = #arrays[1]
+ours = common.best(vertices, 5, function()
+  tube:sweep(ring, 1e-3, { into = arrays })
+end)
+ref = floor.sweep_ns(package.searchpath("spline.core", package.cpath), tube,
+                     spline.array(ring), 1e-3, 5)
+common.ratio("lua54_sweep_tube16_1e4_into_arrays_vs_c", ours, ref)
+ours = common.best(vertices, 5, function()
+  tube:sweep(ring, 1e-3, { output = "array" })
+end)
+common.ratio("lua54_sweep_tube16_1e4_new_arrays_vs_c", ours, ref)
 end

@@ -11,9 +11,17 @@
 **     what s:eval(ts, out) costs beyond it is the binding's. Both are
 **     taken from the module's own shared object at path (already loaded),
 **     so that the very code s:eval runs is timed, not a copy of it.
+**   floor.sweep_ns(path, s, profile, tol, runs) -> ns per vertex of the C
+**     calls spl_sweep_size and spl_sweep on the spline behind s, the
+**     profile a spline.array of 2-D points, into doubles (positions,
+**     normals, uvs) and 32-bit indices made once, the length table made
+**     before: what s:sweep(profile, tol, {into = arrays}) costs beyond it
+**     is the binding's.
 */
 #define _POSIX_C_SOURCE 199309L
 #include <dlfcn.h>
+#include <stdlib.h>
+#include <string.h>
 #include <time.h>
 
 #include "lua.h"
@@ -100,12 +108,94 @@ static int f_eval_many_ns (lua_State *L) {
 }
 
 
+typedef spl_code (*cum_fn) (const spl_spline *s, double *cum, spl_status *st);
+typedef size_t (*count_fn) (const spl_spline *s);
+typedef spl_code (*size_fn) (const spl_spline *s, const double *cum,
+                             const double *profile, size_t np, double tol,
+                             const spl_sweep_opts *o, spl_sweep_sizes *z,
+                             spl_status *st);
+typedef spl_code (*sweep_fn) (const spl_spline *s, const double *cum,
+                              const double *profile, size_t np, double tol,
+                              const spl_sweep_opts *o,
+                              const spl_sweep_sizes *room,
+                              const spl_mesh *out, spl_status *st);
+
+/* One sized sweep into doubles, in buf and idx (room for z's mesh): its
+** CPU time, or -1 on failure. */
+static double sweep_once (size_fn size, sweep_fn sweep, const spl_spline *s,
+                          const double *cum, const double *profile,
+                          size_t np, double tol, double *buf,
+                          unsigned int *idx) {
+  spl_sweep_sizes z;
+  spl_mesh out;
+  const double t0 = cpu_now();
+  if (size(s, cum, profile, np, tol, NULL, &z, NULL) != SPL_OK) return -1.0;
+  memset(&out, 0, sizeof out);
+  out.positions = buf;
+  out.normals = buf + 3 * z.vertices;
+  out.uvs = buf + 6 * z.vertices;
+  out.ring_t = buf + 8 * z.vertices;
+  out.ring_l = out.ring_t + z.rings;
+  out.indices = idx;
+  if (sweep(s, cum, profile, np, tol, NULL, &z, &out, NULL) != SPL_OK)
+    return -1.0;
+  return cpu_now() - t0;
+}
+
+static int f_sweep_ns (lua_State *L) {
+  const char *path = luaL_checkstring(L, 1);
+  const double tol = luaL_checknumber(L, 4);
+  const int runs = (int)luaL_optinteger(L, 5, 3);
+  void *lib = dlopen(path, RTLD_NOW | RTLD_NOLOAD);
+  tospline_fn tospline;
+  cum_fn table;
+  count_fn count;
+  size_fn size;
+  sweep_fn sweep;
+  const spl_spline *s;
+  size_t np;
+  const double *profile = array_of(L, 3, &np);
+  double *cum, *buf, best = 1e30;
+  unsigned int *idx;
+  spl_sweep_sizes z;
+  int r;
+  if (lib == NULL) return luaL_error(L, "%s is not loaded", path);
+  *(void **)&tospline = dlsym(lib, "spline_lua_tospline");
+  *(void **)&table = dlsym(lib, "spl_length_table");
+  *(void **)&count = dlsym(lib, "spl_count");
+  *(void **)&size = dlsym(lib, "spl_sweep_size");
+  *(void **)&sweep = dlsym(lib, "spl_sweep");
+  dlclose(lib);
+  if (!tospline || !table || !count || !size || !sweep)
+    return luaL_error(L, "%s lacks the functions", path);
+  s = tospline(L, 2);
+  luaL_argcheck(L, s != NULL, 2, "spline expected");
+  cum = (double *)lua_newuserdatauv(L, count(s) * sizeof(double), 0);
+  if (table(s, cum, NULL) != SPL_OK) return luaL_error(L, "no length table");
+  if (size(s, cum, profile, np, tol, NULL, &z, NULL) != SPL_OK)
+    return luaL_error(L, "spl_sweep_size failed");
+  buf = (double *)lua_newuserdatauv(L, (8 * z.vertices + 2 * z.rings)
+                                    * sizeof(double), 0);
+  idx = (unsigned int *)lua_newuserdatauv(L, (3 * z.triangles + 1)
+                                          * sizeof(unsigned int), 0);
+  for (r = 0; r < runs; r++) {
+    const double dt = sweep_once(size, sweep, s, cum, profile, np, tol, buf,
+                                 idx);
+    if (dt < 0.0) return luaL_error(L, "spl_sweep failed");
+    if (dt < best) best = dt;
+  }
+  lua_pushnumber(L, best * 1e9 / (double)z.vertices);
+  return 1;
+}
+
+
 int luaopen_floor (lua_State *L);
 
 int luaopen_floor (lua_State *L) {
   static const luaL_Reg methods[] = {{"eval", f_eval}, {NULL, NULL}};
   static const luaL_Reg funcs[] = {{"new", f_new},
                                    {"eval_many_ns", f_eval_many_ns},
+                                   {"sweep_ns", f_sweep_ns},
                                    {NULL, NULL}};
   luaL_newmetatable(L, FLOOR_T);
   luaL_newlib(L, methods);

@@ -331,8 +331,11 @@ static double control_size (const spl_spline *s) {
                                  : x;
       const double b = k > 0 ? x - (T[k] - T[k - 1]) / 3.0 * Vi[k * d + j]
                              : x;
-      lo[j] = fmin(lo[j], fmin(x, fmin(a, b)));
-      hi[j] = fmax(hi[j], fmax(x, fmax(a, b)));
+      const double l = a < b ? a : b, h = a < b ? b : a;  /* no libm call */
+      if (x < lo[j]) lo[j] = x;
+      if (l < lo[j]) lo[j] = l;
+      if (x > hi[j]) hi[j] = x;
+      if (h > hi[j]) hi[j] = h;
     }
   return spl__norm(lo, hi, d);
 }
@@ -556,8 +559,11 @@ static int fine (const placer *R, const node *a, const node *b) {
     c1[j] = a->p[j] + (b->u - a->u) / 3.0 * a->v[j];
     c2[j] = b->p[j] - (b->u - a->u) / 3.0 * b->v[j];
   }
-  path = fmax(spl__to_chord(c1, a->p, b->p, R->d, NULL),
-              spl__to_chord(c2, a->p, b->p, R->d, NULL));
+  {
+    const double d1 = spl__to_chord(c1, a->p, b->p, R->d, NULL);
+    const double d2 = spl__to_chord(c2, a->p, b->p, R->d, NULL);
+    path = d1 > d2 ? d1 : d2;
+  }
   if (R->reach == 0.0 && R->W->rate == 0.0 && R->o->frames.roll == NULL
       && R->o->frames.up == NULL)
     return path <= R->tol;
@@ -566,7 +572,8 @@ static int fine (const placer *R, const node *a, const node *b) {
   if (turn == 0.0) {  /* sin^2(a / 4) from cos a, without the angle */
     const double vv = dot3(a->v, a->v) * dot3(b->v, b->v);
     const double c = vv > 0.0 ? dot3(a->v, b->v) / sqrt(vv) : 1.0;
-    bend = r * (1.0 - sqrt(0.5 * (1.0 + fmax(-1.0, fmin(c, 1.0)))));
+    const double cc = c > 1.0 ? 1.0 : c < -1.0 ? -1.0 : c;
+    bend = r * (1.0 - sqrt(0.5 * (1.0 + cc)));
   }
   else {
     const double a2 = fmin(hypot(angle3(a->v, b->v), turn), PI);
@@ -721,6 +728,7 @@ typedef struct ring {
 ** if asked). */
 typedef struct vtx {
   double x, y, tx, ty, v;
+  double xtx, xty, ytx, yty;  /* the products the normal takes */
 } vtx;
 
 typedef struct builder {
@@ -735,26 +743,39 @@ typedef struct builder {
   double bad_value;
 } builder;
 
-/* Vertex vi's attributes into the outputs. */
-static inline void put (const builder *B, size_t vi, const double *pos,
-                 const double *nrm, double u, double v) {
+/* A vertex's floats at f (its stride's start). */
+static inline void put_floats (const spl_mesh *o, float *f, size_t d,
+                               const double *pos, const double *nrm,
+                               double u, double v) {
+  size_t j;
+  if (o->position_at != SPL_NO_COORD)
+    for (j = 0; j < d; j++) f[o->position_at + j] = (float)pos[j];
+  if (o->normal_at != SPL_NO_COORD)
+    for (j = 0; j < 3; j++) f[o->normal_at + j] = (float)nrm[j];
+  if (o->uv_at != SPL_NO_COORD) {
+    f[o->uv_at] = (float)u;
+    f[o->uv_at + 1] = (float)v;
+  }
+}
+
+/* Vertex vi's doubles. */
+static void put_doubles (const builder *B, size_t vi, const double *pos,
+                         const double *nrm, double u, double v) {
   const spl_mesh *o = B->out;
   const size_t d = B->d;
   size_t j;
   if (o->positions) for (j = 0; j < d; j++) o->positions[vi * d + j] = pos[j];
   if (o->normals) for (j = 0; j < 3; j++) o->normals[vi * 3 + j] = nrm[j];
   if (o->uvs) { o->uvs[vi * 2] = u; o->uvs[vi * 2 + 1] = v; }
-  if (o->floats) {
-    float *f = o->floats + vi * o->stride;
-    if (o->position_at != SPL_NO_COORD)
-      for (j = 0; j < d; j++) f[o->position_at + j] = (float)pos[j];
-    if (o->normal_at != SPL_NO_COORD)
-      for (j = 0; j < 3; j++) f[o->normal_at + j] = (float)nrm[j];
-    if (o->uv_at != SPL_NO_COORD) {
-      f[o->uv_at] = (float)u;
-      f[o->uv_at + 1] = (float)v;
-    }
-  }
+}
+
+/* Vertex vi's attributes into every output. */
+static void put (const builder *B, size_t vi, const double *pos,
+                 const double *nrm, double u, double v) {
+  put_doubles(B, vi, pos, nrm, u, v);
+  if (B->out->floats)
+    put_floats(B->out, B->out->floats + vi * B->out->stride, B->d, pos, nrm,
+               u, v);
 }
 
 /* The profile point (x, y) placed in ring r. */
@@ -789,6 +810,10 @@ static void vertex_at (const builder *B, size_t j, double *run, vtx *w) {
   w->tx = t[0];
   w->ty = t[1];
   w->v = v_norm(B, *run);
+  w->xtx = w->x * t[0];
+  w->xty = w->x * t[1];
+  w->ytx = w->y * t[0];
+  w->yty = w->y * t[1];
 }
 
 static void fill_cache (builder *B) {
@@ -828,10 +853,22 @@ static void along (const ring *p, const ring *c, const ring *n, double h1,
 static void put_ring (const builder *B, size_t i, const ring *p,
                       const ring *c, const ring *n, double h1, double h2,
                       double u) {
-  const size_t nv = B->P->nv;
-  double G[3][3], run = 0.0;
+  const size_t nv = B->P->nv, d = B->d;
+  const spl_mesh *o = B->out;
+  const int doubles = o->positions || o->normals || o->uvs;
+  float *f = o->floats ? o->floats + i * nv * o->stride : NULL;
+  double G[3][3], C[6][3], sB[3], sN[3], run = 0.0;
   size_t j;
+  int k;
   along(p, c, n, h1, h2, G);
+  /* D_l x D_v = (G0 + x G1 + y G2) x (tx B + ty N), expanded: six cross
+  ** products per ring, six multiply-adds per coordinate per vertex */
+  for (k = 0; k < 3; k++) {
+    cross3(G[k], c->B, C[2 * k]);
+    cross3(G[k], c->N, C[2 * k + 1]);
+    sB[k] = c->s * c->B[k];
+    sN[k] = c->s * c->N[k];
+  }
   if (nv > CACHE) {  /* the run up to the first vertex past the cache */
     vtx w;
     for (j = 0; j < CACHE; j++) vertex_at(B, j, &run, &w);
@@ -839,23 +876,24 @@ static void put_ring (const builder *B, size_t i, const ring *p,
   for (j = 0; j < nv; j++) {
     vtx w;
     const vtx *q = j < CACHE ? B->cache + j : (vertex_at(B, j, &run, &w), &w);
-    const double sx = c->s * q->x, sy = c->s * q->y;
-    double pos[3], Dl[3], Dv[3], nrm[3], ss;
-    int k;
+    double pos[3], nrm[3], ss;
     for (k = 0; k < 3; k++) {
-      pos[k] = c->P[k] + sx * c->B[k] + sy * c->N[k];
-      Dl[k] = G[0][k] + q->x * G[1][k] + q->y * G[2][k];
-      Dv[k] = q->tx * c->B[k] + q->ty * c->N[k];
+      pos[k] = c->P[k] + q->x * sB[k] + q->y * sN[k];
+      nrm[k] = q->tx * C[0][k] + q->ty * C[1][k] + q->xtx * C[2][k]
+               + q->xty * C[3][k] + q->ytx * C[4][k] + q->yty * C[5][k];
     }
-    cross3(Dl, Dv, nrm);
     ss = dot3(nrm, nrm);
     if (ss > 0.0 && ss < INFINITY) {  /* inline: a division per vertex */
-      const double f = 1.0 / sqrt(ss);
-      nrm[0] *= f; nrm[1] *= f; nrm[2] *= f;
+      const double inv = 1.0 / sqrt(ss);
+      nrm[0] *= inv; nrm[1] *= inv; nrm[2] *= inv;
     }
     else  /* the surface stands still: the profile's side */
       for (k = 0; k < 3; k++) nrm[k] = q->ty * c->B[k] - q->tx * c->N[k];
-    put(B, i * nv + j, pos, nrm, u, q->v);
+    if (f != NULL) {
+      put_floats(o, f, d, pos, nrm, u, q->v);
+      f += o->stride;
+    }
+    if (doubles) put_doubles(B, i * nv + j, pos, nrm, u, q->v);
   }
 }
 

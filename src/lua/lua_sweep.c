@@ -4,7 +4,9 @@
 ** Lua tables (positions, normals, uvs, 1-based indices), as spline.arrays
 ** (opts.output = "array"), or as float32 bytes for vertex buffers
 ** (opts.output = "float": one interleaved string of position, normal and
-** uv per vertex, one of 0-based uint32 indices, and the vertex count).
+** uv per vertex, one of 0-based uint32 indices, and the vertex count), or
+** into a first call's arrays (opts.into): a mesh made again each frame
+** allocates nothing then.
 **
 ** The frame options are the ribbon's (lua_rail.c). A roll function is
 ** called at each ring's t and a scale function at each ring's arc length
@@ -23,7 +25,8 @@ enum { OUT_TABLE, OUT_ARRAY, OUT_FLOAT };
 
 static const char *const KEYS[] = {"normal", "roll", "up", "closed",
                                    "closed_profile", "caps", "range", "scale",
-                                   "twist", "hard", "uv", "output", NULL};
+                                   "twist", "hard", "uv", "output", "into",
+                                   NULL};
 
 typedef struct sweep_args {
   spl_sweep_opts o;
@@ -31,6 +34,7 @@ typedef struct sweep_args {
   double range[2];
   int scale_fn;  /* the stack index of a scale function, or 0 */
   int output;
+  int into;      /* the stack index of opts.into, or 0 */
 } sweep_args;
 
 
@@ -83,6 +87,15 @@ static void read_own (lua_State *L, int t, sweep_args *A) {
                                 "'normalised'");
   A->output = opt_name(L, t, "output", out, OUT_TABLE, "'table', 'array' or "
                        "'float'");
+  if (lspl_rawfield(L, t, "into") != LUA_TNIL) {
+    if (!lua_istable(L, -1) || lua_rawlen(L, -1) != 4)
+      lspl_argfail(L, 3, FNAME, "opts.into: {positions, normals, uvs, "
+                   "indices} (spline.arrays) expected, got %s",
+                   luaL_typename(L, -1));
+    A->into = lua_gettop(L);  /* kept */
+    A->output = OUT_ARRAY;
+  }
+  else lua_pop(L, 1);
   if (lspl_rawfield(L, t, "twist") != LUA_TNIL)
     A->o.twist = opt_finite(L, "opts.twist");
   lua_pop(L, 1);
@@ -251,6 +264,68 @@ static const spl_spline *call_functions (lua_State *L, const spl_spline *s,
 }
 
 
+/* A spline.array of m by d for the core to fill: not zeroed first, as
+** lspl_new_array zeroes it (every double is written before it is seen:
+** a failed sweep raises and drops the array). */
+static double *filled_array (lua_State *L, size_t m, size_t d) {
+  lspl_array *a;
+  if (m > ((size_t)-1 - sizeof *a) / sizeof(double) / d)
+    lspl_argfail(L, 1, FNAME, "the mesh is too large (%d by %d)", (int)m,
+                 (int)d);
+  a = (lspl_array *)lua_newuserdatauv(L, sizeof *a + m * d * sizeof(double),
+                                      0);
+  a->m = m;
+  a->d = d;
+  luaL_setmetatable(L, SPLINE_ARRAY_T);
+  return a->v;
+}
+
+/* opts.into's k-th array (at stack index into), m by d, on the stack. */
+static double *given_array (lua_State *L, int into, int k, size_t m,
+                            size_t d) {
+  static const char *const names[] = {"positions", "normals", "uvs",
+                                       "indices"};
+  lspl_array *a;
+  lua_rawgeti(L, into, k + 1);
+  a = lspl_test_array(L, -1);
+  if (a == NULL || a->m != m || a->d != d)
+    lspl_argfail(L, 3, FNAME, "opts.into[%d] (%s): a spline.array of %d by "
+                 "%d expected, got %s", k + 1, names[k], (int)m, (int)d,
+                 a ? "another size" : luaL_typename(L, -1));
+  return a->v;
+}
+
+/* The arrays to fill: opts.into's, or new ones; all four on the stack. */
+static double *mesh_arrays (lua_State *L, int into, const spl_sweep_sizes *z,
+                            size_t d, spl_mesh *out) {
+  const size_t m[4] = {z->vertices, z->vertices, z->vertices, z->triangles};
+  const size_t w[4] = {d, 3, 2, 3};
+  double *v[4];
+  int k;
+  for (k = 0; k < 4; k++)
+    v[k] = into ? given_array(L, into, k, m[k], w[k])
+                : filled_array(L, m[k], w[k]);
+  out->positions = v[0];
+  out->normals = v[1];
+  out->uvs = v[2];
+  out->indices = (unsigned int *)(void *)(v[3] + 3 * z->triangles / 2);
+  return v[3];
+}
+
+/* The 32-bit indices the core wrote from double n / 2 (rounded down) of
+** the n doubles at v on, as 1-based doubles in place, front to back:
+** double i overwrites bytes [8i, 8i + 8), below every index not yet read
+** (index j > i starts at byte 8 (n / 2) + 4j >= 8i + 8 for i < n - 1; the
+** last is read before its double is written). */
+static void widen_indices (double *v, size_t n) {
+  const unsigned int *I = (const unsigned int *)(void *)(v + n / 2);
+  size_t i;
+  for (i = 0; i < n; i++) {
+    const unsigned int k = I[i];
+    v[i] = (double)k + 1.0;
+  }
+}
+
 static void push_indices_table (lua_State *L, const unsigned int *I,
                                 size_t n) {
   size_t i;
@@ -294,6 +369,13 @@ static int m_sweep (lua_State *L) {
   memset(&out, 0, sizeof out);
   out.ring_t = lspl_scratch(L, 2 * z.rings);
   out.ring_l = out.ring_t + z.rings;
+  if (A.output == OUT_ARRAY) {
+    double *ix = mesh_arrays(L, A.into, &z, d, &out);
+    if (spl_sweep(s, cum, profile, np, tol, &A.o, &z, &out, &st) != SPL_OK)
+      return sweep_error(L, &A.R, &st);
+    widen_indices(ix, 3 * z.triangles);
+    return 4;
+  }
   idx = (unsigned int *)lua_newuserdatauv(L, (3 * z.triangles + 1)
                                           * sizeof(unsigned int), 0);
   out.indices = idx;
@@ -313,18 +395,6 @@ static int m_sweep (lua_State *L) {
                     3 * z.triangles * sizeof(unsigned int));
     lua_pushinteger(L, (lua_Integer)z.vertices);
     return 3;
-  }
-  if (A.output == OUT_ARRAY) {
-    lspl_array *ix;
-    size_t i;
-    out.positions = lspl_new_array(L, z.vertices, d, FNAME)->v;
-    out.normals = lspl_new_array(L, z.vertices, 3, FNAME)->v;
-    out.uvs = lspl_new_array(L, z.vertices, 2, FNAME)->v;
-    ix = lspl_new_array(L, z.triangles, 3, FNAME);
-    if (spl_sweep(s, cum, profile, np, tol, &A.o, &z, &out, &st) != SPL_OK)
-      return sweep_error(L, &A.R, &st);
-    for (i = 0; i < 3 * z.triangles; i++) ix->v[i] = (double)idx[i] + 1.0;
-    return 4;
   }
   out.positions = lspl_scratch(L, z.vertices * (d + 5));
   out.normals = out.positions + z.vertices * d;

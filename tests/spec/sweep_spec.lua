@@ -222,6 +222,21 @@ describe("sweeps", function()
     assert.same(N[7], { aN:get(7) })
     assert.same(U[9], { aU:get(9) })
     assert.same({ I[4], I[5], I[6] }, { aI:get(2) })
+    -- into the arrays of a first call: the same values, the same arrays
+    local P2 = spline.array(#aP, 3)
+    local into = { P2, spline.array(#aN, 3), spline.array(#aU, 2),
+                   spline.array(#aI, 3) }
+    local rP, rN, rU, rI = s:sweep(c, 1e-2, { into = into })
+    assert.equal(P2, rP)
+    assert.same(aP:totable(), rP:totable())
+    assert.same(aN:totable(), rN:totable())
+    assert.same(aU:totable(), rU:totable())
+    assert.same(aI:totable(), rI:totable())
+    fails_with("opts.into[2] (normals): a spline.array of " .. #aN
+               .. " by 3 expected, got another size", function()
+      return s:sweep(c, 1e-2, { into = { P2, spline.array(2, 3), into[3],
+                                         into[4] } })
+    end)
     local V, idx, n = s:sweep(c, 1e-2, { output = "float" })
     assert.equal(#P, n)
     assert.equal(n * 8 * 4, #V)
