@@ -76,6 +76,7 @@ build = {
     ["spline.recipe"] = "lua/spline/recipe.lua",
     ["spline.smooth"] = "lua/spline/smooth.lua",
     ["spline.profile"] = "lua/spline/profile.lua",
+    ["spline.sweep"] = "lua/spline/sweep.lua",
     ["spline.by_length"] = "lua/spline/by_length.lua",
     ["spline.draw.graph"] = "lua/spline/draw/graph.lua",
     ["spline.draw.svg"] = "lua/spline/draw/svg.lua",

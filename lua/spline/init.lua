@@ -282,6 +282,7 @@ spline.load = load
 local methods = copy(core.methods)
 methods.by_length = by_length
 methods.frenet = frames.frenet
+methods.sweep = require("spline.sweep").method(core.methods.sweep)
 spline.methods = methods
 -- under LuaJIT, the per-frame methods through the FFI (lua/spline/ffi.lua)
 spline.ffi = require("spline.ffi").install(core, methods)
