@@ -5,8 +5,9 @@
 ** shared by two triangles, once each way; outward normals; the seam of a
 ** closed path; u the arc length; a clipped range; scale and twist against
 ** their closed forms; the ribbon as the sweep of a segment; hard normals;
-** float output; every bad input.
+** float output; threads sweeping one spline at once; every bad input.
 */
+#include <pthread.h>
 #include <stdlib.h>
 
 #include "helpers.h"
@@ -571,6 +572,48 @@ static void hard_and_float_output (void **state) {
 }
 
 
+typedef struct job {
+  const spl_spline *s;
+  const double *profile;
+  mesh m;
+} job;
+
+static void *sweep_job (void *ud) {
+  job *J = (job *)ud;
+  spl_sweep_opts o = spl_sweep_opts_default();
+  o.twist = 0.2;
+  sweep_ok(J->s, J->profile, 17, 1e-3, &o, &J->m);
+  return NULL;
+}
+
+/* Four threads sweep one spline at once: each mesh the one thread's. */
+static void threads_share_a_spline (void **state) {
+  enum { THREADS = 4 };
+  double p[2 * 17];
+  spl_spline *s = open_path();
+  pthread_t th[THREADS];
+  job jobs[THREADS + 1];
+  int k;
+  (void)state;
+  circle(0.2, 16, p);
+  for (k = 0; k <= THREADS; k++) { jobs[k].s = s; jobs[k].profile = p; }
+  sweep_job(&jobs[THREADS]);
+  for (k = 0; k < THREADS; k++)
+    assert_int_equal(pthread_create(&th[k], NULL, sweep_job, &jobs[k]), 0);
+  for (k = 0; k < THREADS; k++) assert_int_equal(pthread_join(th[k], NULL), 0);
+  for (k = 0; k < THREADS; k++) {
+    const mesh *a = &jobs[k].m, *b = &jobs[THREADS].m;
+    assert_int_equal(a->z.vertices, b->z.vertices);
+    assert_memory_equal(a->pos, b->pos, 3 * b->z.vertices * sizeof(double));
+    assert_memory_equal(a->nrm, b->nrm, 3 * b->z.vertices * sizeof(double));
+    assert_memory_equal(a->idx, b->idx, 3 * b->z.triangles * sizeof(unsigned));
+    mesh_free(&jobs[k].m);
+  }
+  mesh_free(&jobs[THREADS].m);
+  spl_free(s);
+}
+
+
 static void bad_input (void **state) {
   static const double seg[] = {-0.5, 0, 0.5, 0};
   static const double one[] = {0, 0};
@@ -648,6 +691,7 @@ int main (void) {
     cmocka_unit_test(scale_and_twist),
     cmocka_unit_test(ribbon_is_a_swept_segment),
     cmocka_unit_test(hard_and_float_output),
+    cmocka_unit_test(threads_share_a_spline),
     cmocka_unit_test(bad_input),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

@@ -195,6 +195,14 @@ describe("sweeps", function()
       near(P[v], want, 1e-12)
     end
     assert.is_true(#P / 2 >= 0.3 * 10 / 4e-3)
+    -- a roll function, at each ring's t: a quarter turn takes B to -N
+    P = line:sweep({ { 0, 0 }, { 1, 0 } }, 1e-3,
+                   { roll = function() return pi / 2 end })
+    for v = 2, #P, 2 do
+      local want = {}
+      for q = 1, 3 do want[q] = P[v - 1][q] - f.normal[q] end
+      near(P[v], want, 1e-12)
+    end
   end)
 
   it("is the ribbon for a segment across the path", function()
