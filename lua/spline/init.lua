@@ -23,6 +23,7 @@ local spline = {
   ends = presets.ends,       -- scripted end conditions, by name
   params = presets.params,   -- scripted parameterisations, by name
   profile = require "spline.profile",  -- profiles for s:sweep
+  sweep_arrays = require("spline.sweep").arrays,  -- its buffers, LuaJIT
 }
 
 -- The names the core gives whole: parameterisations that need no data,
@@ -282,7 +283,6 @@ spline.load = load
 local methods = copy(core.methods)
 methods.by_length = by_length
 methods.frenet = frames.frenet
-methods.sweep = require("spline.sweep").method(core.methods.sweep)
 spline.methods = methods
 -- under LuaJIT, the per-frame methods through the FFI (lua/spline/ffi.lua)
 spline.ffi = require("spline.ffi").install(core, methods)

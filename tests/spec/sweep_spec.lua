@@ -247,16 +247,19 @@ describe("sweeps", function()
     end)
     local V, idx, n = s:sweep(c, 1e-2, { output = "float" })
     assert.equal(#P, n)
-    if jit then  -- FFI arrays: float[?] and uint32_t[?]
+    assert.equal(n * 8 * 4, #V)  -- strings of float32 and uint32
+    assert.equal(#I * 4, #idx)
+    if jit then  -- their FFI arrays: float[?] and uint32_t[?]
       local ffi = require "ffi"
-      assert.equal(n * 8 * 4, ffi.sizeof(V))
-      assert.equal(#I * 4, ffi.sizeof(idx))
-      near({ V[8], V[9], V[10] }, P[2], 1e-6)
-      near({ V[11], V[12], V[13] }, N[2], 1e-6)
-      assert.equal(I[4] - 1, idx[3])
-    else  -- strings of float32 and uint32
-      assert.equal(n * 8 * 4, #V)
-      assert.equal(#I * 4, #idx)
+      local fV, fI = spline.sweep_arrays(V, idx)
+      assert.equal(n * 8 * 4, ffi.sizeof(fV))
+      assert.equal(#I * 4, ffi.sizeof(fI))
+      near({ fV[8], fV[9], fV[10] }, P[2], 1e-6)
+      near({ fV[11], fV[12], fV[13] }, N[2], 1e-6)
+      assert.equal(I[4] - 1, fI[3])
+      fails_with("the two strings of s:sweep", spline.sweep_arrays, V)
+    else
+      fails_with("FFI arrays need LuaJIT", spline.sweep_arrays, V, idx)
     end
     fails_with("bad argument #3 to 'sweep' (opts.uv: 'length' or "
                .. "'normalised' expected, got x)", function()
