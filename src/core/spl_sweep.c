@@ -739,6 +739,8 @@ typedef struct builder {
   size_t d, rings;
   vtx cache[CACHE];        /* the first vertices' */
   ring first, second, prev, cur;
+  double spin;             /* radians per unit length about T: the twist,
+                              and a range's share of its loop's closing */
   size_t bad;              /* the ring of a bad scale, or (size_t)-1 */
   double bad_value;
 } builder;
@@ -913,8 +915,8 @@ static void to_ring (void *ud, size_t i, const spl_pose *f) {
     r.N[0] = r.N[1] = 0.0;
     r.N[2] = 1.0;
   }
-  else if (o->twist != 0.0) {  /* right-handed about T, as roll turns */
-    const double a = o->twist * r.l, c = cos(a), sn = sin(a);
+  else if (B->spin != 0.0) {  /* right-handed about T, as roll turns */
+    const double a = B->spin * r.l, c = cos(a), sn = sin(a);
     int q;
     for (q = 0; q < 3; q++) {
       r.N[q] = c * f->normal[q] + sn * f->binormal[q];
@@ -1095,6 +1097,53 @@ static void put_indices (const prof *P, const plan *W, size_t rings,
 /* }====================================================== */
 
 
+/* The rotation-minimising normal of the whole path's frames at t0 into
+** r: carried from T_1 (the given or the default first normal) over 8
+** steps per segment; with loop, on round to T_n, and the loop's closing
+** angle phi there (the angle about the tangent that takes the carried
+** normal back to the first, as spl_frames closes). */
+static spl_code whole_path_normal (const spl_spline *s,
+                                   const spl_frame_opts *f, double t0,
+                                   int loop, double *r, double *phi,
+                                   spl_status *st) {
+  const double *T = SPL__KNOTS(s);
+  spl_frame_opts o;
+  spl_pose P[9];
+  double n1[3] = {0.0, 0.0, 0.0}, carried[3], c[3];
+  size_t k;
+  spl_code rc;
+  memset(&o, 0, sizeof o);
+  o.normal = f->normal;
+  o.closed = SPL_CLOSE_NO;
+  for (k = 0; k + 1 < s->n; k++) {
+    double a = T[k], b = T[k + 1], ts[9];
+    int part;
+    for (part = 0; part < 2; part++) {  /* split at t0 */
+      const double e = t0 > a && t0 < b && part == 0 ? t0 : b;
+      int j;
+      if (part == 1 && e == a) break;
+      for (j = 0; j <= 8; j++)
+        ts[j] = j == 8 ? e : a + (e - a) * (double)j / 8.0;
+      if ((rc = spl_frames(s, NULL, ts, 9, &o, P, st)) != SPL_OK) return rc;
+      if (k == 0 && part == 0) memcpy(n1, P[0].normal, sizeof n1);
+      memcpy(carried, P[8].normal, sizeof carried);
+      o.normal = carried;
+      if (e == t0 || (k == 0 && part == 0 && t0 <= T[0]))
+        memcpy(r, t0 <= T[0] ? P[0].normal : carried, 3 * sizeof(double));
+      if (e == t0 && !loop) return SPL_OK;
+      if (e == b) break;
+      a = e;
+    }
+  }
+  if (!loop) {  /* t0 is T_n */
+    memcpy(r, carried, 3 * sizeof(double));
+    return SPL_OK;
+  }
+  cross3(carried, n1, c);  /* the tangent at T_n is the one at T_1 */
+  *phi = atan2(dot3(P[8].tangent, c), dot3(carried, n1));
+  return SPL_OK;
+}
+
 static spl_code check_room (const spl_sweep_sizes *need,
                             const spl_sweep_sizes *room, const spl_mesh *out,
                             size_t d, spl_status *st) {
@@ -1160,10 +1209,25 @@ spl_code spl_sweep (const spl_spline *s, const double *cum,
   B.d = s->d;
   B.rings = rings;
   B.bad = (size_t)-1;
+  B.spin = o->twist;
   fill_cache(&B);
-  if ((rc = spl__frames_run(s, cum, out->ring_t, rings, &o->frames, to_ring,
-                            &B, st)) != SPL_OK)
-    return rc;
+  if (o->range != NULL && s->d == 3 && o->frames.up == NULL) {
+    /* a clip: the whole path's frames over the range */
+    spl_frame_opts f = o->frames;
+    double r[3], phi = 0.0;
+    const int loop = periodic(s) && f.closed != SPL_CLOSE_NO;
+    if ((rc = whole_path_normal(s, &f, out->ring_t[0], loop, r, &phi, st))
+        != SPL_OK)
+      return rc;
+    f.normal = r;
+    f.closed = SPL_CLOSE_NO;
+    if (loop && W.L > 0.0) B.spin += phi / W.L;
+    rc = spl__frames_run(s, cum, out->ring_t, rings, &f, to_ring, &B, st);
+  }
+  else
+    rc = spl__frames_run(s, cum, out->ring_t, rings, &o->frames, to_ring, &B,
+                         st);
+  if (rc != SPL_OK) return rc;
   if (B.bad != (size_t)-1)
     return spl__fail(st, SPL_EARG,
                      spl__at_value(SPL_FIELD_SCALE, SPL_ITEM_ELEMENT, B.bad,

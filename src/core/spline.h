@@ -945,7 +945,10 @@ typedef struct spl_sweep_opts {
   int hard;                  /* split the normals at every profile point    */
   int uv_normalised;         /* u and v both in [0, 1]                      */
   const double *range;       /* NULL, or {l0, l1}: arc lengths from the
-                                path's start, 0 <= l0 < l1 <= L: a clip     */
+                                path's start, 0 <= l0 < l1 <= L: a clip,
+                                its frames the whole path's (the normal
+                                carried from T_1 over 8 steps a segment,
+                                a loop's closing spread over the loop)     */
   double scale;              /* a constant factor; 0 (zeroed) means 1       */
   const spl_spline *scale_by;/* NULL, or a 1-D spline of the arc length
                                 from the path's start (its domain covering

@@ -572,6 +572,56 @@ static void hard_and_float_output (void **state) {
 }
 
 
+/* A range is a clip: its rings' frames are the whole path's. The flat
+** profile's edge x = 1 is P + B; B at the range's start against
+** spl_frames over 4000 samples of the whole path (closed on a loop). */
+static void range_keeps_the_frames (void **state) {
+  static const double loop[] = {0, 0, 0, 4, 0, 1, 5, 4, -1, 1, 5, 2,
+                                -2, 2, 0, 0, 0, 0};
+  static const double flat[] = {0, 0, 1, 0};
+  enum { M = 4000 };
+  spl_fit_opts fo = spl_fit_opts_default();
+  spl_spline *paths[2];
+  int k;
+  (void)state;
+  fo.first.kind = fo.last.kind = SPL_END_PERIODIC;
+  paths[0] = open_path();
+  paths[1] = fit_ok(loop, 6, 3, &fo);
+  for (k = 0; k < 2; k++) {
+    const spl_spline *s = paths[k];
+    const double L = length_of(s);
+    double range[2], cum[6], t0, t1;
+    double *ts = (double *)malloc((M + 1) * sizeof(double));
+    spl_pose *f = (spl_pose *)malloc((M + 1) * sizeof(spl_pose));
+    spl_sweep_opts o = spl_sweep_opts_default();
+    size_t i, j, at = 0;
+    mesh Mr;
+    range[0] = 0.37 * L;
+    range[1] = 0.8 * L;
+    o.range = range;
+    sweep_ok(s, flat, 2, 1e-4, &o, &Mr);
+    spl_length_table(s, cum, NULL);
+    spl_domain(s, &t0, &t1);
+    for (i = 0; i < M; i++) {  /* the range's t among evenly spaced ones */
+      ts[at++] = t0 + (t1 - t0) * (double)i / (double)(M - 1);
+      if (i + 1 < M && Mr.rt[0] > ts[at - 1]
+          && Mr.rt[0] < t0 + (t1 - t0) * (double)(i + 1) / (double)(M - 1))
+        ts[at++] = Mr.rt[0];
+    }
+    ts[at - 1] = t1;
+    assert_int_equal(spl_frames(s, cum, ts, at, NULL, f, NULL), SPL_OK);
+    for (i = 0; i < at; i++) if (ts[i] == Mr.rt[0]) break;
+    assert_true(i < at);
+    for (j = 0; j < 3; j++)
+      assert_near(Mr.pos[3 + j] - Mr.pos[j], f[i].binormal[j], 1e-6);
+    mesh_free(&Mr);
+    free(ts);
+    free(f);
+    spl_free(paths[k]);
+  }
+}
+
+
 typedef struct job {
   const spl_spline *s;
   const double *profile;
@@ -691,6 +741,7 @@ int main (void) {
     cmocka_unit_test(scale_and_twist),
     cmocka_unit_test(ribbon_is_a_swept_segment),
     cmocka_unit_test(hard_and_float_output),
+    cmocka_unit_test(range_keeps_the_frames),
     cmocka_unit_test(threads_share_a_spline),
     cmocka_unit_test(bad_input),
   };

@@ -86,7 +86,9 @@ end
 --- The Wavefront OBJ text of the mesh (1-based v/vt/vn per corner).
 function mesh.obj(P, N, U, I)
   local out = { "# spline mesh\n" }
-  local function line(...) out[#out + 1] = table.concat({ ... }, " ") .. "\n" end
+  local function line(...)
+    out[#out + 1] = table.concat({ ... }, " ") .. "\n"
+  end
   for i = 1, #P do
     local x, y, z = xyz(P[i])
     line("v", num(x), num(y), num(z))
@@ -105,7 +107,9 @@ end
 function mesh.profile(text)
   local kind, rest = text:match("^(%a+):(.*)$")
   local nums = {}
-  for field in (rest or ""):gmatch("[^:]+") do nums[#nums + 1] = tonumber(field) end
+  for field in (rest or ""):gmatch("[^:]+") do
+    nums[#nums + 1] = tonumber(field)
+  end
   local ok, p
   if kind == "circle" and (#nums == 1 or #nums == 2) then
     ok, p = pcall(spline.profile.circle, nums[1], nums[2])
