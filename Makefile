@@ -268,8 +268,9 @@ san-check: all $(C_TEST_BIN) $(B)/test_lua_oom $(B)/test_lua_host
 	  ./$(B)/test_lua_host \
 	  "LD_PRELOAD=\"$(SAN_PRELOAD)\" ASAN_OPTIONS=detect_leaks=0 $(BUSTED) --lua=$(LUA) --cpath='./$(B)/?.so' tests/spec"
 
-tsan-check: $(B)/test_threads
-	@TSAN_OPTIONS=halt_on_error=1 sh tools/run-tests.sh ./$(B)/test_threads
+tsan-check: $(B)/test_threads $(B)/test_sweep
+	@TSAN_OPTIONS=halt_on_error=1 sh tools/run-tests.sh ./$(B)/test_threads \
+	  ./$(B)/test_sweep
 
 # make memcheck: valgrind over the cmocka suites (but the 1e7-point one) and
 # a busted run: no error, no byte definitely or indirectly lost.
