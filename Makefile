@@ -65,13 +65,13 @@ CORE_OBJ = $(CORE_SRC:src/core/%.c=$(B)/obj/%.o)
 CORE_HDR = $(wildcard src/core/*.h)
 C_TESTS = rot scipy identities eval errors memory blend rules edit index numbers \
           threads big geometry attach semantics null energy length bvh frames \
-          tess paths smooth surface bezier ties
+          tess paths smooth surface bezier ties sweep
 C_TEST_BIN = $(C_TESTS:%=$(B)/test_%)
 
 .PHONY: all lib module test check env test-c test-lua test-rock demo run-demo \
         layers-check eval-only-check version-check \
         test-compat sanitize san-check tsan-check memcheck fuzz embed \
-        plots-check pictures svg-npm-check \
+        plots-check pictures svg-npm-check mesh-check \
         bench bench-lua install hostlib love test-love \
         uninstall clean
 
@@ -194,7 +194,8 @@ check: all $(C_TEST_BIN) $(B)/test_lua_oom $(B)/test_lua_host \
 	  "$(MAKE) --no-print-directory embed" \
 	  "sh tools/check-env.sh '$(MAKE)' $(LUA)" \
 	  "$(MAKE) --no-print-directory plots-check" \
-	  "$(MAKE) --no-print-directory svg-npm-check"
+	  "$(MAKE) --no-print-directory svg-npm-check" \
+	  "$(MAKE) --no-print-directory mesh-check"
 
 # SVG path data against an independent implementation, svg-path-properties
 # from the npm registry, installed into build/npm: lengths and points at
@@ -311,8 +312,9 @@ san-check: all $(C_TEST_BIN) $(B)/test_lua_oom $(B)/test_lua_host
 	  ./$(B)/test_lua_host \
 	  "LD_PRELOAD=\"$(SAN_PRELOAD)\" ASAN_OPTIONS=detect_leaks=0 $(BUSTED) --lua=$(LUA) --cpath='./$(B)/?.so' tests/spec"
 
-tsan-check: $(B)/test_threads
-	@TSAN_OPTIONS=halt_on_error=1 sh tools/run-tests.sh ./$(B)/test_threads
+tsan-check: $(B)/test_threads $(B)/test_sweep
+	@TSAN_OPTIONS=halt_on_error=1 sh tools/run-tests.sh ./$(B)/test_threads \
+	  ./$(B)/test_sweep
 
 # make memcheck: valgrind over the cmocka suites (but the 1e7-point one) and
 # a busted run: no error, no byte definitely or indirectly lost.
@@ -396,6 +398,26 @@ embed: $(B)/embed_host
 # The pictures: examples/plot.lua writes SVGs, and `spline compare` the
 # README's contact sheet; `make pictures` renders the committed PNGs
 # (Debian's librsvg2-bin); `make test` checks the script runs.
+# mesh-check: the glTF that `spline mesh` writes (a tube, and a rail of
+# rect profile) through the Khronos glTF validator, npm's gltf-validator,
+# installed into build/npm; when npm or its registry cannot be reached, a
+# notice, and tests/spec/mesh_spec.lua's structural check of the file is
+# the check.
+mesh-check: module
+	@mkdir -p $(B)/npm
+	@[ -d $(B)/npm/node_modules/gltf-validator ] || ! command -v npm \
+	  >/dev/null 2>&1 || timeout 300 npm install --prefix $(B)/npm --no-audit \
+	  --no-fund gltf-validator >$(B)/npm/install.log 2>&1 || true
+	@if [ -d $(B)/npm/node_modules/gltf-validator ] \
+	    && command -v node >/dev/null 2>&1; then \
+	  for p in circle:0.2 rect:0.4:0.1; do \
+	    LUA_PATH="./lua/?.lua;./lua/?/init.lua" LUA_CPATH="./$(B)/?.so" \
+	      $(LUA) bin/spline mesh tests/data/helix.tsv --profile $$p \
+	      -o $(B)/npm/mesh.glb && node tests/mesh_validate.js \
+	      $(CURDIR)/$(B)/npm $(B)/npm/mesh.glb || exit 1; done; \
+	else echo "mesh-check: skipped: gltf-validator could not be installed" \
+	  "from npm (tests/spec/mesh_spec.lua checks the file's structure)"; fi
+
 plots-check: module
 	@mkdir -p $(B)/plots
 	@LUA_PATH="./lua/?.lua;./lua/?/init.lua" LUA_CPATH="./$(B)/?.so" \
@@ -416,6 +438,10 @@ pictures: module
 	rsvg-convert docs/img/compare.svg -o docs/img/compare.png
 	cd tests/data && $(LUA) ../../bin/spline plot mcycle.csv --knots-col times \
 	  --dof 12 -o ../../docs/img/smooth_mcycle.svg 2>/dev/null
+	LUA_PATH="./lua/?.lua;./lua/?/init.lua" LUA_CPATH="./$(B)/?.so" \
+	  $(LUA) examples/sweep.lua docs/img
+	for f in tube road horn; do \
+	  rsvg-convert -w 520 docs/img/sweep_$$f.svg -o docs/img/sweep_$$f.png; done
 
 # ---------------------------------------------------------------- bench
 

@@ -26,6 +26,8 @@ local spline = {
   linspace = core.linspace,
   ends = presets.ends,       -- scripted end conditions, by name
   params = presets.params,   -- scripted parameterisations, by name
+  profile = require "spline.profile",  -- profiles for s:sweep
+  sweep_arrays = require("spline.sweep").arrays,  -- its buffers, LuaJIT
 }
 
 --- Fit a spline through `points`; see docs/lua.md for every option.

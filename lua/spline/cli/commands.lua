@@ -369,4 +369,6 @@ function commands.fit_data(r, d)
   return fit(d, data_opts(fitopts.build(r.fit, d.dim), d))
 end
 
+commands.mesh = require("spline.cli.mesh").run  --- spline mesh DATA
+
 return commands
