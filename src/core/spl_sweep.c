@@ -36,6 +36,7 @@
 #include "spl_geometry.h"
 #include "spl_knots.h"
 #include "spl_segment.h"
+#include "spl_vec.h"
 
 #define DEPTH 40    /* the deepest subdivision of a segment, as flatten's */
 #define CACHE 256   /* profile vertices whose data is kept on the stack */
@@ -49,26 +50,16 @@
 ** =======================================================
 */
 
-static double dot3 (const double *a, const double *b) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-static void cross3 (const double *a, const double *b, double *c) {
-  c[0] = a[1] * b[2] - a[2] * b[1];
-  c[1] = a[2] * b[0] - a[0] * b[2];
-  c[2] = a[0] * b[1] - a[1] * b[0];
-}
-
 /* The angle between a and b, 0 when either is zero. */
 static double angle3 (const double *a, const double *b) {
   double c[3];
-  cross3(a, b, c);
-  return atan2(sqrt(dot3(c, c)), dot3(a, b));
+  spl__cross3(a, b, c);
+  return atan2(sqrt(spl__dot3(c, c)), spl__dot3(a, b));
 }
 
 /* a / |a| into r; 0 (r untouched) for a zero a. */
 static int unit3 (const double *a, double *r) {
-  const double n = sqrt(dot3(a, a)), k = 1.0 / n;
+  const double n = sqrt(spl__dot3(a, a)), k = 1.0 / n;
   if (!(n > 0.0) || !(k > 0.0)) return 0;
   r[0] = a[0] * k; r[1] = a[1] * k; r[2] = a[2] * k;
   return 1;
@@ -499,11 +490,11 @@ static double piece_length (const placer *R, double a, double b) {
 /* The up mode's normal at unit tangent T into n; 0 where T is along up. */
 static int up_at (const double *up, const double *T, double *n) {
   double p[3];
-  const double c = dot3(up, T);
+  const double c = spl__dot3(up, T);
   p[0] = up[0] - c * T[0];
   p[1] = up[1] - c * T[1];
   p[2] = up[2] - c * T[2];
-  return sqrt(dot3(p, p)) >= 1e-6 * sqrt(dot3(up, up)) && unit3(p, n);
+  return sqrt(spl__dot3(p, p)) >= 1e-6 * sqrt(spl__dot3(up, up)) && unit3(p, n);
 }
 
 /* How far the up mode's frame turns about the tangent from a to b,
@@ -514,16 +505,16 @@ static double up_turn (const double *up, const double *va, const double *vb) {
   if (!unit3(va, Ta) || !unit3(vb, Tb) || !up_at(up, Ta, Na)
       || !up_at(up, Tb, Nb))
     return 0.0;
-  k = 1.0 + dot3(Ta, Tb);
+  k = 1.0 + spl__dot3(Ta, Tb);
   memcpy(m, Na, sizeof m);
   if (k > 1e-12) {
-    const double f = dot3(Na, Tb) / k;
+    const double f = spl__dot3(Na, Tb) / k;
     m[0] -= f * (Ta[0] + Tb[0]);
     m[1] -= f * (Ta[1] + Tb[1]);
     m[2] -= f * (Ta[2] + Tb[2]);
   }
-  cross3(m, Nb, c);
-  return fabs(atan2(dot3(Tb, c), dot3(m, Nb)));
+  spl__cross3(m, Nb, c);
+  return fabs(atan2(spl__dot3(Tb, c), spl__dot3(m, Nb)));
 }
 
 /* The frame's turn about the tangent over the piece a..b (a bound). */
@@ -570,8 +561,8 @@ static int fine (const placer *R, const node *a, const node *b) {
   r = R->reach * R->W->smax;
   turn = frame_turn(R, a, b);
   if (turn == 0.0) {  /* sin^2(a / 4) from cos a, without the angle */
-    const double vv = dot3(a->v, a->v) * dot3(b->v, b->v);
-    const double c = vv > 0.0 ? dot3(a->v, b->v) / sqrt(vv) : 1.0;
+    const double vv = spl__dot3(a->v, a->v) * spl__dot3(b->v, b->v);
+    const double c = vv > 0.0 ? spl__dot3(a->v, b->v) / sqrt(vv) : 1.0;
     const double cc = c > 1.0 ? 1.0 : c < -1.0 ? -1.0 : c;
     bend = r * (1.0 - sqrt(0.5 * (1.0 + cc)));
   }
@@ -866,8 +857,8 @@ static void put_ring (const builder *B, size_t i, const ring *p,
   /* D_l x D_v = (G0 + x G1 + y G2) x (tx B + ty N), expanded: six cross
   ** products per ring, six multiply-adds per coordinate per vertex */
   for (k = 0; k < 3; k++) {
-    cross3(G[k], c->B, C[2 * k]);
-    cross3(G[k], c->N, C[2 * k + 1]);
+    spl__cross3(G[k], c->B, C[2 * k]);
+    spl__cross3(G[k], c->N, C[2 * k + 1]);
     sB[k] = c->s * c->B[k];
     sN[k] = c->s * c->N[k];
   }
@@ -884,7 +875,7 @@ static void put_ring (const builder *B, size_t i, const ring *p,
       nrm[k] = q->tx * C[0][k] + q->ty * C[1][k] + q->xtx * C[2][k]
                + q->xty * C[3][k] + q->ytx * C[4][k] + q->yty * C[5][k];
     }
-    ss = dot3(nrm, nrm);
+    ss = spl__dot3(nrm, nrm);
     if (ss > 0.0 && ss < INFINITY) {  /* inline: a division per vertex */
       const double inv = 1.0 / sqrt(ss);
       nrm[0] *= inv; nrm[1] *= inv; nrm[2] *= inv;
@@ -1139,8 +1130,8 @@ static spl_code whole_path_normal (const spl_spline *s,
     memcpy(r, carried, 3 * sizeof(double));
     return SPL_OK;
   }
-  cross3(carried, n1, c);  /* the tangent at T_n is the one at T_1 */
-  *phi = atan2(dot3(P[8].tangent, c), dot3(carried, n1));
+  spl__cross3(carried, n1, c);  /* the tangent at T_n is the one at T_1 */
+  *phi = atan2(spl__dot3(P[8].tangent, c), spl__dot3(carried, n1));
   return SPL_OK;
 }
 
