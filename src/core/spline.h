@@ -106,7 +106,12 @@ typedef enum spl_field {
   SPL_FIELD_COUNT,        /* a number of samples m                            */
   SPL_FIELD_WEIGHTS,      /* smoothing: the weights (item: a point)           */
   SPL_FIELD_LAMBDA,       /* smoothing: lambda, or the mode choosing it       */
-  SPL_FIELD_RESIDUAL      /* smoothing: the residual target                   */
+  SPL_FIELD_RESIDUAL,     /* smoothing: the residual target                   */
+  SPL_FIELD_KEY_T,        /* keyframe curves (spl_keys_*): a key's time, ...  */
+  SPL_FIELD_KEY_V,        /* ... its value, ...                               */
+  SPL_FIELD_KEY_IN_MODE, SPL_FIELD_KEY_OUT_MODE,     /* ... its modes, ...    */
+  SPL_FIELD_KEY_IN_SLOPE, SPL_FIELD_KEY_OUT_SLOPE,   /* ... its slopes, ...   */
+  SPL_FIELD_KEY_IN_WEIGHT, SPL_FIELD_KEY_OUT_WEIGHT  /* ... its weights       */
 } spl_field;
 
 /* What spl_status.index counts. */
@@ -116,7 +121,8 @@ typedef enum spl_item {
   SPL_ITEM_SEGMENT,       /* a segment: from point index to point index + 1   */
   SPL_ITEM_KNOT,          /* a knot                                           */
   SPL_ITEM_END,           /* an end: 0 the first, 1 the last                  */
-  SPL_ITEM_ELEMENT        /* an element of an input array (a batch's t)       */
+  SPL_ITEM_ELEMENT,       /* an element of an input array (a batch's t)       */
+  SPL_ITEM_KEY            /* a key of a keyframe curve (0-based)              */
 } spl_item;
 
 #define SPL_NO_COORD ((size_t)-1)
@@ -895,6 +901,142 @@ SPL_API spl_code spl_ribbon (const spl_spline *s, const double *cum,
                              const spl_frame_opts *o, double *ts,
                              double *left, double *right, size_t cap,
                              size_t *count, spl_status *st);
+
+/* ------------------------------------------------------------------------
+** Keyframe curves (docs/math.md, "Keyframe curves")
+**
+** Values over time from n >= 2 keys (t_k, v_k), times strictly increasing,
+** values of dimension d, each key with an arriving and a leaving handle, as
+** animation tools author them. Segment k (keys k and k+1, dt = t_{k+1} -
+** t_k, leaving slope m_k and weight a, arriving slope m_{k+1} and weight
+** b) is the cubic Bezier in the (time, value) plane with control points
+**     (t_k, v_k), (t_k + a dt, v_k + a dt m_k),
+**     (t_{k+1} - b dt, v_{k+1} - b dt m_{k+1}), (t_{k+1}, v_{k+1});
+** its value at t is that of the Bezier parameter u with x(u) = t, solved to
+** rounding (x is monotone for weights in (0, 1]). Weights of 1/3 make x
+** linear: the segment is then exactly the Hermite segment with those
+** slopes, and is evaluated as one. Slopes are per coordinate, weights per
+** side of a key.
+**
+** A curve is one relocatable block, like a spline: spl_keys_size first,
+** then spl_keys_place + writing the arrays + spl_keys_solve in memory of
+** your own, or spl_keys_new through the allocator hook. Evaluation reads
+** the block only: one curve may be evaluated from many threads at once.
+** Statuses name the key (SPL_ITEM_KEY, 0-based index; messages count keys
+** from 1) and the field (SPL_FIELD_KEY_*), in the Lua module's words.
+** ---------------------------------------------------------------------- */
+
+/* How a side's slope is made. */
+typedef enum spl_key_mode {
+  SPL_KEY_AUTO = 0,  /* the parabola through the key and its neighbours,
+                        (dt_k D_{k-1} + dt_{k-1} D_k) / (dt_{k-1} + dt_k),
+                        D the secants; at an end key the end secant */
+  SPL_KEY_CLAMPED,   /* auto, but 0 at a local extremum (per coordinate,
+                        v_k >= or <= both neighbours) and at the end keys,
+                        and limited so that |m| w dt <= |v_nb - v_k| on each
+                        side: on both sides when both are clamped (one
+                        slope), else on its own */
+  SPL_KEY_LINEAR,    /* the secant to that side's neighbour (an end key's
+                        outer side: the adjacent segment's secant) */
+  SPL_KEY_FLAT,      /* 0 */
+  SPL_KEY_FREE,      /* the given slope */
+  SPL_KEY_CONSTANT   /* leaving side only: v_k holds until t_{k+1} */
+} spl_key_mode;
+
+/* What evaluation does before the first key (pre) and after the last
+** (post). */
+typedef enum spl_key_extrap {
+  SPL_KEYS_CONSTANT = 0, /* the end key's value                  (default) */
+  SPL_KEYS_LINEAR,       /* the end key's slope: the first key's leaving
+                            one, the last key's arriving one */
+  SPL_KEYS_CYCLE,        /* repeat with period t_n - t_1 */
+  SPL_KEYS_CYCLE_OFFSET, /* repeat, each cycle shifted by v_n - v_1 */
+  SPL_KEYS_PINGPONG      /* mirror in time at the ends */
+} spl_key_extrap;
+
+/* A curve's description: the arrays are borrowed during the build. */
+typedef struct spl_keys_def {
+  size_t n, d;
+  const double *t;          /* n times, strictly increasing, finite */
+  const double *v;          /* n*d values */
+  const int *in_mode;       /* n spl_key_mode values, or NULL: all auto */
+  const int *out_mode;
+  const double *in_slope;   /* n*d, or NULL. Read for free sides only, where
+                               a NaN means not given (an error); elsewhere
+                               the mode decides, except that a constant
+                               side takes no slope (NaN there) */
+  const double *out_slope;
+  const double *in_weight;  /* n weights in (0, 1], or NULL: all 1/3 */
+  const double *out_weight;
+  spl_key_extrap pre, post;
+} spl_keys_def;
+
+typedef struct spl_keys spl_keys;
+
+/* "auto", "clamped", "linear", "flat", "free", "constant"; and
+** "constant", "linear", "cycle", "cycle_offset", "pingpong". NULL for an
+** unknown value, so a caller can list them by counting up from 0. */
+SPL_API const char *spl_key_mode_name (spl_key_mode mode);
+SPL_API const char *spl_key_extrap_name (spl_key_extrap extrap);
+
+/* Bytes of a curve of n keys of dimension d; 0 when n < 2, d < 1 or on
+** overflow. */
+SPL_API size_t spl_keys_size (size_t n, size_t d);
+
+/* A curve built from def: spl_keys_build into mem (spl_keys_size bytes,
+** aligned for double; the curve owns nothing), spl_keys_new through alloc
+** (NULL: realloc/free; free it with spl_keys_free). On failure *out is
+** NULL and st names the key and field.
+** @return SPL_OK, SPL_ENOMEM, SPL_EARG (n, d, a mode, a weight, a slope on
+**         a constant side, a free side without one), SPL_ENONFINITE (a
+**         number, or a slope that overflows), SPL_EKNOTS (times), SPL_ESIZE */
+SPL_API spl_code spl_keys_build (const spl_keys_def *def, void *mem,
+                                 size_t memsize, spl_keys **out,
+                                 spl_status *st);
+SPL_API spl_code spl_keys_new (const spl_keys_def *def, spl_alloc_fn alloc,
+                               void *ud, spl_keys **out, spl_status *st);
+SPL_API void spl_keys_free (spl_keys *c);
+
+/* The description that rebuilds c: every side's mode, resolved slope
+** (NaN on constant sides) and weight; the pointers point into c. */
+SPL_API void spl_keys_def_of (const spl_keys *c, spl_keys_def *def);
+SPL_API size_t spl_keys_count (const spl_keys *c);
+SPL_API size_t spl_keys_dim (const spl_keys *c);
+SPL_API void spl_keys_domain (const spl_keys *c, double *t_first,
+                              double *t_last);
+
+/* The order-th derivative with respect to t (0 the value, 1 dv/dt, 2) at
+** t into out[d]. At a key the leaving side's, at the last key the
+** arriving side's; outside the keys as pre and post say. cur may be NULL.
+** @return SPL_OK, SPL_EARG (order, NULL), SPL_EDOMAIN (t not finite) */
+SPL_API spl_code spl_keys_eval (const spl_keys *c, double t, int order,
+                                double *out, spl_cursor *cur,
+                                spl_status *st);
+/* At m times into out[m*d]; fastest sorted. On error st->index names the
+** time (SPL_ITEM_ELEMENT). cur may be NULL. */
+SPL_API spl_code spl_keys_eval_many (const spl_keys *c, const double *ts,
+                                     size_t m, int order, double *out,
+                                     spl_cursor *cur, spl_status *st);
+
+/* The lowest and highest value of each coordinate over [t0, t1] (t0 <=
+** t1, finite; outside the keys as evaluation), into lo[d] and hi[d]:
+** exact up to rounding (the ends, the keys, and the roots of each
+** Bezier's derivative). @return SPL_OK, SPL_EARG, SPL_EDOMAIN */
+SPL_API spl_code spl_keys_range (const spl_keys *c, double t0, double t1,
+                                 double *lo, double *hi, spl_status *st);
+
+/* c with a key added at t (strictly between two keys' times) that leaves
+** the curve the same function of time up to rounding: the segment is
+** split as de Casteljau splits a Bezier, and the new key and its two
+** neighbours become free keys with the slopes and weights of the two
+** halves (a constant segment splits into two). Into mem of
+** spl_keys_size(n + 1, d) bytes; c is not changed.
+** @return SPL_OK, SPL_EDOMAIN (t not strictly inside a segment), SPL_EARG
+**         (the exact split needs a weight above 1, or of 0: a segment
+**         whose x(u) is flat at t), SPL_ESIZE */
+SPL_API spl_code spl_keys_insert_at_into (const spl_keys *c, double t,
+                                          void *mem, size_t memsize,
+                                          spl_keys **out, spl_status *st);
 
 #ifdef __cplusplus
 }
