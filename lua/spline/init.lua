@@ -14,6 +14,7 @@ local edit = require "spline.edit"
 local blame = require "spline.blame"
 local by_length = require "spline.by_length"
 local smooth = require "spline.smooth"
+local keys = require "spline.keys"
 
 local spline = {
   _VERSION = core._VERSION,
@@ -21,6 +22,7 @@ local spline = {
   array = core.array,        -- compact arrays of doubles for batches
   linspace = core.linspace,
   ends = presets.ends,       -- scripted end conditions, by name
+  keys = keys.new,           -- keyframe curves (lua/spline/keys.lua)
   params = presets.params,   -- scripted parameterisations, by name
 }
 
@@ -271,6 +273,7 @@ spline.dump = recipe.dump
 
 --- The spline a recipe's text describes. Never runs code from the text.
 local function load(text)
+  if keys.is_text(text) then return keys.load(text) end
   local r = recipe.parse(text)
   return fit(r.points, r)
 end

@@ -44,6 +44,8 @@ end
 
 --- The text of s's recipe (s:recipe()).
 function recipe.dump(s)
+  local keys = require "spline.keys"  -- a keyframe curve writes its own
+  if keys.is(s) then return keys.dump(s) end
   if not pcall(core.methods.dim, s) then
     local blame = require "spline.blame"
     blame.raise(("bad argument #1 to 'dump' (spline expected, got %s)")

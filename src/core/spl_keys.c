@@ -109,16 +109,15 @@ static spl_code check_side (const spl_keys *c, size_t k, int side,
   const double w = (side ? SPL__KWOUT(c) : SPL__KWIN(c))[k];
   const double *m = (side ? SPL__KSOUT(c) : SPL__KSIN(c)) + k * c->d;
   size_t j;
-  if (spl_key_mode_name((spl_key_mode)mode) == NULL
-      || (mode == SPL_KEY_CONSTANT && side == 0))
-    return spl__fail(st, SPL_EARG,
-                     spl__at_value(mode_f[side], SPL_ITEM_KEY, k,
-                                   SPL_NO_COORD, mode), NULL,
-                     mode == SPL_KEY_CONSTANT
-                     ? "key %lu: in_mode cannot be constant (only a leaving "
-                       "side holds its value)%s%d"
-                     : "key %lu: unknown %smode %d", (unsigned long)k + 1,
-                     mode == SPL_KEY_CONSTANT ? "" : pre[side], mode);
+  const spl__where at_mode = spl__at_value(mode_f[side], SPL_ITEM_KEY, k,
+                                           SPL_NO_COORD, mode);
+  if (spl_key_mode_name((spl_key_mode)mode) == NULL)
+    return spl__fail(st, SPL_EARG, at_mode, NULL, "key %lu: unknown %smode "
+                     "%d", (unsigned long)k + 1, pre[side], mode);
+  if (mode == SPL_KEY_CONSTANT && side == 0)
+    return spl__fail(st, SPL_EARG, at_mode, NULL, "key %lu: in_mode cannot "
+                     "be constant (only a leaving side holds its value)",
+                     (unsigned long)k + 1);
   if (!(w > 0.0 && w <= 1.0))
     return spl__fail(st, SPL_EARG,
                      spl__at_value(weight_f[side], SPL_ITEM_KEY, k,

@@ -11,6 +11,7 @@
 **   lua_recipe.c   s:recipe()
 **   lua_array.c    spline.array
 **   lua_smooth.c   spline.smooth's C half, s:smoothing()
+**   lua_keys.c     keyframe curves (spline.keys' C half)
 **   lua_util.c     argument errors, reading and pushing points
 **   lua_host.c     spline_lua.h: the API of C hosts that share splines
 */
@@ -159,5 +160,14 @@ lspl_array *lspl_new_array (lua_State *L, size_t m, size_t d,
                             const char *fname);
 lspl_array *lspl_test_array (lua_State *L, int i);
 void lspl_open_array (lua_State *L);  /* into the module table on top */
+
+/* lua_keys.c: a keyframe curve object, whose user value 1 is its block */
+#define SPLINE_KEYS_T "spline.keys"
+typedef struct lspl_keys {
+  spl_keys *c;
+  spl_cursor cur;  /* scalar evaluation's hint */
+  size_t edits;    /* counts the edits that replaced the block */
+} lspl_keys;
+void lspl_open_keys (lua_State *L);  /* into the module table on top */
 
 #endif

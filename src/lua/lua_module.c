@@ -151,5 +151,6 @@ LUAMOD_API int luaopen_spline_core (lua_State *L) {
   lua_pushliteral(L, "spline " SPL_VERSION);
   lua_setfield(L, -2, "_VERSION");
   lspl_open_array(L);
+  lspl_open_keys(L);
   return 1;
 }
