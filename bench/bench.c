@@ -427,6 +427,108 @@ static void bench_scalar (void) {
 }
 
 
+/* ------------------------------------------------------- keyframe curves */
+
+#define KEYS_N 1000
+#define KEYS_M 200000
+#define KEYS_BATCH 1000000
+
+/* KEYS_M scalar evaluations of a curve (keys) or of a spline at ts, each
+** with its own cursor, as an animation's per-frame call: CPU seconds. */
+static double keys_scalar (const spl_keys *c, const spl_spline *s,
+                           const double *ts) {
+  spl_keys_cursor kcur = SPL_KEYS_CURSOR_INIT;
+  spl_cursor cur = SPL_CURSOR_INIT;
+  double out, acc = 0.0, t = cpu_now();
+  size_t i;
+  for (i = 0; i < KEYS_M; i++) {
+    if (c != NULL) spl_keys_eval(c, ts[i], 0, &out, &kcur, NULL);
+    else spl_eval(s, ts[i], 0, &out, &cur, NULL);
+    acc += out;
+  }
+  t = cpu_now() - t;
+  sink = acc;
+  return t;
+}
+
+
+/* Unweighted and weighted keys against spl_eval of the Hermite spline
+** with the same times, values and slopes (rule GIVEN), scalar calls at
+** times advancing in small steps and at random ones; and a sorted batch
+** of KEYS_BATCH times on the weighted curve. */
+static void bench_keys (void) {
+  double *t = malloc(KEYS_N * sizeof(double)), *v = malloc(KEYS_N * sizeof(double));
+  double *w = malloc(KEYS_N * sizeof(double)), *ts = malloc(KEYS_M * sizeof(double));
+  double *rs = malloc(KEYS_M * sizeof(double));
+  double *bt = malloc(KEYS_BATCH * sizeof(double));
+  double *bo = malloc(KEYS_BATCH * sizeof(double));
+  unsigned long seed = 4242;
+  spl_keys *plain, *weighted;
+  spl_keys_def def, got;
+  spl_spline *s;
+  spl_fit_opts o = spl_fit_opts_default();
+  double best[5] = {1e30, 1e30, 1e30, 1e30, 1e30}, batch = 1e30;
+  size_t i;
+  int r, k;
+  if (!t || !v || !w || !ts || !rs || !bt || !bo) { fprintf(stderr, "oom\n"); exit(1); }
+  for (i = 0; i < KEYS_N; i++) {
+    t[i] = i == 0 ? 0.0 : t[i - 1] + 0.2 + rnd(&seed);
+    v[i] = 10.0 * rnd(&seed);
+    w[i] = 0.1 + 0.8 * rnd(&seed);
+  }
+  memset(&def, 0, sizeof def);
+  def.n = KEYS_N;
+  def.d = 1;
+  def.t = t;
+  def.v = v;
+  if (spl_keys_new(&def, NULL, NULL, &plain, NULL) != SPL_OK) exit(2);
+  def.in_weight = def.out_weight = w;
+  if (spl_keys_new(&def, NULL, NULL, &weighted, NULL) != SPL_OK) exit(2);
+  spl_keys_def_of(plain, &got);
+  o.param = SPL_PARAM_KNOTS;
+  o.knots = t;
+  o.rule = SPL_RULE_GIVEN;
+  o.tangents = got.out_slope;
+  o.tangents_in = got.in_slope;
+  if (spl_fit(v, KEYS_N, 1, &o, NULL, NULL, &s, NULL) != SPL_OK) exit(2);
+  for (i = 0; i < KEYS_M; i++) {
+    ts[i] = t[KEYS_N - 1] * (double)i / (double)(KEYS_M - 1);
+    rs[i] = t[KEYS_N - 1] * rnd(&seed);
+  }
+  for (i = 0; i < KEYS_BATCH; i++)
+    bt[i] = t[KEYS_N - 1] * (double)i / (double)(KEYS_BATCH - 1);
+  for (r = 0; r < SCALAR_RUNS; r++) {  /* interleaved, as bench_scalar's */
+    const double got_t[5] = {keys_scalar(NULL, s, ts),
+                             keys_scalar(plain, NULL, ts),
+                             keys_scalar(weighted, NULL, ts),
+                             keys_scalar(NULL, s, rs),
+                             keys_scalar(plain, NULL, rs)};
+    double b = cpu_now();
+    spl_keys_eval_many(weighted, bt, KEYS_BATCH, 0, bo, NULL, NULL);
+    b = cpu_now() - b;
+    if (r < 5 && b < batch) batch = b;
+    for (k = 0; k < 5; k++)
+      if (got_t[k] < best[k]) best[k] = got_t[k];
+  }
+  sink = bo[KEYS_BATCH / 2];
+  printf("bench: keys_scalar unweighted ours_ns=%.2f spl_eval_ns=%.2f "
+         "ratio=%.3f (limit 1.2)\n", 1e9 * best[1] / KEYS_M,
+         1e9 * best[0] / KEYS_M, best[1] / best[0]);
+  printf("bench: keys_scalar weighted ours_ns=%.2f spl_eval_ns=%.2f "
+         "ratio=%.3f (limit 4)\n", 1e9 * best[2] / KEYS_M,
+         1e9 * best[0] / KEYS_M, best[2] / best[0]);
+  printf("bench: keys_scalar_random unweighted ours_ns=%.2f spl_eval_ns=%.2f "
+         "ratio=%.3f\n", 1e9 * best[4] / KEYS_M, 1e9 * best[3] / KEYS_M,
+         best[4] / best[3]);
+  printf("bench: keys_batch_sorted_1e6_on_1e3_weighted ns_per_t=%.2f "
+         "(limit 25)\n", 1e9 * batch / KEYS_BATCH);
+  spl_keys_free(plain);
+  spl_keys_free(weighted);
+  spl_free(s);
+  free(t); free(v); free(w); free(ts); free(rs); free(bt); free(bo);
+}
+
+
 /* ---------------------------------------------------------------- runs */
 
 static void report (const char *name, double ours, double gsl, size_t per) {
@@ -538,11 +640,16 @@ int main (int argc, char **argv) {
     bench_smoothing();
     return 0;
   }
+  if (argc > 1 && strcmp(argv[1], "keys") == 0) {
+    bench_keys();
+    return 0;
+  }
 #ifndef HAVE_GSL
   printf("bench: GSL not found (install libgsl-dev): GSL columns skipped\n");
 #endif
 
   bench_scalar();
+  bench_keys();
 
   make_data(&D, 1000000, 2, 1);
   {

@@ -59,14 +59,20 @@ spl_code spl__keys_check (const spl_keys *c, spl_status *st);
 
 /* The Bezier parameter u in [0, 1] at which x(u) = s in [0, 1] for handle
 ** weights a (leaving) and b (arriving): x(u) = 3a u (1-u)^2 + 3 (1-b) u^2
-** (1-u) + u^3, monotone for a, b in (0, 1]. Newton's method inside a
-** bracket that each step narrows, bisection whenever Newton would leave
-** it or gains less than bisection would; to rounding. */
-double spl__keys_u_of (double a, double b, double s);
+** (1-u) + u^3, monotone for a, b in (0, 1]. Chebyshev's method (cubic, one
+** division a step) from the cubic that matches the inverse's ends and end
+** slopes, inside a bracket that each step narrows; bisection where a step
+** would leave it, and after 8 steps (x' near 0); to rounding: until
+** |x(u) - s| <= 4 eps s, or a step is below 1e-6 u (its error cubes).
+** guess, when inside (0, 1), is the first guess (a cursor's warm start).
+** duds (may be NULL) gets 1 / x' at the last step, or 0. */
+double spl__keys_u_of (double a, double b, double s, double guess,
+                       double *duds);
 
 /* The segment k with t_k <= t < t_{k+1} for t in [t_1, t_n) (n-2 for t =
 ** t_n), from the cursor's segment or its next when they hold t, else by
-** binary search; the cursor is updated. */
-size_t spl__keys_find (const spl_keys *c, double t, spl_cursor *cur);
+** binary search; the cursor (may be NULL) is updated, and forgets its
+** solve when the segment changes. */
+size_t spl__keys_find (const spl_keys *c, double t, spl_keys_cursor *cur);
 
 #endif

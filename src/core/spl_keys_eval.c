@@ -15,7 +15,17 @@
 #include "spl_poly.h"
 #include "spl_segment.h"
 
+/* The paths off the straight one stay out of line (as in spl_eval.c). */
+#if defined(__GNUC__)
+#define OFF_PATH __attribute__((noinline))
+#define ON_PATH __attribute__((always_inline)) inline
+#else
+#define OFF_PATH
+#define ON_PATH inline
+#endif
+
 #define MAX_ITER 100
+#define CUBIC_ITER 8  /* then bisection alone */
 
 
 spl_code spl__keys_check (const spl_keys *c, spl_status *st) {
@@ -26,37 +36,57 @@ spl_code spl__keys_check (const spl_keys *c, spl_status *st) {
 }
 
 
-double spl__keys_u_of (double a, double b, double s) {
+double spl__keys_u_of (double a, double b, double s, double guess,
+                       double *duds) {
   /* x(u) = u (c1 + u (c2 + u c3)) in units of the segment's duration */
   const double c1 = 3.0 * a, c2 = 3.0 - 6.0 * a - 3.0 * b;
   const double c3 = 3.0 * a + 3.0 * b - 2.0;
-  double lo = 0.0, hi = 1.0, u = s, step = 1.0, last = 1.0;
+  const double tol = 4.0 * DBL_EPSILON * s;  /* x's own rounding, at u ~ s */
+  double lo = 0.0, hi = 1.0, u = guess;
   int i;
+  if (duds != NULL) *duds = 0.0;
   if (!(s > 0.0)) return 0.0;
   if (!(s < 1.0)) return 1.0;
+  if (!(u > 0.0 && u < 1.0)) {
+    /* the cubic through the inverse's ends with its end slopes 1 / x'(0)
+    ** = 1 / (3a) and 1 / x'(1) = 1 / (3b) */
+    const double m0 = 1.0 / c1 - 1.0, m1 = 1.0 / (3.0 * b) - 1.0;
+    const double r = 1.0 - s;
+    u = s + s * r * (r * m0 - s * m1);
+    if (!(u > 0.0 && u < 1.0)) u = s;
+  }
   for (i = 0; i < MAX_ITER; i++) {
     const double f = u * (c1 + u * (c2 + u * c3)) - s;
-    const double df = c1 + u * (2.0 * c2 + 3.0 * u * c3);
-    double next;
-    if (f == 0.0) return u;
+    const double d1 = c1 + u * (2.0 * c2 + 3.0 * u * c3);
+    const double r = 1.0 / d1;  /* the one division of a step */
+    if (duds != NULL) *duds = d1 > 0.0 ? r : 0.0;
+    if (fabs(f) <= tol) return u;  /* x(u) = s to rounding */
     if (f < 0.0) lo = u;
     else hi = u;
-    next = u - f / df;
-    last = step;
-    /* Newton unless it leaves the bracket or halves the step less than
-    ** bisection would (a flat x(u): both weights near 1) */
-    if (!(next > lo && next < hi) || fabs(2.0 * f) > fabs(last * df))
-      next = 0.5 * (lo + hi);
-    step = next - u;
-    u = next;
-    if (fabs(step) <= DBL_EPSILON * 0.5 * u || hi - lo <= DBL_EPSILON * hi)
-      return u;
+    if (i < CUBIC_ITER) {
+      /* Chebyshev's step, u - f/x' - x'' f^2 / (2 x'^3): cubic like
+      ** Halley's, with the reciprocal alone */
+      const double d2 = 2.0 * c2 + 6.0 * u * c3;
+      const double newton = f * r;
+      const double step = -newton * (1.0 + 0.5 * newton * d2 * r);
+      const double next = u + step;
+      if (next > lo && next < hi) {
+        /* the error cubes: after a step of 1e-6 u the next one, and x's
+        ** residual, would be below rounding */
+        u = next;
+        if (fabs(step) <= 1e-6 * u) return u;
+        continue;
+      }
+    }
+    /* outside the bracket, or too slow (x' near 0: both weights near 1) */
+    u = 0.5 * (lo + hi);
+    if (hi - lo <= DBL_EPSILON * hi) return u;
   }
   return u;
 }
 
 
-size_t spl__keys_find (const spl_keys *c, double t, spl_cursor *cur) {
+size_t spl__keys_find (const spl_keys *c, double t, spl_keys_cursor *cur) {
   const double *T = SPL__KT(c);
   const size_t last = c->n - 2;
   size_t lo = 0, hi = last + 1;
@@ -64,7 +94,10 @@ size_t spl__keys_find (const spl_keys *c, double t, spl_cursor *cur) {
     const size_t k = cur->seg;
     if (k <= last && T[k] <= t) {
       if (t < T[k + 1]) return k;
-      if (k < last && t < T[k + 2]) return cur->seg = k + 1;
+      if (k < last && t < T[k + 2]) {
+        cur->du = 0.0;  /* the solve it remembers is another segment's */
+        return cur->seg = k + 1;
+      }
     }
   }
   if (t >= T[last + 1]) lo = last;
@@ -74,7 +107,10 @@ size_t spl__keys_find (const spl_keys *c, double t, spl_cursor *cur) {
       if (T[mid] <= t) lo = mid;
       else hi = mid;
     }
-  if (cur != NULL) cur->seg = lo;
+  if (cur != NULL && cur->seg != lo) {
+    cur->seg = lo;
+    cur->du = 0.0;
+  }
   return lo;
 }
 
@@ -114,16 +150,37 @@ static int hermite (const spl_keys *c, size_t k) {
 ** vanishes too. */
 static double by_t (int order, double y1, double y2, double x1, double x2,
                     double dt) {
-  if (order == 0) return 0.0;
   if (x1 == 0.0) return y1 == 0.0 ? 0.0 : copysign(HUGE_VAL, y1);
   if (order == 1) return y1 / (dt * x1);
   return (y2 * x1 - y1 * x2) / (dt * dt * x1 * x1 * x1);
 }
 
 
+/* The Bezier parameter of a weighted segment k at s, warm-started from
+** the cursor's last solve in the same segment (the inverse's Taylor
+** polynomial of degree 2 about it), which the cursor then remembers. */
+static ON_PATH double u_at (const spl_keys *c, size_t k, double s,
+                            spl_keys_cursor *cur) {
+  const double a = SPL__KWOUT(c)[k], b = SPL__KWIN(c)[k + 1];
+  double du, u, ds;
+  if (cur == NULL) return spl__keys_u_of(a, b, s, -1.0, NULL);
+  ds = s - cur->s;
+  u = spl__keys_u_of(a, b, s, cur->du > 0.0
+                              ? cur->u + ds * (cur->du + 0.5 * ds * cur->d2u)
+                              : -1.0, &du);
+  cur->s = s;
+  cur->u = u;
+  cur->du = du;  /* u'(s) = 1 / x'(u), u''(s) = -x''(u) u'(s)^3 */
+  cur->d2u = -(6.0 - 12.0 * a - 6.0 * b + 6.0 * u * (3.0 * a + 3.0 * b - 2.0))
+             * du * du * du;
+  return u;
+}
+
+
 /* Segment k at t (t_k <= t <= t_{k+1}), order 0..2, into out[d]. */
-static void segment_at (const spl_keys *c, size_t k, double t, int order,
-                        double *out) {
+static ON_PATH void segment_at (const spl_keys *c, size_t k, double t,
+                                int order, double *out,
+                                spl_keys_cursor *cur) {
   const size_t d = c->d;
   const double *T = SPL__KT(c), *V = SPL__KV(c);
   const double dt = T[k + 1] - T[k];
@@ -149,12 +206,9 @@ static void segment_at (const spl_keys *c, size_t k, double t, int order,
   }
   {
     const double a = SPL__KWOUT(c)[k], b = SPL__KWIN(c)[k + 1];
-    const double s = (t - T[k]) / dt;
-    const double u = spl__keys_u_of(a, b, s);
+    const double u = u_at(c, k, (t - T[k]) / dt, cur);
     const double c1 = 3.0 * a, c2 = 3.0 - 6.0 * a - 3.0 * b;
     const double c3 = 3.0 * a + 3.0 * b - 2.0;
-    const double x1 = c1 + u * (2.0 * c2 + 3.0 * u * c3);
-    const double x2 = 2.0 * c2 + 6.0 * u * c3;
     for (j = 0; j < d; j++) {
       double y[4], p[4];
       bezier_of(c, k, j, dt, y);
@@ -162,7 +216,9 @@ static void segment_at (const spl_keys *c, size_t k, double t, int order,
       if (order == 0) out[j] = p[0] + u * (p[1] + u * (p[2] + u * p[3]));
       else
         out[j] = by_t(order, p[1] + u * (2.0 * p[2] + 3.0 * u * p[3]),
-                      2.0 * p[2] + 6.0 * u * p[3], x1, x2, dt);
+                      2.0 * p[2] + 6.0 * u * p[3],
+                      c1 + u * (2.0 * c2 + 3.0 * u * c3),
+                      2.0 * c2 + 6.0 * u * c3, dt);
     }
   }
 }
@@ -170,11 +226,11 @@ static void segment_at (const spl_keys *c, size_t k, double t, int order,
 
 /* Inside the keys: t in [t_1, t_n]. */
 static void inside (const spl_keys *c, double t, int order, double *out,
-                    spl_cursor *cur) {
+                    spl_keys_cursor *cur) {
   const size_t n = c->n, d = c->d;
   const size_t k = spl__keys_find(c, t, cur);
   size_t j;
-  segment_at(c, k, t, order, out);
+  segment_at(c, k, t, order, out, cur);
   if (order == 0 && t == SPL__KT(c)[n - 1])  /* the last key, exactly */
     for (j = 0; j < d; j++) out[j] = SPL__KV(c)[(n - 1) * d + j];
 }
@@ -202,8 +258,8 @@ static spl__wrap wrap_of (const spl_keys *c, double t, spl_key_extrap e) {
 }
 
 
-static void outside (const spl_keys *c, double t, int order, double *out,
-                     spl_cursor *cur) {
+static OFF_PATH void outside (const spl_keys *c, double t, int order,
+                              double *out, spl_keys_cursor *cur) {
   const size_t n = c->n, d = c->d;
   const int last = t > SPL__KT(c)[n - 1];
   const spl_key_extrap e = last ? c->post : c->pre;
@@ -233,7 +289,7 @@ static void outside (const spl_keys *c, double t, int order, double *out,
 
 
 static void eval_at (const spl_keys *c, double t, int order, double *out,
-                     spl_cursor *cur) {
+                     spl_keys_cursor *cur) {
   if (t >= SPL__KT(c)[0] && t <= SPL__KT(c)[c->n - 1])
     inside(c, t, order, out, cur);
   else
@@ -241,8 +297,8 @@ static void eval_at (const spl_keys *c, double t, int order, double *out,
 }
 
 
-static spl_code check_call (const spl_keys *c, int order, const void *out,
-                            spl_status *st) {
+static OFF_PATH spl_code check_call (const spl_keys *c, int order,
+                                     const void *out, spl_status *st) {
   spl_code rc = spl__keys_check(c, st);
   if (rc != SPL_OK) return rc;
   if (order < 0 || order > 2)
@@ -263,8 +319,18 @@ static spl_code check_t (double t, spl_status *st) {
 
 
 spl_code spl_keys_eval (const spl_keys *c, double t, int order, double *out,
-                        spl_cursor *cur, spl_status *st) {
-  spl_code rc = check_call(c, order, out, st);
+                        spl_keys_cursor *cur, spl_status *st) {
+  spl_code rc;
+  /* the common call, a value in the cursor's segment, straight through */
+  if (c != NULL && c->magic == SPL__KEYS_MAGIC && c->solved && order == 0
+      && out != NULL && cur != NULL && cur->seg + 1 < c->n) {
+    const double *T = SPL__KT(c);
+    if (T[cur->seg] <= t && t < T[cur->seg + 1]) {
+      segment_at(c, cur->seg, t, 0, out, cur);
+      return SPL_OK;
+    }
+  }
+  rc = check_call(c, order, out, st);
   if (rc == SPL_OK) rc = check_t(t, st);
   if (rc != SPL_OK) return rc;
   eval_at(c, t, order, out, cur);
@@ -273,9 +339,9 @@ spl_code spl_keys_eval (const spl_keys *c, double t, int order, double *out,
 
 
 spl_code spl_keys_eval_many (const spl_keys *c, const double *ts, size_t m,
-                             int order, double *out, spl_cursor *cur,
+                             int order, double *out, spl_keys_cursor *cur,
                              spl_status *st) {
-  spl_cursor own = SPL_CURSOR_INIT;
+  spl_keys_cursor own = SPL_KEYS_CURSOR_INIT;
   spl_code rc = check_call(c, order, out, st);
   size_t i;
   if (rc == SPL_OK && m > 0) rc = spl__need(ts, SPL_FIELD_T, "ts", st);
@@ -332,8 +398,10 @@ static void range_inside (const spl_keys *c, double a, double b, double j,
     ua = (ta - T[k]) / dt;
     ub = (tb - T[k]) / dt;
     if (!hermite(c, k)) {
-      ua = spl__keys_u_of(SPL__KWOUT(c)[k], SPL__KWIN(c)[k + 1], ua);
-      ub = spl__keys_u_of(SPL__KWOUT(c)[k], SPL__KWIN(c)[k + 1], ub);
+      ua = spl__keys_u_of(SPL__KWOUT(c)[k], SPL__KWIN(c)[k + 1], ua, -1.0,
+                           NULL);
+      ub = spl__keys_u_of(SPL__KWOUT(c)[k], SPL__KWIN(c)[k + 1], ub, -1.0,
+                           NULL);
     }
     for (i = 0; i < d; i++) {
       double y[4], p[4], dp[3], roots[2];

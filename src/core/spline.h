@@ -1005,18 +1005,32 @@ SPL_API size_t spl_keys_dim (const spl_keys *c);
 SPL_API void spl_keys_domain (const spl_keys *c, double *t_first,
                               double *t_last);
 
+/* A caller-owned hint, as spl_cursor is a spline's: the segment of the
+** last lookup and, in a weighted segment, its solve of x(u) = t, from
+** which the next solve in the segment starts (the answers are the same to
+** rounding; the work is less when t moved little). A zeroed or stale
+** cursor is always safe. One cursor per thread. */
+typedef struct spl_keys_cursor {
+  size_t seg;
+  double s, u;   /* the last solve: x(u) = s in the segment's units */
+  double du;     /* du/ds there; 0: none */
+  double d2u;    /* d2u/ds2 there */
+} spl_keys_cursor;
+
+#define SPL_KEYS_CURSOR_INIT {0, 0.0, 0.0, 0.0, 0.0}
+
 /* The order-th derivative with respect to t (0 the value, 1 dv/dt, 2) at
 ** t into out[d]. At a key the leaving side's, at the last key the
 ** arriving side's; outside the keys as pre and post say. cur may be NULL.
 ** @return SPL_OK, SPL_EARG (order, NULL), SPL_EDOMAIN (t not finite) */
 SPL_API spl_code spl_keys_eval (const spl_keys *c, double t, int order,
-                                double *out, spl_cursor *cur,
+                                double *out, spl_keys_cursor *cur,
                                 spl_status *st);
 /* At m times into out[m*d]; fastest sorted. On error st->index names the
 ** time (SPL_ITEM_ELEMENT). cur may be NULL. */
 SPL_API spl_code spl_keys_eval_many (const spl_keys *c, const double *ts,
                                      size_t m, int order, double *out,
-                                     spl_cursor *cur, spl_status *st);
+                                     spl_keys_cursor *cur, spl_status *st);
 
 /* The lowest and highest value of each coordinate over [t0, t1] (t0 <=
 ** t1, finite; outside the keys as evaluation), into lo[d] and hi[d]:

@@ -165,7 +165,7 @@ void lspl_open_array (lua_State *L);  /* into the module table on top */
 #define SPLINE_KEYS_T "spline.keys"
 typedef struct lspl_keys {
   spl_keys *c;
-  spl_cursor cur;  /* scalar evaluation's hint */
+  spl_keys_cursor cur;  /* scalar evaluation's hint */
   size_t edits;    /* counts the edits that replaced the block */
 } lspl_keys;
 void lspl_open_keys (lua_State *L);  /* into the module table on top */

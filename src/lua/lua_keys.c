@@ -89,9 +89,7 @@ static void read_modes (lua_State *L, int cols, const char *name, size_t n,
 static void *new_object (lua_State *L, size_t bytes) {
   lspl_keys *k = (lspl_keys *)lua_newuserdatauv(L, sizeof *k, 1);
   void *mem;
-  k->c = NULL;
-  k->cur.seg = 0;
-  k->edits = 0;
+  memset(k, 0, sizeof *k);
   luaL_setmetatable(L, SPLINE_KEYS_T);
   mem = lua_newuserdatauv(L, bytes, 0);
   lua_setiuservalue(L, -2, KEYS_UV_BLOCK);
@@ -175,7 +173,7 @@ static int l_keys_replace (lua_State *L) {
   lua_getiuservalue(L, 2, KEYS_UV_BLOCK);
   lua_setiuservalue(L, 1, KEYS_UV_BLOCK);
   k->c = o->c;
-  k->cur.seg = 0;
+  memset(&k->cur, 0, sizeof k->cur);
   k->edits++;
   return 0;
 }
@@ -377,6 +375,7 @@ static int m_insert_at (lua_State *L) {
     return lspl_argfail(L, 1, "insert_at", "%s", st.message);
   lua_setiuservalue(L, 1, KEYS_UV_BLOCK);
   k->c = out;
+  memset(&k->cur, 0, sizeof k->cur);
   k->edits++;
   {
     spl_keys_def def;

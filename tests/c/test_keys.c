@@ -478,7 +478,7 @@ static void batch_equals_scalar (void **state) {
   spl_keys_def def = def1(5, T5, V5);
   spl_keys *c;
   double ts[300], out[300];
-  spl_cursor cur = SPL_CURSOR_INIT;
+  spl_keys_cursor cur = SPL_KEYS_CURSOR_INIT;
   int i;
   (void)state;
   def.in_weight = wi;
@@ -487,7 +487,8 @@ static void batch_equals_scalar (void **state) {
   c = build(&def);
   for (i = 0; i < 300; i++) ts[i] = -8 + 0.07 * i;
   assert_int_equal(spl_keys_eval_many(c, ts, 300, 0, out, &cur, NULL), SPL_OK);
-  for (i = 0; i < 300; i++) assert_true(out[i] == at(c, ts[i], 0));
+  for (i = 0; i < 300; i++)  /* warm-started solves: the same to rounding */
+    assert_near(out[i], at(c, ts[i], 0), 1e-14);
   ts[7] = NAN;
   {
     spl_status st;
