@@ -99,6 +99,7 @@ function M.install(core, methods)
   end
   local lib = core_library(ffi, core)
   if not lib then return false end
+  M.lib = lib  -- for the keyframe curves' batches (lua/spline/keys.lua)
 
   local cast, istype, new = ffi.cast, ffi.istype, ffi.new
   local OBJ = ffi.typeof("spline_ffi_object *")

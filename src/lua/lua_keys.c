@@ -424,7 +424,9 @@ static const luaL_Reg keys_methods[] = {
 
 
 /* core.keys_new, core.keys_replace, core.key_modes and
-** core.key_extrapolations (names, in the core's order), core.keys_methods
+** core.key_extrapolations (names, in the core's order), core.keys_ffi_layout
+** (what lua/spline/keys.lua checks before it reads objects through the
+** FFI), core.keys_methods
 ** (the C methods; the Lua layer adds its own to the same table), into
 ** the module table on top. */
 void lspl_open_keys (lua_State *L) {
@@ -446,6 +448,9 @@ void lspl_open_keys (lua_State *L) {
     lua_rawseti(L, -2, i + 1);
   }
   lua_setfield(L, -2, "key_extrapolations");
+  lua_pushfstring(L, "size=%d c=%d cur=%d", (int)sizeof(lspl_keys),
+                  (int)offsetof(lspl_keys, c), (int)offsetof(lspl_keys, cur));
+  lua_setfield(L, -2, "keys_ffi_layout");
   luaL_newmetatable(L, SPLINE_KEYS_T);
   lua_newtable(L);
   luaL_setfuncs(L, keys_methods, 0);

@@ -196,6 +196,27 @@ describe("spline.keys evaluation", function()
     near({ c(0.5) }, { c:eval(0.5) }, 0)
   end)
 
+  it("takes FFI arrays under LuaJIT, as a spline's batches", function()
+    if not spline.ffi then return end  -- Lua 5.x: no FFI
+    local ffi = require "ffi"
+    local c = spline.keys({ { 0, { 0, 1 } }, { 1, { 2, 0 }, weight = 0.6 },
+                            { 2, { 1, 1 } } })
+    local ts = ffi.new("double[4]", 0.1, 0.5, 1.2, 1.9)
+    local o, f = ffi.new("double[8]"), ffi.new("float[12]")
+    assert.are.equal(o, c:eval(ts, o))
+    c:deriv(ts, 2, f, 4, 3)
+    for i = 0, 3 do
+      local x, y = c:eval(ts[i])
+      near({ o[2 * i], o[2 * i + 1] }, { x, y }, 1e-15)
+      x, y = c:deriv(ts[i], 2)
+      near({ f[3 * i], f[3 * i + 1] }, { x, y }, 1e-6)
+    end
+    fails_with("out has room for 3 values, 8 needed", c.eval, c, ts,
+               ffi.new("double[3]"))
+    ts[2] = 0 / 0
+    fails_with("ts[3]: t is not finite", c.eval, c, ts, o)
+  end)
+
   it("range is exact per coordinate", function()
     local c = spline.keys({ { 0, { 0, 5 } }, { 2, { 4, 1 }, weight = 0.8 },
                             { 3, { -1, 2 } }, { 7, { 2, 0 } } },
