@@ -79,6 +79,45 @@ report("eval_array_1d", best(function()
   y1:eval(spline.array(ts1), spline.array(N))
 end))
 
+-- Keyframe curves: 1e3 keys, unweighted and weighted, against the Hermite
+-- spline with the same times, values and slopes (scalar calls at times
+-- sweeping the domain), and a batch of N times into a spline.array.
+do
+  local list, wlist, t = {}, {}, 0
+  math.randomseed(3)
+  for i = 1, 1000 do
+    t = t + 0.2 + math.random()
+    local v = 10 * math.random()
+    list[i] = { t, v }
+    wlist[i] = { t, v, weight = 0.1 + 0.8 * math.random() }
+  end
+  local plain, weighted = spline.keys(list), spline.keys(wlist)
+  local r = plain:keys()
+  local knots, vals, out, inn = {}, {}, {}, {}
+  for i, k in ipairs(r) do
+    knots[i], vals[i], out[i], inn[i] = k.t, k.v, k.out_slope, k.in_slope
+  end
+  local h = spline.fit(vals, { knots = knots, tangents = out,
+                               tangents_in = inn })
+  local k0, k1 = plain:domain()
+  local kts = {}
+  for i = 1, N do kts[i] = k0 + (k1 - k0) * (i - 1) / (N - 1) end
+  local function scalar(c)
+    return best(function()
+      local x
+      for i = 1, N do x = c:eval(kts[i]) end
+    end)
+  end
+  local hs, ps, ws = scalar(h), scalar(plain), scalar(weighted)
+  print(("bench-lua: keys_eval_scalar ours_ns=%.1f spline_ns=%.1f "
+         .. "ratio=%.2f"):format(ps, hs, ps / hs))
+  print(("bench-lua: keys_eval_scalar_weighted ours_ns=%.1f spline_ns=%.1f "
+         .. "ratio=%.2f"):format(ws, hs, ws / hs))
+  local kta, kout = spline.array(kts), spline.array(N)
+  report("keys_eval_array_weighted_1e6_on_1e3",
+         best(function() weighted:eval(kta, kout) end))
+end
+
 -- The command line: a 12-variant sheet (3 parameterisations by 4 tangent
 -- rules) of a 1000-point 2-D data set, the whole `spline compare` in this
 -- process (reading, 12 fits, their metrics, the SVG written), wall time,

@@ -271,9 +271,10 @@ size_t spl_keys_dim (const void *c);
   return batch
 end
 
--- eval, deriv and slope take FFI arrays there; everything else is the C
--- method's.
-for name, order_at in pairs { eval = false, slope = false, deriv = true } do
+-- eval, deriv and slope take FFI arrays there (under LuaJIT only: a Lua
+-- wrapper costs a scalar call elsewhere); everything else is the C method's.
+for name, order_at in pairs(type(jit) == "table" and { eval = false,
+    slope = false, deriv = true } or {}) do
   local c_method = methods[name]
   methods[name] = function(c, t, ...)
     if type(t) == "cdata" then

@@ -250,9 +250,30 @@ static int eval_at (lua_State *L, int order, const char *fname, int oarg) {
 }
 
 
+/* c:eval(t) for the call a game makes per object per frame: a curve and
+** a number, nothing else, through the object's cursor; anything unusual
+** (an error included) goes the general way. */
+static int scalar (lua_State *L) {
+  lspl_keys *k;
+  if (lua_gettop(L) == 2 && lua_type(L, 2) == LUA_TNUMBER
+      && (k = (lspl_keys *)luaL_testudata(L, 1, SPLINE_KEYS_T)) != NULL) {
+    double out[16];
+    const size_t d = spl_keys_dim(k->c);
+    size_t j;
+    if (d <= 16 && spl_keys_eval(k->c, (double)lua_tonumber(L, 2), 0, out,
+                                 &k->cur, NULL) == SPL_OK) {
+      for (j = 0; j < d; j++) lua_pushnumber(L, out[j]);
+      return (int)d;
+    }
+  }
+  return 0;
+}
+
+
 /* c:eval(t) -> d numbers; c:eval(ts [, out]) -> the values */
 static int m_eval (lua_State *L) {
-  return eval_at(L, 0, "eval", 3);
+  const int nres = scalar(L);
+  return nres ? nres : eval_at(L, 0, "eval", 3);
 }
 
 
