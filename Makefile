@@ -355,7 +355,9 @@ plots-check: module
 	@mkdir -p $(B)/plots
 	@LUA_PATH="./lua/?.lua;./lua/?/init.lua" LUA_CPATH="./$(B)/?.so" \
 	  $(LUA) examples/plot.lua $(B)/plots >/dev/null
-	@for f in params ends periodic rules smooth; do \
+	@LUA_PATH="./lua/?.lua;./lua/?/init.lua" LUA_CPATH="./$(B)/?.so" \
+	  $(LUA) examples/keys.lua $(B)/plots >/dev/null
+	@for f in params ends periodic rules smooth keys; do \
 	  grep -q "</svg>" $(B)/plots/$$f.svg || exit 1; done
 	@echo "plots: 1 passed, 0 failed"
 
@@ -365,6 +367,8 @@ pictures: module
 	  $(LUA) examples/plot.lua docs/img
 	for f in params ends periodic rules; do \
 	  rsvg-convert -w 640 docs/img/$$f.svg -o docs/img/$$f.png; done
+	LUA_PATH="./lua/?.lua;./lua/?/init.lua" LUA_CPATH="./$(B)/?.so" \
+	  $(LUA) examples/keys.lua docs/img && rsvg-convert -w 1100 docs/img/keys.svg -o docs/img/keys.png
 	cd tests/data && $(LUA) ../../bin/spline compare points.csv \
 	  --vary param=uniform,chord,centripetal --vary tangents=c2,pchip \
 	  --width 300 --height 190 --columns 3 -o ../../docs/img/compare.svg >/dev/null

@@ -84,6 +84,7 @@ build = {
     ["spline.keys"] = "lua/spline/keys.lua",
     ["spline.draw.graph"] = "lua/spline/draw/graph.lua",
     ["spline.draw.svg"] = "lua/spline/draw/svg.lua",
+    ["spline.draw.keys"] = "lua/spline/draw/keys.lua",
     ["spline.cli.args"] = "lua/spline/cli/args.lua",
     ["spline.cli.commands"] = "lua/spline/cli/commands.lua",
     ["spline.cli.data"] = "lua/spline/cli/data.lua",
