@@ -90,6 +90,7 @@ build = {
     ["spline.cli.data"] = "lua/spline/cli/data.lua",
     ["spline.cli.fail"] = "lua/spline/cli/fail.lua",
     ["spline.cli.fitopts"] = "lua/spline/cli/fitopts.lua",
+    ["spline.cli.keys"] = "lua/spline/cli/keys.lua",
     ["spline.cli.main"] = "lua/spline/cli/main.lua",
     ["spline.cli.metrics"] = "lua/spline/cli/metrics.lua",
     ["spline.cli.report"] = "lua/spline/cli/report.lua",

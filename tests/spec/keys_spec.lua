@@ -409,3 +409,83 @@ describe("spline.keys bad input names the key and the field", function()
     assert.are.equal(5, #c)  -- failed edits change nothing
   end)
 end)
+
+describe("spline keys FILE", function()
+  if _VERSION ~= "Lua 5.4" or jit then  -- the command is a Lua 5.4 script
+    pending("runs under Lua 5.4")
+    return
+  end
+  local main = require "spline.cli.main"
+  local OUT = "build/cli-keys"
+  os.execute("mkdir -p " .. OUT)
+
+  local function write(name, text)
+    local f = assert(io.open(OUT .. "/" .. name, "w"))
+    f:write(text)
+    f:close()
+    return OUT .. "/" .. name
+  end
+
+  local function read(path)
+    local f = assert(io.open(path))
+    local text = f:read("a")
+    f:close()
+    return text
+  end
+
+  -- main.main(argv) with stderr captured: status, stderr's text.
+  local function run(argv)
+    local stderr, said = io.stderr, {}
+    io.stderr = { write = function(_, ...)
+      for _, s in ipairs { ... } do said[#said + 1] = s end
+    end }
+    local ok, rc = pcall(main.main, argv)
+    io.stderr = stderr
+    assert(ok, rc)
+    return rc, table.concat(said)
+  end
+
+  local function count(text, pattern)
+    local n = 0
+    for _ in text:gmatch(pattern) do n = n + 1 end
+    return n
+  end
+
+  it("draws a CSV's keys and handles", function()
+    local csv = write("walk.csv", "t,v,mode,slope,weight\n0,0,clamped,,\n"
+                      .. "1,2,,,0.6\n2.5,1,free,-1,\n3,3,constant,,\n4,2,,,\n")
+    local rc = run { "keys", csv, "-o", OUT .. "/walk.svg" }
+    assert.are.equal(0, rc)
+    local svg = read(OUT .. "/walk.svg")
+    assert.are.equal(5, count(svg, 'r="3.5" fill="black"'))  -- the keys
+    -- handles: 2 a key inside, 1 at the first, none on either side of a
+    -- constant segment (key 4 leaves constant: 1 for it, 0 for key 5)
+    assert.are.equal(6, count(svg, "<line "))
+  end)
+
+  it("reads JSON, points too", function()
+    local json = write("walk.json", '[{"t": 0, "v": [0, 1]},\n'
+                       .. '{"t": 1, "v": [2, 0], "mode": "clamped"},\n'
+                       .. '{"t": 2, "v": [1, 1], "weight": 0.5}]\n')
+    assert.are.equal(0, run { "keys", json, "-o", OUT .. "/walk2.svg" })
+    local svg = read(OUT .. "/walk2.svg")
+    assert.are.equal(6, count(svg, 'r="3.5" fill="black"'))  -- 3 keys x 2
+  end)
+
+  it("names the bad key, the bad column, the bad line", function()
+    local bad = write("bad.csv", "t,v,mode\n0,0,\n1,2,free\n")
+    local rc, err = run { "keys", bad, "-o", OUT .. "/bad.svg" }
+    assert.are.equal(1, rc)
+    assert.is_truthy(err:find("key 2: in_mode is free but no in_slope is "
+                              .. "given", 1, true))
+    rc, err = run { "keys", write("col.csv", "t,v,speed\n0,0,1\n1,1,2\n") }
+    assert.are.equal(1, rc)
+    assert.is_truthy(err:find("col.csv:1:1: unknown column 'speed'", 1, true))
+    rc, err = run { "keys", write("num.csv", "t,v\n0,0\n1,x\n") }
+    assert.are.equal(1, rc)
+    assert.is_truthy(err:find("num.csv:3:2: 'x' is not a number", 1, true))
+    rc, err = run { "keys", write("j.json", '[{"t": 0, "v": 1}, {"t": 1 "v": 2}]') }
+    assert.are.equal(1, rc)
+    assert.is_truthy(err:find("j.json:1:1: expected ',' or '}'", 1, true))
+  end)
+end)

@@ -162,6 +162,16 @@ args.COMMANDS = {
     summary = "Print the metrics of one fit.",
     example = "spline metrics points.csv --param centripetal --json",
     options = concat(FIT, DATA, { "json" }) },
+  { name = "keys", operand = "DATA",
+    usage = "spline keys DATA [-o OUT]",
+    summary = "Draw a keyframe curve (spline.keys) with its keys and "
+              .. "handles. DATA: CSV with a header naming t, v (or v1, v2, "
+              .. "...) and optionally mode, in_mode, out_mode, slope, "
+              .. "in_slope, out_slope, weight, in_weight, out_weight (an "
+              .. "empty field: not given), or JSON, an array of objects "
+              .. "with those fields.",
+    example = "spline keys walk.csv -o walk.png",
+    options = { "output", "watch", "width", "height", "title" } },
   { name = "run", operand = "EXPERIMENT.lua",
     usage = "spline run EXPERIMENT.lua [-o OUT]",
     summary = "Run an experiment file: a Lua file returning { data = <points, "

@@ -345,4 +345,9 @@ function commands.run(r)
   return watched
 end
 
+--- spline keys DATA: a keyframe curve, drawn (lua/spline/cli/keys.lua).
+function commands.keys(r)
+  return require("spline.cli.keys").run(r, write_picture)
+end
+
 return commands
