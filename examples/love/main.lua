@@ -8,6 +8,7 @@
 --                             conditions and the tangent rule
 --   space                     stop and start the moving object
 --
+-- A beacon near the bottom moves by keyframes (keys.lua: spline.keys).
 -- It draws the curve (a batch evaluation into a float buffer, as an
 -- engine fills a vertex buffer), each point's tangent as the Bezier
 -- handles P +- h P'/3, tick marks at equal arc length (s:at_length), the
@@ -31,6 +32,7 @@ package.cpath = root .. "/build/jit/?.so;" .. package.cpath
 
 local spline = require "spline"
 local ffi = require "ffi"
+local beacon = require "keys"  -- examples/love/keys.lua
 
 local W, H = 800, 600
 local CURVE = { 0.2, 0.8, 1.0 }      -- the curve's colour (the self-test's)
@@ -141,6 +143,7 @@ local function update(dt)
       line[2 * i + 1], line[2 * i + 2] = s:eval(ts[i])
     end
   end
+  if ed.moving then beacon.update(dt) end
   local total = s:length()
   if ed.moving then ed.distance = (ed.distance + SPEED * dt) % total end
   if ed.distance > total then ed.distance = 0 end
@@ -214,6 +217,7 @@ local function draw()
     g.polygon("fill", 12, 0, -8, -7, -8, 7)
     g.pop()
   end
+  beacon.draw(g)
   g.setColor(0.9, 0.9, 0.9)
   g.print(label(), 10, 10)
   g.print("drag a point to move it; right click to add or delete one; "
@@ -291,6 +295,7 @@ local function check_pixels(img)
   for _, p in ipairs(ed.points) do covered[#covered + 1] = p end
   covered[#covered + 1] = { s:eval(s:closest(ed.mouse)) }
   covered[#covered + 1] = { s:eval(s:at_length(ed.distance)) }
+  covered[#covered + 1] = { beacon.position() }
   local hits, off, tried = 0, 0, 0
   for i = 0, 96 do
     local t = t0 + (t1 - t0) * (i + 0.37) / 97.37
@@ -369,6 +374,7 @@ local function selftest_frame(dt)
   if f % 10 == 5 or f == LAST then
     check_pixels(test.canvas:newImageData())
     check_spline()
+    beacon.check(check, test.canvas:newImageData())
   end
   if f == LAST then
     local img = test.canvas:newImageData()
