@@ -42,10 +42,11 @@ local function dim_of(v)
 end
 
 -- One key (the table at list index i) into the columns, or an error
--- naming the key and the field, against argument `arg` of who.
-local function read_key(cols, i, key, who, arg)
+-- naming the key and the field, against argument `which` of who (not
+-- `arg`: Lua 5.1's vararg functions have a local of that name).
+local function read_key(cols, i, key, who, which)
   local function bad(msg, ...)
-    blame.fail(who, arg, "key %d: " .. msg, i, ...)
+    blame.fail(who, which, "key %d: " .. msg, i, ...)
   end
   if type(key) ~= "table" then bad("table expected, got %s", type(key)) end
   for k in next, key do
@@ -134,14 +135,16 @@ local function build(list, opts, who)
     blame.fail(who, "keys", "need at least 2 keys, got %d", cols.n)
   end
   for i = 1, cols.n do read_key(cols, i, rawget(list, i), who, "keys") end
-  return blame.call(core.keys_new, cols, who.name, who.keys)
+  local c = blame.call(core.keys_new, cols, who.name, who.keys)
+  return c  -- not a tail call: Lua 5.1 would lose the caller's line
 end
 
 local KEYS = { name = "keys", keys = 1, opts = 2 }
 
 --- spline.keys(keys [, opts]): a keyframe curve.
 function keys.new(list, opts)
-  return build(list, opts, KEYS)
+  local c = build(list, opts, KEYS)
+  return c
 end
 
 local methods = core.keys_methods
@@ -284,7 +287,8 @@ for name, order_at in pairs(type(jit) == "table" and { eval = false,
         if order_at then order, o, m, stride = ... else o, m, stride = ... end
         order = order or (name == "eval" and 0 or 1)
         if order == 0 or order == 1 or order == 2 then
-          return f(c, t, o, m, stride, order, name, 1)  -- as spline.ffi counts
+          local r = f(c, t, o, m, stride, order, name, 1)  -- as spline.ffi
+          return r                                         -- counts
         end
       end
     end
@@ -296,7 +300,8 @@ end
 function methods.set(c, k, key)
   local list = c:keys()
   list[index_arg(c, k, "set")] = key
-  return rebuild(c, list, "set", 2)
+  rebuild(c, list, "set", 2)
+  return c
 end
 
 --- c:remove(k): key k removed (at least 2 keys stay).
@@ -307,7 +312,8 @@ function methods.remove(c, k)
     blame.fail({ name = "remove", k = 1 }, "k", "a curve keeps at least 2 "
                .. "keys")
   end
-  return rebuild(c, list, "remove", 1)
+  rebuild(c, list, "remove", 1)
+  return c
 end
 
 --- c:insert(key) -> its index: a key added where its time puts it.
@@ -439,7 +445,8 @@ function keys.load(text)
   for i = at + 1, #rows do
     if rows[i][1] then at = i fail("unexpected text") end
   end
-  return build(list, opts, { name = "load", keys = 1, opts = 1 })
+  local c = build(list, opts, { name = "load", keys = 1, opts = 1 })
+  return c
 end
 
 return keys
