@@ -28,10 +28,11 @@ const char *spl_key_extrap_name (spl_key_extrap extrap) {
 size_t spl_keys_size (size_t n, size_t d) {
   size_t doubles;
   if (n < 2 || d < 1) return 0;
-  if (d > ((size_t)-1 / sizeof(double) - 8) / 3 / n - 2) return 0;
-  /* times, values, two slopes, two weights; the two modes' ints fit in n
-  ** doubles */
-  doubles = n * (3 * d + 4);
+  if (d > ((size_t)-1 / sizeof(double) - 8) / 3 / n - 3) return 0;
+  /* times, values, two slopes, two weights; then the ints of the two
+  ** modes and the kinds, 3n of them */
+  doubles = n * (3 * d + 3) + (3 * n * sizeof(int) + sizeof(double) - 1)
+                              / sizeof(double);
   if (doubles > ((size_t)-1 - sizeof(spl_keys)) / sizeof(double)) return 0;
   return sizeof(spl_keys) + doubles * sizeof(double);
 }
@@ -247,7 +248,8 @@ spl_code spl__keys_solve (spl_keys *c, spl_status *st) {
   size_t k, j;
   int side;
   c->solved = 0;
-  if (spl_key_extrap_name(c->pre) == NULL || spl_key_extrap_name(c->post) == NULL)
+  if (spl_key_extrap_name(c->pre) == NULL
+      || spl_key_extrap_name(c->post) == NULL)
     return spl__fail(st, SPL_EARG,
                      spl__at(SPL_FIELD_EXTRAPOLATE, SPL_ITEM_END,
                              spl_key_extrap_name(c->pre) == NULL ? 0 : 1),
@@ -270,6 +272,12 @@ spl_code spl__keys_solve (spl_keys *c, spl_status *st) {
   for (k = 0; k + 1 < n; k++)
     for (j = 0; j < d; j++)
       if ((rc = check_handles(c, k, j, st)) != SPL_OK) return rc;
+  for (k = 0; k < n; k++)
+    SPL__KKIND(c)[k] = SPL__KMOUT(c)[k] == SPL_KEY_CONSTANT
+                       ? SPL__SEG_CONSTANT
+                       : k + 1 < n && SPL__KWOUT(c)[k] == SPL__KEYS_THIRD
+                         && SPL__KWIN(c)[k + 1] == SPL__KEYS_THIRD
+                       ? SPL__SEG_HERMITE : SPL__SEG_WEIGHTED;
   c->solved = 1;
   return SPL_OK;
 }
@@ -300,9 +308,11 @@ spl_code spl_keys_build (const spl_keys_def *def, void *mem, size_t memsize,
                          spl_keys **out, spl_status *st) {
   spl_code rc;
   spl_keys *c;
-  if (out != NULL) *out = NULL;
+  if (out == NULL) return spl__need(out, SPL_FIELD_OUTPUT, "out", st);
+  *out = NULL;
   if ((rc = spl__need(def, SPL_FIELD_POINTS, "def", st)) != SPL_OK) return rc;
-  if ((rc = spl__keys_place(mem, memsize, def->n, def->d, &c, st)) != SPL_OK) return rc;
+  rc = spl__keys_place(mem, memsize, def->n, def->d, &c, st);
+  if (rc != SPL_OK) return rc;
   if ((rc = spl__need(def->t, SPL_FIELD_KEY_T, "def->t", st)) != SPL_OK
       || (rc = spl__need(def->v, SPL_FIELD_KEY_V, "def->v", st)) != SPL_OK)
     return rc;

@@ -4,12 +4,13 @@
 **
 **   struct spl_keys | t[n] | v[n*d] | in_slope[n*d] | out_slope[n*d]
 **                   | in_weight[n] | out_weight[n] | in_mode[n] (int)
-**                   | out_mode[n] (int)
+**                   | out_mode[n] (int) | kind[n] (int)
 **
 ** The arrays are an spl_keys_def's, so spl_keys_def_of points into them
 ** and a placed block is filled by writing them. Slopes are the resolved
-** ones (NaN on constant sides); no pointer into the block is stored, so a
-** block may be copied or moved.
+** ones (NaN on constant sides); kind[k] says how segment k is evaluated
+** (SPL__SEG_*: one load on the straight path). No pointer into the block
+** is stored, so a block may be copied or moved.
 */
 #ifndef SPL_KEYS_H
 #define SPL_KEYS_H
@@ -44,6 +45,11 @@ struct spl_keys {
 #define SPL__KWOUT(c) (SPL__KWIN(c) + (c)->n)
 #define SPL__KMIN(c)  ((int *)(SPL__KWOUT(c) + (c)->n))
 #define SPL__KMOUT(c) (SPL__KMIN(c) + (c)->n)
+#define SPL__KKIND(c) (SPL__KMIN(c) + 2 * (c)->n)
+
+/* How segment k is evaluated: both weights 1/3 (the Hermite segment),
+** weighted (a solve of x(u) = t), constant (the value held). */
+enum { SPL__SEG_HERMITE = 0, SPL__SEG_WEIGHTED, SPL__SEG_CONSTANT };
 
 /* An empty block for n keys of dimension d in mem (spl_keys_size bytes,
 ** aligned for double), to be filled and solved. */

@@ -136,13 +136,6 @@ static void power_of (const double y[4], double p[4]) {
 }
 
 
-/* 1 if segment k is a plain Hermite segment (both weights 1/3). */
-static int hermite (const spl_keys *c, size_t k) {
-  return SPL__KWOUT(c)[k] == SPL__KEYS_THIRD
-         && SPL__KWIN(c)[k + 1] == SPL__KEYS_THIRD;
-}
-
-
 /* The order-th derivative with respect to t, from those of y and x with
 ** respect to u (x in units of dt): the chain rule, dv/dt = y' / (dt x'),
 ** d2v/dt2 = (y'' x' - y' x'') / (dt^2 x'^3). Where x' = 0 (both weights 1,
@@ -184,12 +177,9 @@ static ON_PATH void segment_at (const spl_keys *c, size_t k, double t,
   const size_t d = c->d;
   const double *T = SPL__KT(c), *V = SPL__KV(c);
   const double dt = T[k + 1] - T[k];
+  const int kind = SPL__KKIND(c)[k];
   size_t j;
-  if (SPL__KMOUT(c)[k] == SPL_KEY_CONSTANT) {
-    for (j = 0; j < d; j++) out[j] = order == 0 ? V[k * d + j] : 0.0;
-    return;
-  }
-  if (hermite(c, k)) {  /* spl_eval's arithmetic */
+  if (kind == SPL__SEG_HERMITE) {  /* spl_eval's arithmetic */
     const double ih = 1.0 / dt;
     const double u = ih <= DBL_MAX ? (t - T[k]) * ih : (t - T[k]) / dt;
     const double *m0 = SPL__KSOUT(c) + k * d;
@@ -202,6 +192,10 @@ static ON_PATH void segment_at (const spl_keys *c, size_t k, double t,
       for (r = 0; r < order; r++) v /= dt;
       out[j] = v;
     }
+    return;
+  }
+  if (kind == SPL__SEG_CONSTANT) {
+    for (j = 0; j < d; j++) out[j] = order == 0 ? V[k * d + j] : 0.0;
     return;
   }
   {
@@ -391,13 +385,13 @@ static void range_inside (const spl_keys *c, double a, double b, double j,
     const double ta = a > T[k] ? a : T[k], tb = b < T[k + 1] ? b : T[k + 1];
     double ua, ub;
     if (!(ta < tb)) continue;
-    if (SPL__KMOUT(c)[k] == SPL_KEY_CONSTANT) {
+    if (SPL__KKIND(c)[k] == SPL__SEG_CONSTANT) {
       widen(lo, hi, SPL__KV(c) + k * d, d, j, shift);
       continue;
     }
     ua = (ta - T[k]) / dt;
     ub = (tb - T[k]) / dt;
-    if (!hermite(c, k)) {
+    if (SPL__KKIND(c)[k] == SPL__SEG_WEIGHTED) {
       ua = spl__keys_u_of(SPL__KWOUT(c)[k], SPL__KWIN(c)[k + 1], ua, -1.0,
                            NULL);
       ub = spl__keys_u_of(SPL__KWOUT(c)[k], SPL__KWIN(c)[k + 1], ub, -1.0,

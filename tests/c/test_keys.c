@@ -6,6 +6,7 @@
 ** curve unchanged, every extrapolation, the exact range, and every bad
 ** input named by key and field.
 */
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 
@@ -527,7 +528,8 @@ static void bad_input (void **state) {
   expect_bad(&def, SPL_EKNOTS, SPL_FIELD_KEY_T, 2, "not increasing");
   def.t = t;
   def.in_weight = w;
-  expect_bad(&def, SPL_EARG, SPL_FIELD_KEY_IN_WEIGHT, 2, "in_weight must be in (0, 1]");
+  expect_bad(&def, SPL_EARG, SPL_FIELD_KEY_IN_WEIGHT, 2,
+             "in_weight must be in (0, 1]");
   w[2] = 0.0;
   expect_bad(&def, SPL_EARG, SPL_FIELD_KEY_IN_WEIGHT, 2, "got 0");
   def.in_weight = NULL;
@@ -545,7 +547,8 @@ static void bad_input (void **state) {
   expect_bad(&def, SPL_EARG, SPL_FIELD_KEY_OUT_SLOPE, 3, "constant side");
   slopes[3] = NAN;
   in[2] = SPL_KEY_CONSTANT;
-  expect_bad(&def, SPL_EARG, SPL_FIELD_KEY_IN_MODE, 2, "in_mode cannot be constant");
+  expect_bad(&def, SPL_EARG, SPL_FIELD_KEY_IN_MODE, 2,
+             "in_mode cannot be constant");
   in[2] = SPL_KEY_AUTO;
   {
     spl_keys *c = build(&def);
@@ -555,7 +558,8 @@ static void bad_input (void **state) {
     assert_fails(spl_keys_eval(c, INFINITY, 0, &x, NULL, &st), st,
                  SPL_EDOMAIN, "not finite");
     assert_fails(spl_keys_range(c, 2, 1, &x, &x, &st), st, SPL_EDOMAIN, "t0");
-    assert_fails(spl_keys_eval(NULL, 1, 0, &x, NULL, &st), st, SPL_EARG, "keys");
+    assert_fails(spl_keys_eval(NULL, 1, 0, &x, NULL, &st), st, SPL_EARG,
+                 "keys");
     spl_keys_free(c);
   }
   def.n = 1;
@@ -566,6 +570,22 @@ static void bad_input (void **state) {
                  "at least 2 keys");
   }
   spl_keys_free(NULL);
+  {  /* NULL anywhere: an error, never a crash */
+    spl_status st;
+    spl_keys *c = NULL;
+    double x;
+    assert_int_equal(spl_keys_build(&def, NULL, 0, &c, &st), SPL_EARG);
+    assert_int_equal(spl_keys_build(&def, &x, sizeof x, NULL, &st), SPL_EARG);
+    assert_int_equal(spl_keys_new(NULL, NULL, NULL, &c, &st), SPL_EARG);
+    assert_int_equal(spl_keys_new(&def, NULL, NULL, NULL, &st), SPL_EARG);
+    assert_int_equal(spl_keys_range(NULL, 0, 1, &x, &x, &st), SPL_EARG);
+    assert_int_equal(spl_keys_eval_many(NULL, &x, 1, 0, &x, NULL, &st),
+                     SPL_EARG);
+    assert_int_equal(spl_keys_insert_at_into(NULL, 0.5, &x, sizeof x, &c,
+                                             &st), SPL_EARG);
+    assert_int_equal(spl_keys_count(NULL), 0);
+    spl_keys_def_of(NULL, NULL);
+  }
 }
 
 static void caller_memory (void **state) {
@@ -586,6 +606,54 @@ static void caller_memory (void **state) {
   free(mem);
 }
 
+/* Threads reading one curve at once, each with its own cursor, get the
+** values one thread gets. */
+enum { THREADS = 4, PER_THREAD = 2000 };
+
+typedef struct reader {
+  const spl_keys *c;
+  const double *want;
+  int bad;
+} reader;
+
+static void *read_curve (void *arg) {
+  reader *r = (reader *)arg;
+  spl_keys_cursor cur = SPL_KEYS_CURSOR_INIT;
+  int i;
+  for (i = 0; i < PER_THREAD; i++) {
+    double v;
+    spl_keys_eval(r->c, -2.0 + 0.005 * i, 0, &v, &cur, NULL);
+    if (fabs(v - r->want[i]) > 1e-13 * (1.0 + fabs(r->want[i]))) r->bad++;
+  }
+  return NULL;
+}
+
+static void threads_read_one_curve (void **state) {
+  static const double wi[] = {0.5, 0.9, 0.05, 1.0, 0.3};
+  static double want[PER_THREAD];
+  spl_keys_def def = def1(5, T5, V5);
+  pthread_t th[THREADS];
+  reader r[THREADS];
+  spl_keys *c;
+  int i;
+  (void)state;
+  def.in_weight = wi;
+  def.post = SPL_KEYS_PINGPONG;
+  c = build(&def);
+  for (i = 0; i < PER_THREAD; i++) want[i] = at(c, -2.0 + 0.005 * i, 0);
+  for (i = 0; i < THREADS; i++) {
+    r[i].c = c;
+    r[i].want = want;
+    r[i].bad = 0;
+    assert_int_equal(pthread_create(&th[i], NULL, read_curve, &r[i]), 0);
+  }
+  for (i = 0; i < THREADS; i++) {
+    pthread_join(th[i], NULL);
+    assert_int_equal(r[i].bad, 0);
+  }
+  spl_keys_free(c);
+}
+
 int main (void) {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(auto_linear_flat_free_slopes),
@@ -601,6 +669,7 @@ int main (void) {
     cmocka_unit_test(batch_equals_scalar),
     cmocka_unit_test(bad_input),
     cmocka_unit_test(caller_memory),
+    cmocka_unit_test(threads_read_one_curve),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

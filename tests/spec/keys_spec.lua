@@ -484,7 +484,8 @@ describe("spline keys FILE", function()
     rc, err = run { "keys", write("num.csv", "t,v\n0,0\n1,x\n") }
     assert.are.equal(1, rc)
     assert.is_truthy(err:find("num.csv:3:2: 'x' is not a number", 1, true))
-    rc, err = run { "keys", write("j.json", '[{"t": 0, "v": 1}, {"t": 1 "v": 2}]') }
+    rc, err = run { "keys", write("j.json",
+                                  '[{"t": 0, "v": 1}, {"t": 1 "v": 2}]') }
     assert.are.equal(1, rc)
     assert.is_truthy(err:find("j.json:1:1: expected ',' or '}'", 1, true))
   end)

@@ -30,13 +30,13 @@ local function handles(list, i, j)
   local prev, nxt = list[i - 1], list[i + 1]
   if prev and prev.out_mode ~= "constant" then
     local dt = k.t - prev.t
-    out[#out + 1] = { k.t - k.in_weight * dt,
-                      coords(k.v)[j] - k.in_weight * dt * coords(k.in_slope)[j] }
+    local w = k.in_weight * dt
+    out[#out + 1] = { k.t - w, coords(k.v)[j] - w * coords(k.in_slope)[j] }
   end
   if nxt and k.out_slope then
     local dt = nxt.t - k.t
-    out[#out + 1] = { k.t + k.out_weight * dt,
-                      coords(k.v)[j] + k.out_weight * dt * coords(k.out_slope)[j] }
+    local w = k.out_weight * dt
+    out[#out + 1] = { k.t + w, coords(k.v)[j] + w * coords(k.out_slope)[j] }
   end
   return out
 end
