@@ -170,17 +170,43 @@ static ON_PATH double u_at (const spl_keys *c, size_t k, double s,
 }
 
 
+/* A weighted segment k at t, order 0..2, into out[d]: out of line, so
+** that the Hermite segments' straight path saves no registers for it. */
+static OFF_PATH void weighted_at (const spl_keys *c, size_t k, double t,
+                                  int order, double *out,
+                                  spl_keys_cursor *cur) {
+  const size_t d = c->d;
+  const double *T = SPL__KT(c);
+  const double dt = T[k + 1] - T[k];
+  const double a = SPL__KWOUT(c)[k], b = SPL__KWIN(c)[k + 1];
+  const double u = u_at(c, k, (t - T[k]) / dt, cur);
+  const double c1 = 3.0 * a, c2 = 3.0 - 6.0 * a - 3.0 * b;
+  const double c3 = 3.0 * a + 3.0 * b - 2.0;
+  size_t j;
+  for (j = 0; j < d; j++) {
+    double y[4], p[4];
+    bezier_of(c, k, j, dt, y);
+    power_of(y, p);
+    if (order == 0) out[j] = p[0] + u * (p[1] + u * (p[2] + u * p[3]));
+    else
+      out[j] = by_t(order, p[1] + u * (2.0 * p[2] + 3.0 * u * p[3]),
+                    2.0 * p[2] + 6.0 * u * p[3],
+                    c1 + u * (2.0 * c2 + 3.0 * u * c3),
+                    2.0 * c2 + 6.0 * u * c3, dt);
+  }
+}
+
+
 /* Segment k at t (t_k <= t <= t_{k+1}), order 0..2, into out[d]. */
 static ON_PATH void segment_at (const spl_keys *c, size_t k, double t,
                                 int order, double *out,
                                 spl_keys_cursor *cur) {
   const size_t d = c->d;
   const double *T = SPL__KT(c), *V = SPL__KV(c);
-  const double dt = T[k + 1] - T[k];
   const int kind = SPL__KKIND(c)[k];
   size_t j;
   if (kind == SPL__SEG_HERMITE) {  /* spl_eval's arithmetic */
-    const double ih = 1.0 / dt;
+    const double dt = T[k + 1] - T[k], ih = 1.0 / dt;
     const double u = ih <= DBL_MAX ? (t - T[k]) * ih : (t - T[k]) / dt;
     const double *m0 = SPL__KSOUT(c) + k * d;
     const double *m1 = SPL__KSIN(c) + (k + 1) * d;
@@ -192,29 +218,10 @@ static ON_PATH void segment_at (const spl_keys *c, size_t k, double t,
       for (r = 0; r < order; r++) v /= dt;
       out[j] = v;
     }
-    return;
   }
-  if (kind == SPL__SEG_CONSTANT) {
+  else if (kind == SPL__SEG_CONSTANT)
     for (j = 0; j < d; j++) out[j] = order == 0 ? V[k * d + j] : 0.0;
-    return;
-  }
-  {
-    const double a = SPL__KWOUT(c)[k], b = SPL__KWIN(c)[k + 1];
-    const double u = u_at(c, k, (t - T[k]) / dt, cur);
-    const double c1 = 3.0 * a, c2 = 3.0 - 6.0 * a - 3.0 * b;
-    const double c3 = 3.0 * a + 3.0 * b - 2.0;
-    for (j = 0; j < d; j++) {
-      double y[4], p[4];
-      bezier_of(c, k, j, dt, y);
-      power_of(y, p);
-      if (order == 0) out[j] = p[0] + u * (p[1] + u * (p[2] + u * p[3]));
-      else
-        out[j] = by_t(order, p[1] + u * (2.0 * p[2] + 3.0 * u * p[3]),
-                      2.0 * p[2] + 6.0 * u * p[3],
-                      c1 + u * (2.0 * c2 + 3.0 * u * c3),
-                      2.0 * c2 + 6.0 * u * c3, dt);
-    }
-  }
+  else weighted_at(c, k, t, order, out, cur);
 }
 
 
@@ -312,9 +319,20 @@ static spl_code check_t (double t, spl_status *st) {
 }
 
 
+/* spl_keys_eval off its straight path: every check, then any t. */
+static OFF_PATH spl_code eval_checked (const spl_keys *c, double t,
+                                       int order, double *out,
+                                       spl_keys_cursor *cur, spl_status *st) {
+  spl_code rc = check_call(c, order, out, st);
+  if (rc == SPL_OK) rc = check_t(t, st);
+  if (rc != SPL_OK) return rc;
+  eval_at(c, t, order, out, cur);
+  return SPL_OK;
+}
+
+
 spl_code spl_keys_eval (const spl_keys *c, double t, int order, double *out,
                         spl_keys_cursor *cur, spl_status *st) {
-  spl_code rc;
   /* the common call, a value in the cursor's segment, straight through */
   if (c != NULL && c->magic == SPL__KEYS_MAGIC && c->solved && order == 0
       && out != NULL && cur != NULL && cur->seg + 1 < c->n) {
@@ -324,11 +342,7 @@ spl_code spl_keys_eval (const spl_keys *c, double t, int order, double *out,
       return SPL_OK;
     }
   }
-  rc = check_call(c, order, out, st);
-  if (rc == SPL_OK) rc = check_t(t, st);
-  if (rc != SPL_OK) return rc;
-  eval_at(c, t, order, out, cur);
-  return SPL_OK;
+  return eval_checked(c, t, order, out, cur, st);
 }
 
 
@@ -342,6 +356,13 @@ spl_code spl_keys_eval_many (const spl_keys *c, const double *ts, size_t m,
   if (rc != SPL_OK) return rc;
   if (cur == NULL) cur = &own;
   for (i = 0; i < m; i++) {
+    const double t = ts[i];
+    const double *T = SPL__KT(c);
+    if (cur->seg + 1 < c->n && T[cur->seg] <= t && t < T[cur->seg + 1]) {
+      /* the cursor's segment: no search (a stale cursor's is checked) */
+      segment_at(c, cur->seg, t, order, out + i * c->d, cur);
+      continue;
+    }
     if (check_t(ts[i], st) != SPL_OK) {
       if (st != NULL) st->item = SPL_ITEM_ELEMENT, st->index = i;
       return SPL_EDOMAIN;
