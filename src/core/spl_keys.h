@@ -69,7 +69,7 @@ spl_code spl__keys_check (const spl_keys *c, spl_status *st);
 ** division a step) from the cubic that matches the inverse's ends and end
 ** slopes, inside a bracket that each step narrows; bisection where a step
 ** would leave it, and after 8 steps (x' near 0); to rounding: until
-** |x(u) - s| <= 4 eps s, or a step is below 1e-6 u (its error cubes).
+** |x(u) - s| <= 4 eps s, or a step is below 1e-6 (its error cubes).
 ** guess, when inside (0, 1), is the first guess (a cursor's warm start).
 ** duds (may be NULL) gets 1 / x' at the last step, or 0. */
 double spl__keys_u_of (double a, double b, double s, double guess,

@@ -71,10 +71,10 @@ double spl__keys_u_of (double a, double b, double s, double guess,
       const double step = -newton * (1.0 + 0.5 * newton * d2 * r);
       const double next = u + step;
       if (next > lo && next < hi) {
-        /* the error cubes: after a step of 1e-6 u the next one, and x's
-        ** residual, would be below rounding */
+        /* the error cubes: after a step of 1e-6 the next one (in u, whose
+        ** range is [0, 1]), and x's residual, would be below rounding */
         u = next;
-        if (fabs(step) <= 1e-6 * u) return u;
+        if (fabs(step) <= 1e-6) return u;
         continue;
       }
     }
@@ -116,8 +116,8 @@ size_t spl__keys_find (const spl_keys *c, double t, spl_keys_cursor *cur) {
 
 
 /* The four Bezier values of coordinate j of segment k: y0 .. y3. */
-static void bezier_of (const spl_keys *c, size_t k, size_t j, double dt,
-                       double y[4]) {
+static ON_PATH void bezier_of (const spl_keys *c, size_t k, size_t j,
+                               double dt, double y[4]) {
   const size_t d = c->d;
   const double *V = SPL__KV(c);
   y[0] = V[k * d + j];
