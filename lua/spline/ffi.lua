@@ -396,6 +396,7 @@ end
 function M.install(the_core, methods)
   lib = open(the_core)
   if lib == nil then return false end
+  M.lib = lib  -- for the keyframe curves' batches (lua/spline/keys_ffi.lua)
   core, C = the_core, the_core.methods
   OBJ = ffi.typeof("spline_ffi_object *")
   ARR = ffi.typeof("spline_ffi_array *")

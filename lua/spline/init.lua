@@ -18,6 +18,7 @@ local smooth = require "spline.smooth"
 local rotations = require "spline.rotations"
 local svgpath = require "spline.svgpath"
 local godot = require "spline.godot"
+local keys = require "spline.keys"
 
 local spline = {
   _VERSION = core._VERSION,
@@ -25,6 +26,7 @@ local spline = {
   array = core.array,        -- compact arrays of doubles for batches
   linspace = core.linspace,
   ends = presets.ends,       -- scripted end conditions, by name
+  keys = keys.new,           -- keyframe curves (lua/spline/keys.lua)
   params = presets.params,   -- scripted parameterisations, by name
   profile = require "spline.profile",  -- profiles for s:sweep
   sweep_arrays = require("spline.sweep").arrays,  -- its buffers, LuaJIT
@@ -60,6 +62,7 @@ spline.dump = recipe.dump
 --- The spline a recipe's text describes. Never runs code from the text.
 local function load(text)
   if rotations.is_recipe(text) then local r = rotations.load(text) return r end
+  if keys.is_text(text) then return keys.load(text) end
   local r = recipe.parse(text)
   return fit(r.points, r)
 end

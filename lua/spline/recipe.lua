@@ -45,6 +45,8 @@ end
 
 --- The text of s's recipe (s:recipe()).
 function recipe.dump(s)
+  local keys = require "spline.keys"  -- a keyframe curve writes its own
+  if keys.is(s) then return keys.dump(s) end
   if not pcall(core.methods.dim, s) then
     blame.fail({ name = "dump", s = 1 }, "s", "spline expected, got %s",
                type(s))

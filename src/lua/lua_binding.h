@@ -13,6 +13,7 @@
 **   lua_array.c    spline.array
 **   lua_rot.c      rotation splines (core.rotations); lua_quat.c core.quat
 **   lua_smooth.c   spline.smooth's C half, s:smoothing()
+**   lua_keys.c     keyframe curves (spline.keys' C half)
 **   lua_bezier.c   s:bezier(), core.from_bezier
 **   lua_util.c     error values, argument errors, reading and pushing points
 **   lua_host.c     spline_lua.h: the API of C hosts that share splines
@@ -239,5 +240,14 @@ lspl_array *lspl_new_array (lua_State *L, size_t m, size_t d,
                             const char *fname);
 lspl_array *lspl_test_array (lua_State *L, int i);
 void lspl_open_array (lua_State *L);  /* into the module table on top */
+
+/* lua_keys.c: a keyframe curve object, whose user value 1 is its block */
+#define SPLINE_KEYS_T "spline.keys"
+typedef struct lspl_keys {
+  spl_keys *c;
+  spl_keys_cursor cur;  /* scalar evaluation's hint */
+  size_t edits;    /* counts the edits that replaced the block */
+} lspl_keys;
+void lspl_open_keys (lua_State *L);  /* into the module table on top */
 
 #endif

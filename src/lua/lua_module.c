@@ -158,5 +158,6 @@ LUAMOD_API int luaopen_spline_core (lua_State *L) {
   lspl_open_array(L);
   lspl_open_rotations(L);
   lspl_open_quat(L);
+  lspl_open_keys(L);
   return 1;
 }

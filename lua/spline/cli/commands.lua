@@ -371,4 +371,9 @@ end
 
 commands.mesh = require("spline.cli.mesh").run  --- spline mesh DATA
 
+--- spline keys DATA: a keyframe curve, drawn (lua/spline/cli/keys.lua).
+function commands.keys(r)
+  return require("spline.cli.keys").run(r, write_picture)
+end
+
 return commands
