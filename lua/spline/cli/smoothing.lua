@@ -84,7 +84,6 @@ local function data_view(d, opts)
   end
   return {
     bounds = function() return lo, hi end,
-    flatten = function() return {} end,
     points = function() return pts end,
   }
 end
@@ -112,7 +111,8 @@ function smoothing.sheet(r, d, opts, title)
   if not ok then fail.usage("smoothing: %s", tostring(s)) end
   local panel = {
     title = report(s, d),
-    curves = { { spline = s, view = data_view(d, opts), points = "#555" },
+    curves = { { spline = s, view = data_view(d, opts), points = "#555",
+                 line = false },
                { spline = s, color = svg.COLORS[1], knots = true } },
   }
   return svg.sheet { title = r.title or title, width = r.width,

@@ -231,8 +231,9 @@ end
 --- The SVG text of a sheet (module header). spec: panels (each with
 -- title, a string or lines; curves, each with spline, color, label,
 -- width, points (true, or a colour), arrows (true, or how many at most),
--- knots (true: a strip of ticks), view (what is drawn instead of the
--- spline: bounds, flatten, points, tangents, as a spline's)); title; columns; width and height of a
+-- knots (true: a strip of ticks), line (false: no curve drawn, only its
+-- points), view (what is drawn instead of the spline: bounds, bezier,
+-- points, tangents, as a spline's)); title; columns; width and height of a
 -- panel's plot area (for 3-D, of each projection); aspect ("equal" or
 -- "free"; default: free for 1-D, equal otherwise); axes (default true);
 -- names (the axes' names, default x, y, z).
@@ -320,7 +321,9 @@ function svg.sheet(spec)
                             names[pr[1]], names[pr[2]])
       end
       for _, c in ipairs(panel.curves or {}) do
-        curve_path(out, c.view, map, pr[1], pr[2], c.color, c.width or 2)
+        if c.line ~= false then
+          curve_path(out, c.view, map, pr[1], pr[2], c.color, c.width or 2)
+        end
       end
       for _, c in ipairs(panel.curves or {}) do
         if c.arrows then
