@@ -43,7 +43,12 @@ CFLAGS ?= -O2 -g
 LIBFLAG ?= -shared
 CWARNS = -Wall -Wextra -pedantic -Wmissing-prototypes -Wstrict-prototypes \
          -Wshadow -Wcast-align -Wpointer-arith -Wc++-compat -Wformat=2
-ALL_CFLAGS = -std=c99 $(CWARNS) $(CFLAGS) -fPIC
+# The same bits on every target (docs/c.md, "Determinism"): no fused
+# multiply-add, no fast-math, whatever CFLAGS says (after it, so it wins;
+# src/core/spl_fp.h says the same in the source). Every compile line of
+# the core has it.
+FPFLAGS = -ffp-contract=off -fno-fast-math
+ALL_CFLAGS = -std=c99 $(CWARNS) $(CFLAGS) $(FPFLAGS) -fPIC
 
 TEST_PKGS = gcc g++ make pkg-config lua5.4 liblua5.4-dev libcmocka-dev \
             lua-busted luarocks librsvg2-bin luajit libluajit-5.1-dev love xvfb \
@@ -207,7 +212,7 @@ JIT_PKGS = luajit libluajit-5.1-dev
 
 $(B)/jit/spline/core.so: $(LUA_SRC) $(CORE_SRC) $(CORE_HDR) $(LUA_HDR)
 	@mkdir -p $(@D)
-	$(CC) -std=c99 $(CWARNS) $(CFLAGS) -fPIC $(LIBFLAG) $(INC) \
+	$(CC) -std=c99 $(CWARNS) $(CFLAGS) $(FPFLAGS) -fPIC $(LIBFLAG) $(INC) \
 	  -I$(LUAJIT_INCDIR) $(LUA_SRC) $(CORE_SRC) -lm -o $@
 
 # The LÖVE example (examples/love) on the LuaJIT module: `make love` runs
@@ -239,7 +244,7 @@ test-compat:
 	@for c in $(COMPAT); do \
 	  v=$${c%%:*}; rest=$${c#*:}; lua=$${rest%%:*}; inc=$${rest#*:}; \
 	  mkdir -p $(B)/compat-$$v/spline; \
-	  $(CC) -std=c99 $(CWARNS) -O2 -fPIC $(LIBFLAG) $(INC) -I$$inc \
+	  $(CC) -std=c99 $(CWARNS) -O2 $(FPFLAGS) -fPIC $(LIBFLAG) $(INC) -I$$inc \
 	    $(LUA_SRC) $(CORE_SRC) -lm -o $(B)/compat-$$v/spline/core.so || exit 1; \
 	done
 	@sh tools/run-tests.sh $(foreach c,$(COMPAT),"$(word 2,$(subst :, ,$(c))) -e 'print(\"compat: \" .. (jit and jit.version or _VERSION))' && $(BUSTED) --lua=$(word 2,$(subst :, ,$(c))) --cpath='./$(B)/compat-$(word 1,$(subst :, ,$(c)))/?.so' tests/spec")
@@ -299,7 +304,7 @@ FUZZ_LUA_SEED ?= $(shell date +%j)
 fuzz:
 	@sh tools/ensure-deps.sh clang libclang-rt-14-dev
 	@mkdir -p $(B)/fuzz-corpus
-	$(FUZZ_CC) -std=c99 -g -O1 -fsanitize=fuzzer,address,undefined \
+	$(FUZZ_CC) -std=c99 -g -O1 $(FPFLAGS) -fsanitize=fuzzer,address,undefined \
 	  -fno-sanitize-recover=all -Isrc/core fuzz/fuzz_spline.c $(CORE_SRC) -lm \
 	  -o $(B)/fuzz_spline
 	@cp fuzz/corpus/* $(B)/fuzz-corpus/
@@ -376,11 +381,11 @@ pictures: module
 # benchmark only; without it the GSL columns say "skipped".
 bench: lib
 	@if [ -f /usr/include/gsl/gsl_spline.h ]; then \
-	  $(CC) -std=c99 -O2 -DHAVE_GSL -Isrc/core bench/bench.c $(B)/libspline.a \
+	  $(CC) -std=c99 -O2 $(FPFLAGS) -DHAVE_GSL -Isrc/core bench/bench.c $(B)/libspline.a \
 	    -lgsl -lgslcblas -lm -o $(B)/bench; \
 	else \
 	  echo "bench: libgsl-dev not installed (apt-get install libgsl-dev)"; \
-	  $(CC) -std=c99 -O2 -Isrc/core bench/bench.c $(B)/libspline.a -lm \
+	  $(CC) -std=c99 -O2 $(FPFLAGS) -Isrc/core bench/bench.c $(B)/libspline.a -lm \
 	    -o $(B)/bench; \
 	fi
 	@./$(B)/bench
@@ -391,7 +396,7 @@ bench: lib
 # and LuaJIT's FFI path against plain Lua compiled by the same LuaJIT.
 bench-lua: module $(B)/jit/spline/core.so
 	@mkdir -p $(B)/benchlua
-	@$(CC) -std=c99 $(CWARNS) -O2 -fPIC $(LIBFLAG) $(INC) -I$(LUA_INCDIR) \
+	@$(CC) -std=c99 $(CWARNS) -O2 $(FPFLAGS) -fPIC $(LIBFLAG) $(INC) -I$(LUA_INCDIR) \
 	  bench/floor.c -ldl -o $(B)/benchlua/floor.so
 	@$(LUA) bench/bench.lua
 	@$(LUAJIT) bench/jit.lua

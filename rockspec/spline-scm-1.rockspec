@@ -19,6 +19,10 @@ description = {
 dependencies = {
   "lua >= 5.1, < 5.5",  -- 5.4; 5.3, 5.1 and LuaJIT through src/lua/lua_compat.h
 }
+-- The builtin backend compiles with LuaRocks' own CFLAGS and has no field
+-- for more flags (defines and incdirs become -D and -I arguments): the
+-- floating-point contract (no fused multiply-add; docs/c.md, "Determinism")
+-- is in the sources themselves, src/core/spl_fp.h.
 build = {
   type = "builtin",
   modules = {

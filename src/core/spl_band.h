@@ -16,6 +16,8 @@
 #ifndef SPL_BAND_H
 #define SPL_BAND_H
 
+#include "spl_fp.h"
+
 #include <stddef.h>
 
 typedef struct spl__lsq {

@@ -4,6 +4,7 @@
 */
 #include <math.h>
 
+#include "spl_fp.h"
 #include "spline.h"
 
 

@@ -6,6 +6,8 @@
 #ifndef SPL_C2_H
 #define SPL_C2_H
 
+#include "spl_fp.h"
+
 #include <float.h>
 #include <stddef.h>
 

@@ -8,6 +8,8 @@
 #ifndef SPL_KINDS_H
 #define SPL_KINDS_H
 
+#include "spl_fp.h"
+
 #include "spline.h"
 
 /* 1 if end kind k carries d values (spl_end.value). */

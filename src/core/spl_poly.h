@@ -5,6 +5,8 @@
 #ifndef SPL_POLY_H
 #define SPL_POLY_H
 
+#include "spl_fp.h"
+
 /* c at x by Horner's rule. */
 double spl__poly_at (const double *c, int deg, double x);
 

@@ -5,6 +5,8 @@
 #ifndef SPL_STATUS_H
 #define SPL_STATUS_H
 
+#include "spl_fp.h"
+
 #include <float.h>
 #include <stddef.h>
 

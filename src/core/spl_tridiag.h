@@ -6,6 +6,8 @@
 #ifndef SPL_TRIDIAG_H
 #define SPL_TRIDIAG_H
 
+#include "spl_fp.h"
+
 #include <stddef.h>
 
 /* LU with partial pivoting of the tridiagonal matrix with sub-diagonal
