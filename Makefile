@@ -64,7 +64,7 @@ CORE_OBJ = $(CORE_SRC:src/core/%.c=$(B)/obj/%.o)
 CORE_HDR = $(wildcard src/core/*.h)
 C_TESTS = scipy identities eval errors memory blend rules edit index numbers \
           threads big geometry attach semantics null energy length bvh frames \
-          tess paths smooth
+          tess paths smooth detmath
 C_TEST_BIN = $(C_TESTS:%=$(B)/test_%)
 
 .PHONY: all lib module test check env test-c test-lua test-rock demo run-demo \
@@ -280,7 +280,9 @@ tsan-check: $(B)/test_threads
 VALGRIND = valgrind -q --error-exitcode=9 --leak-check=full \
            --errors-for-leak-kinds=definite,indirect \
            --show-leak-kinds=definite,indirect
-MEMCHECK_TESTS = $(filter-out $(B)/test_big,$(C_TEST_BIN)) $(B)/test_lua_oom \
+# (test_detmath's truth is long double, which valgrind computes in double)
+MEMCHECK_TESTS = $(filter-out $(B)/test_big $(B)/test_detmath,$(C_TEST_BIN)) \
+                 $(B)/test_lua_oom \
                  $(B)/test_lua_host
 # The spline command's specs run programs that are not ours: PNG rendering
 # (librsvg, whose own allocations valgrind reports) and the shell's tools.

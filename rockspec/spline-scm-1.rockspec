@@ -65,6 +65,7 @@ build = {
         "src/core/spl_yx.c",
         "src/core/spl_energy.c",
         "src/core/spl_curvmax.c",
+        "src/core/spl_detmath.c",
       },
       incdirs = { "src/core", "src/lua" },
       libraries = { "m" },

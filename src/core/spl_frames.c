@@ -26,6 +26,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "spl_detmath.h"
 #include "spl_frames.h"
 #include "spl_geometry.h"
 #include "spl_index.h"
@@ -163,7 +164,7 @@ static void finish (spl_pose *f, const double *r, double a) {
   double B[3];
   cross3(f->tangent, r, B);
   if (a != 0.0) {
-    const double c = cos(a), sn = sin(a);
+    const double c = spl__cos(a), sn = spl__sin(a);
     f->normal[0] = c * r[0] + sn * B[0];
     f->normal[1] = c * r[1] + sn * B[1];
     f->normal[2] = c * r[2] + sn * B[2];
@@ -188,7 +189,7 @@ static double mismatch (const double *n, const double *T1, const double *n0,
     axpy3(m, -dot3(n, T0) / k, w, m);
   }
   cross3(m, n0, c);
-  return atan2(dot3(T0, c), dot3(m, n0));
+  return spl__atan2(dot3(T0, c), dot3(m, n0));
 }
 
 /* }====================================================== */
@@ -449,7 +450,7 @@ static double segment_steps (const spl_spline *s, size_t k) {
     double c;
     base_at(s, t, a.tangent, &b, NULL);
     c = dot3(a.tangent, b.tangent);
-    turn += acos(c > 1.0 ? 1.0 : c < -1.0 ? -1.0 : c);
+    turn += spl__acos(c > 1.0 ? 1.0 : c < -1.0 ? -1.0 : c);
     a = b;
   }
   st = ceil(turn / STEP_TURN);
