@@ -11,6 +11,8 @@
 #   make love       the LÖVE example (examples/love), on the LuaJIT module
 #   make demo       installs what is missing, then runs the examples
 #   make test-compat  the specs under Lua 5.3, 5.1 and LuaJIT 2.1
+#   make test-determinism  the same bits with gcc and clang at -O0..-O3, on
+#                   a CPU without AVX or FMA, i686 and aarch64 (qemu-user)
 #   make sanitize   the tests under ASan + UBSan, the threads test under TSan
 #   make memcheck   the tests under valgrind
 #   make fuzz       the libFuzzer target for FUZZ_SECONDS (default 60)
@@ -69,7 +71,8 @@ C_TEST_BIN = $(C_TESTS:%=$(B)/test_%)
 
 .PHONY: all lib module test check env test-c test-lua test-rock demo run-demo \
         layers-check eval-only-check \
-        test-compat sanitize san-check tsan-check memcheck fuzz embed \
+        test-compat test-determinism sanitize san-check tsan-check memcheck \
+        fuzz embed \
         plots-check pictures \
         bench bench-lua install hostlib love test-love \
         uninstall clean
@@ -248,6 +251,28 @@ test-compat:
 	    $(LUA_SRC) $(CORE_SRC) -lm -o $(B)/compat-$$v/spline/core.so || exit 1; \
 	done
 	@sh tools/run-tests.sh $(foreach c,$(COMPAT),"$(word 2,$(subst :, ,$(c))) -e 'print(\"compat: \" .. (jit and jit.version or _VERSION))' && $(BUSTED) --lua=$(word 2,$(subst :, ,$(c))) --cpath='./$(B)/compat-$(word 1,$(subst :, ,$(c)))/?.so' tests/spec")
+
+# make test-determinism: the same bits on every target (docs/c.md,
+# "Determinism"). First no core file may hold a fused multiply-add when
+# compiled the way that fuses most (GNU C, FMA in the CPU, no
+# -ffp-contract: spl_fp.h must keep them apart), with gcc and clang for
+# x86-64 and gcc for aarch64; then the corpus (tests/determinism/corpus.c)
+# built and run for every target (tools/test-determinism.sh lists them),
+# each hash equal to tests/golden/corpus.txt.
+DET_PKGS = gcc clang qemu-user gcc-aarch64-linux-gnu libc6-dev-arm64-cross \
+           libc6-dev-i386 lib32gcc-12-dev
+X86_FUSED = '^\s+vfn?m(add|sub)'
+ARM_FUSED = '^\s+fn?m(add|sub)\s'
+
+test-determinism:
+	@sh tools/ensure-deps.sh $(DET_PKGS)
+	@sh tools/check-fp-contract.sh gcc "-std=gnu99 -O2 -march=haswell" \
+	  $(X86_FUSED) $(CORE_SRC)
+	@sh tools/check-fp-contract.sh clang "-O2 -march=haswell" $(X86_FUSED) \
+	  $(CORE_SRC)
+	@sh tools/check-fp-contract.sh aarch64-linux-gnu-gcc "-O2" $(ARM_FUSED) \
+	  $(CORE_SRC)
+	@sh tools/test-determinism.sh $(B)/det
 
 # ---------------------------------------------------------------- robustness
 
