@@ -34,24 +34,30 @@ double spl__norm (const double *v, const double *w, size_t d) {
 }
 
 
+/* Why coordinate j of point i (0-based), x, is refused. Out of line: the
+** check runs once per coordinate of every fit, and building the status's
+** place for each (a call into spl_status.c) cost a fit ~5%. */
+static spl_code bad_point (size_t i, size_t j, double x, spl_status *st) {
+  const spl__where at = spl__at_value(SPL_FIELD_POINTS, SPL_ITEM_POINT, i, j,
+                                      x);
+  if (!isfinite(x))
+    return spl__fail(st, SPL_ENONFINITE, at, NULL,
+                     "point %zu, coordinate %zu is not finite (%g)", i + 1,
+                     j + 1, x);
+  return spl__fail(st, SPL_ENONFINITE, at, NULL,
+                   "point %zu, coordinate %zu (%g) is too large: "
+                   "coordinates must lie within +-%g", i + 1, j + 1, x,
+                   SPL__MAX_COORD);
+}
+
+
 static spl_code check_points (const double *p, size_t n, size_t d,
                               spl_status *st) {
   size_t i, j;
   for (i = 0; i < n; i++)
-    for (j = 0; j < d; j++) {
-      const double x = p[i * d + j];
-      const spl__where at = spl__at_value(SPL_FIELD_POINTS, SPL_ITEM_POINT,
-                                          i, j, x);
-      if (!isfinite(x))
-        return spl__fail(st, SPL_ENONFINITE, at, NULL,
-                         "point %zu, coordinate %zu is not finite (%g)",
-                         i + 1, j + 1, x);
-      if (fabs(x) > SPL__MAX_COORD)
-        return spl__fail(st, SPL_ENONFINITE, at, NULL,
-                         "point %zu, coordinate %zu (%g) is too large: "
-                         "coordinates must lie within +-%g", i + 1, j + 1,
-                         x, SPL__MAX_COORD);
-    }
+    for (j = 0; j < d; j++)  /* one test: NaN fails it too */
+      if (!(fabs(p[i * d + j]) <= SPL__MAX_COORD))
+        return bad_point(i, j, p[i * d + j], st);
   return SPL_OK;
 }
 
@@ -68,6 +74,12 @@ static spl_code check_domain (const double *knots, size_t n, spl_field field,
 }
 
 
+/* Where knot i is, for a failure (only then: as bad_point). */
+static spl__where knot_at (size_t i, double v) {
+  return spl__at_value(SPL_FIELD_KNOTS, SPL_ITEM_KNOT, i, SPL_NO_COORD, v);
+}
+
+
 static spl_code given_knots (const double *k, size_t n, double *knots,
                              spl_status *st) {
   size_t i;
@@ -75,13 +87,11 @@ static spl_code given_knots (const double *k, size_t n, double *knots,
     return spl__fail(st, SPL_EARG, spl__at(SPL_FIELD_KNOTS, SPL_ITEM_NONE, 0),
                      NULL, "knots expected (opts.knots is NULL)");
   for (i = 0; i < n; i++) {
-    const spl__where at = spl__at_value(SPL_FIELD_KNOTS, SPL_ITEM_KNOT, i,
-                                        SPL_NO_COORD, k[i]);
     if (!isfinite(k[i]))
-      return spl__fail(st, SPL_ENONFINITE, at, NULL,
+      return spl__fail(st, SPL_ENONFINITE, knot_at(i, k[i]), NULL,
                        "knot %zu is not finite (%g)", i + 1, k[i]);
     if (i > 0 && !(k[i] > k[i - 1]))
-      return spl__fail(st, SPL_EKNOTS, at, NULL,
+      return spl__fail(st, SPL_EKNOTS, knot_at(i, k[i]), NULL,
                        "knots must be strictly increasing: knot %zu (%g) "
                        "<= knot %zu (%g)", i + 1, k[i], i, k[i - 1]);
     if (i > 0 && !isfinite(k[i] - k[i - 1]))
