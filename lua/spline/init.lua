@@ -180,13 +180,14 @@ local function build(points, opts, who)
     opts.points = nil
   end
   blame.call(core.check_options, opts, who.name, who.opts)  -- before any runs
-  local raw = raw_points(points)  -- as the core reads them: no metamethods
   local spec = copy(opts)
   local names = {}
   local scripted = false
   local param, pname = resolve_param(opts.param, who)
   if opts.knots == nil and type(param) == "function" then
-    spec.param, names[1] = scripted_lengths(raw, param, who),
+    -- the points as the core reads them (no metamethods); copied only
+    -- here, for a script (a copy per fit cost a 1e6-point fit ~12%)
+    spec.param, names[1] = scripted_lengths(raw_points(points), param, who),
                            pname or "function"
     scripted = true
   else
@@ -218,7 +219,8 @@ local function build(points, opts, who)
                type(opts.ends) == "string" and opts.ends or "a table")
   end
   if type(rule) == "function" then
-    spec.tangents, spec.tangents_in = scripted_tangents(rule, points, #raw,
+    local n = #raw_points(points)
+    spec.tangents, spec.tangents_in = scripted_tangents(rule, points, n,
                                                         knots_of, who)
     names[4], scripted = "function", true
   end
