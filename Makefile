@@ -11,6 +11,8 @@
 #   make love       the LÖVE example (examples/love), on the LuaJIT module
 #   make demo       installs what is missing, then runs the examples
 #   make test-compat  the specs under Lua 5.3, 5.1 and LuaJIT 2.1
+#   make test-determinism  the same bits with gcc and clang at -O0..-O3, on
+#                   a CPU without AVX or FMA, i686 and aarch64 (qemu-user)
 #   make sanitize   the tests under ASan + UBSan, the threads test under TSan
 #   make memcheck   the tests under valgrind
 #   make fuzz       the libFuzzer target for FUZZ_SECONDS (default 60)
@@ -43,7 +45,12 @@ CFLAGS ?= -O2 -g
 LIBFLAG ?= -shared
 CWARNS = -Wall -Wextra -pedantic -Wmissing-prototypes -Wstrict-prototypes \
          -Wshadow -Wcast-align -Wpointer-arith -Wc++-compat -Wformat=2
-ALL_CFLAGS = -std=c99 $(CWARNS) $(CFLAGS) -fPIC
+# The same bits on every target (docs/c.md, "Determinism"): no fused
+# multiply-add, no fast-math, whatever CFLAGS says (after it, so it wins;
+# src/core/spl_fp.h says the same in the source). Every compile line of
+# the core has it.
+FPFLAGS = -ffp-contract=off -fno-fast-math
+ALL_CFLAGS = -std=c99 $(CWARNS) $(CFLAGS) $(FPFLAGS) -fPIC
 
 TEST_PKGS = gcc g++ make pkg-config lua5.4 liblua5.4-dev libcmocka-dev \
             lua-busted luarocks librsvg2-bin luajit libluajit-5.1-dev love xvfb \
@@ -65,12 +72,13 @@ CORE_OBJ = $(CORE_SRC:src/core/%.c=$(B)/obj/%.o)
 CORE_HDR = $(wildcard src/core/*.h)
 C_TESTS = rot scipy identities eval errors memory blend rules edit index numbers \
           threads big geometry attach semantics null energy length bvh frames \
-          tess paths smooth surface bezier ties sweep keys
+          tess paths smooth surface bezier ties sweep keys detmath
 C_TEST_BIN = $(C_TESTS:%=$(B)/test_%)
 
 .PHONY: all lib module test check env test-c test-lua test-rock demo run-demo \
         layers-check eval-only-check version-check \
-        test-compat sanitize san-check tsan-check memcheck fuzz embed \
+        test-compat test-determinism sanitize san-check tsan-check memcheck \
+        fuzz embed \
         plots-check pictures svg-npm-check mesh-check \
         bench bench-lua install hostlib love test-love \
         uninstall clean
@@ -252,7 +260,7 @@ JIT_PKGS = luajit libluajit-5.1-dev
 
 $(B)/jit/spline/core.so: $(LUA_SRC) $(CORE_SRC) $(CORE_HDR) $(LUA_HDR)
 	@mkdir -p $(@D)
-	$(CC) -std=c99 $(CWARNS) $(CFLAGS) -fPIC $(LIBFLAG) $(INC) \
+	$(CC) -std=c99 $(CWARNS) $(CFLAGS) $(FPFLAGS) -fPIC $(LIBFLAG) $(INC) \
 	  -I$(LUAJIT_INCDIR) $(LUA_SRC) $(CORE_SRC) -lm -o $@
 
 # The LÖVE example (examples/love) on the LuaJIT module: `make love` runs
@@ -284,10 +292,32 @@ test-compat:
 	@for c in $(COMPAT); do \
 	  v=$${c%%:*}; rest=$${c#*:}; lua=$${rest%%:*}; inc=$${rest#*:}; \
 	  mkdir -p $(B)/compat-$$v/spline; \
-	  $(CC) -std=c99 $(CWARNS) -O2 -fPIC $(LIBFLAG) $(INC) -I$$inc \
+	  $(CC) -std=c99 $(CWARNS) -O2 $(FPFLAGS) -fPIC $(LIBFLAG) $(INC) -I$$inc \
 	    $(LUA_SRC) $(CORE_SRC) -lm -o $(B)/compat-$$v/spline/core.so || exit 1; \
 	done
 	@sh tools/run-tests.sh $(foreach c,$(COMPAT),"$(word 2,$(subst :, ,$(c))) -e 'print(\"compat: \" .. (jit and jit.version or _VERSION))' && $(BUSTED) --lua=$(word 2,$(subst :, ,$(c))) --cpath='./$(B)/compat-$(word 1,$(subst :, ,$(c)))/?.so' tests/spec")
+
+# make test-determinism: the same bits on every target (docs/c.md,
+# "Determinism"). First no core file may hold a fused multiply-add when
+# compiled the way that fuses most (GNU C, FMA in the CPU, no
+# -ffp-contract: spl_fp.h must keep them apart), with gcc and clang for
+# x86-64 and gcc for aarch64; then the corpus (tests/determinism/corpus.c)
+# built and run for every target (tools/test-determinism.sh lists them),
+# each hash equal to tests/golden/corpus.txt.
+DET_PKGS = gcc clang qemu-user gcc-aarch64-linux-gnu libc6-dev-arm64-cross \
+           libc6-dev-i386 lib32gcc-12-dev
+X86_FUSED = '^\s+vfn?m(add|sub)'
+ARM_FUSED = '^\s+fn?m(add|sub)\s'
+
+test-determinism:
+	@sh tools/ensure-deps.sh $(DET_PKGS)
+	@sh tools/check-fp-contract.sh gcc "-std=gnu99 -O2 -march=haswell" \
+	  $(X86_FUSED) $(CORE_SRC)
+	@sh tools/check-fp-contract.sh clang "-O2 -march=haswell" $(X86_FUSED) \
+	  $(CORE_SRC)
+	@sh tools/check-fp-contract.sh aarch64-linux-gnu-gcc "-O2" $(ARM_FUSED) \
+	  $(CORE_SRC)
+	@sh tools/test-determinism.sh $(B)/det
 
 # ---------------------------------------------------------------- robustness
 
@@ -321,7 +351,9 @@ tsan-check: $(B)/test_threads $(B)/test_sweep
 VALGRIND = valgrind -q --error-exitcode=9 --leak-check=full \
            --errors-for-leak-kinds=definite,indirect \
            --show-leak-kinds=definite,indirect
-MEMCHECK_TESTS = $(filter-out $(B)/test_big,$(C_TEST_BIN)) $(B)/test_lua_oom \
+# (test_detmath's truth is long double, which valgrind computes in double)
+MEMCHECK_TESTS = $(filter-out $(B)/test_big $(B)/test_detmath,$(C_TEST_BIN)) \
+                 $(B)/test_lua_oom \
                  $(B)/test_lua_host
 # The spline command's specs run programs that are not ours: PNG rendering
 # (librsvg, whose own allocations valgrind reports), the shell's tools, and
@@ -346,7 +378,7 @@ FUZZ_LUA_SEED ?= $(shell date +%j)
 fuzz:
 	@sh tools/ensure-deps.sh clang libclang-rt-14-dev
 	@mkdir -p $(B)/fuzz-corpus
-	$(FUZZ_CC) -std=c99 -g -O1 -fsanitize=fuzzer,address,undefined \
+	$(FUZZ_CC) -std=c99 -g -O1 $(FPFLAGS) -fsanitize=fuzzer,address,undefined \
 	  -fno-sanitize-recover=all -Isrc/core fuzz/fuzz_spline.c $(CORE_SRC) -lm \
 	  -o $(B)/fuzz_spline
 	@cp fuzz/corpus/* $(B)/fuzz-corpus/
@@ -453,11 +485,11 @@ pictures: module
 # benchmark only; without it the GSL columns say "skipped".
 bench: lib
 	@if [ -f /usr/include/gsl/gsl_spline.h ]; then \
-	  $(CC) -std=c99 -O2 -DHAVE_GSL -Isrc/core bench/bench.c $(B)/libspline.a \
+	  $(CC) -std=c99 -O2 $(FPFLAGS) -DHAVE_GSL -Isrc/core bench/bench.c $(B)/libspline.a \
 	    -lgsl -lgslcblas -lm -o $(B)/bench; \
 	else \
 	  echo "bench: libgsl-dev not installed (apt-get install libgsl-dev)"; \
-	  $(CC) -std=c99 -O2 -Isrc/core bench/bench.c $(B)/libspline.a -lm \
+	  $(CC) -std=c99 -O2 $(FPFLAGS) -Isrc/core bench/bench.c $(B)/libspline.a -lm \
 	    -o $(B)/bench; \
 	fi
 	@./$(B)/bench
@@ -468,7 +500,7 @@ bench: lib
 # and LuaJIT's FFI path against plain Lua compiled by the same LuaJIT.
 bench-lua: module $(B)/jit/spline/core.so
 	@mkdir -p $(B)/benchlua
-	@$(CC) -std=c99 $(CWARNS) -O2 -fPIC $(LIBFLAG) $(INC) -I$(LUA_INCDIR) \
+	@$(CC) -std=c99 $(CWARNS) -O2 $(FPFLAGS) -fPIC $(LIBFLAG) $(INC) -I$(LUA_INCDIR) \
 	  bench/floor.c -ldl -o $(B)/benchlua/floor.so
 	@$(LUA) bench/bench.lua
 	@$(LUAJIT) bench/jit.lua
