@@ -15,6 +15,8 @@
 #ifndef SPL_KEYS_H
 #define SPL_KEYS_H
 
+#include "spl_fp.h"  /* no contracted multiply-adds (see there) */
+
 #include <stddef.h>
 
 #include "spline.h"

@@ -8,6 +8,8 @@
 #ifndef SPL_MINIMIZE_H
 #define SPL_MINIMIZE_H
 
+#include "spl_fp.h"  /* no contracted multiply-adds (see there) */
+
 #include "spline.h"
 
 /* f(ctx, x) into *f; anything but SPL_OK stops the search and is

@@ -9,6 +9,8 @@
 #ifndef SPL_POOL_H
 #define SPL_POOL_H
 
+#include "spl_fp.h"  /* no contracted multiply-adds (see there) */
+
 #include <stddef.h>
 
 /* The number of runs in T[0..n-1]. */

@@ -7,6 +7,8 @@
 #ifndef SPL_QUAT_H
 #define SPL_QUAT_H
 
+#include "spl_fp.h"  /* no contracted multiply-adds (see there) */
+
 #include "spline.h"
 
 /* out = a b (out may alias neither). */

@@ -7,6 +7,8 @@
 #ifndef SPL_ROT_H
 #define SPL_ROT_H
 
+#include "spl_fp.h"  /* no contracted multiply-adds (see there) */
+
 #include <stddef.h>
 
 #include "spline.h"

@@ -9,6 +9,8 @@
 #ifndef SPL_VEC_H
 #define SPL_VEC_H
 
+#include "spl_fp.h"  /* no contracted multiply-adds (see there) */
+
 #include <math.h>
 #include <stddef.h>
 

@@ -161,7 +161,7 @@ static int l_keys_new (lua_State *L) {
   mem = new_object(L, bytes);
   if (spl_keys_build(&def, mem, bytes,
                      &((lspl_keys *)lua_touserdata(L, -1))->c, &st) != SPL_OK)
-    return lspl_argfail(L, arg, fname, "%s", st.message);
+    return lspl_status_fail(L, arg, fname, &st, NULL, NULL);
   return 1;
 }
 
@@ -243,7 +243,7 @@ static int eval_at (lua_State *L, int order, const char *fname, int oarg) {
       v = lspl_scratch(L, d);
     }
     if (spl_keys_eval(c, t, order, v, &k->cur, &st) != SPL_OK)
-      return lspl_argfail(L, 1, fname, "%s", st.message);
+      return lspl_status_fail(L, 1, fname, &st, NULL, NULL);
     for (j = 0; j < d; j++) lua_pushnumber(L, v[j]);
     return (int)d;
   }
@@ -318,7 +318,7 @@ static int m_range (lua_State *L) {
   c = hold(L);
   lo = lspl_scratch(L, 2 * d);
   if (spl_keys_range(c, t0, t1, lo, lo + d, &st) != SPL_OK)
-    return lspl_argfail(L, 1, "range", "%s", st.message);
+    return lspl_status_fail(L, 1, "range", &st, NULL, NULL);
   lspl_push_point(L, lo, d);
   lspl_push_point(L, lo + d, d);
   return 2;
@@ -393,7 +393,7 @@ static int m_insert_at (lua_State *L) {
   if (bytes == 0) return lspl_argfail(L, 1, "insert_at", "too many keys");
   mem = lua_newuserdatauv(L, bytes, 0);
   if (spl_keys_insert_at_into(c, t, mem, bytes, &out, &st) != SPL_OK)
-    return lspl_argfail(L, 1, "insert_at", "%s", st.message);
+    return lspl_status_fail(L, 1, "insert_at", &st, NULL, NULL);
   lua_setiuservalue(L, 1, KEYS_UV_BLOCK);
   k->c = out;
   memset(&k->cur, 0, sizeof k->cur);

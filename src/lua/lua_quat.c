@@ -114,7 +114,7 @@ static int q_from_matrix (lua_State *L) {
                     "9 numbers)", 0);
   }
   if (spl_quat_from_matrix(m, q, &st) != SPL_OK)
-    lspl_argfail(L, 1, "from_matrix", "%s", st.message);
+    lspl_status_fail(L, 1, "from_matrix", &st, NULL, NULL);
   lspl_push_point(L, q, 4);
   return 1;
 }
@@ -150,13 +150,13 @@ static int q_from_euler (lua_State *L) {
                  "in it)");
   if (spl_quat_from_euler(seq, a, q, &st) != SPL_OK
       && st.field == SPL_FIELD_SEQUENCE)  /* before reading len angles */
-    lspl_argfail(L, 1, "from_euler", "%s", st.message);
+    lspl_status_fail(L, 1, "from_euler", &st, NULL, NULL);
   if (len == 1 && lua_type(L, 2) == LUA_TNUMBER)
     a[0] = (double)lua_tonumber(L, 2);
   else
     lspl_read_point(L, 2, len, a, 2, "from_euler", "angles", 0);
   if (spl_quat_from_euler(seq, a, q, &st) != SPL_OK)
-    lspl_argfail(L, 2, "from_euler", "%s", st.message);
+    lspl_status_fail(L, 2, "from_euler", &st, NULL, NULL);
   lspl_push_point(L, q, 4);
   return 1;
 }

@@ -110,7 +110,7 @@ static int l_rotations (lua_State *L) {
   mem = lua_newuserdatauv(L, spl_rot_size(n), 0);
   if (spl_rot_fit(T, Q, n, &ro, mem, spl_rot_size(n), scratch, ss, &r, &st)
       != SPL_OK)
-    return lspl_argfail(L, status_arg(&st), fname, "%s", st.message);
+    return lspl_status_fail(L, status_arg(&st), fname, &st, NULL, NULL);
   luaL_setmetatable(L, ROTATIONS_T);
   return 1;
 }
@@ -170,7 +170,7 @@ static void push_at (lua_State *L, const spl_rot *r, double t, const ask *k,
                              k->what == W_ACCEL ? x : NULL, &st);
   if (rc != SPL_OK) {
     if (i > 0) lspl_argfail(L, 1, fname, "ts[%d]: %s", i, st.message);
-    lspl_argfail(L, 1, fname, "%s", st.message);
+    lspl_status_fail(L, 1, fname, &st, NULL, NULL);
   }
   switch (k->what) {
     case W_QUAT: push_vec(L, q, 4); break;

@@ -196,7 +196,7 @@ static int sweep_error (lua_State *L, const lspl_rail *R,
   const char *name;
   switch (st->field) {
     case SPL_FIELD_PROFILE:
-      return lspl_argfail(L, 1, FNAME, "%s", st->message);
+      return lspl_status_fail(L, 1, FNAME, st, NULL, NULL);
     case SPL_FIELD_RANGE: name = names[0]; break;
     case SPL_FIELD_SCALE: name = names[1]; break;
     case SPL_FIELD_TWIST: name = names[2]; break;

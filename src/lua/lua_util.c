@@ -85,7 +85,8 @@ static const char *const code_names[] = {
 static const char *const item_names[] = {
   [SPL_ITEM_NONE] = NULL, [SPL_ITEM_POINT] = "point",
   [SPL_ITEM_SEGMENT] = "segment", [SPL_ITEM_KNOT] = "knot",
-  [SPL_ITEM_END] = "end", [SPL_ITEM_ELEMENT] = "element"
+  [SPL_ITEM_END] = "end", [SPL_ITEM_ELEMENT] = "element",
+  [SPL_ITEM_KEY] = "key"
 };
 /* The Lua name of the input a status's field is about, where the
 ** methods' arguments and options have one. */
@@ -109,7 +110,15 @@ static const char *const field_names[] = {
   [SPL_FIELD_LAMBDA] = "lambda", [SPL_FIELD_RESIDUAL] = "residual",
   [SPL_FIELD_TIMES] = "times", [SPL_FIELD_ROTATIONS] = "quats",
   [SPL_FIELD_SEQUENCE] = "sequence", [SPL_FIELD_METHOD] = "method",
-  [SPL_FIELD_DOF] = "dof", [SPL_FIELD_TIE_TOLERANCE] = "tie_tolerance"
+  [SPL_FIELD_DOF] = "dof", [SPL_FIELD_TIE_TOLERANCE] = "tie_tolerance",
+  [SPL_FIELD_PROFILE] = "profile", [SPL_FIELD_SCALE] = "scale",
+  [SPL_FIELD_TWIST] = "twist", [SPL_FIELD_CAPS] = "caps",
+  [SPL_FIELD_KEY_T] = "t", [SPL_FIELD_KEY_V] = "v",
+  [SPL_FIELD_KEY_IN_MODE] = "in_mode", [SPL_FIELD_KEY_OUT_MODE] = "out_mode",
+  [SPL_FIELD_KEY_IN_SLOPE] = "in_slope",
+  [SPL_FIELD_KEY_OUT_SLOPE] = "out_slope",
+  [SPL_FIELD_KEY_IN_WEIGHT] = "in_weight",
+  [SPL_FIELD_KEY_OUT_WEIGHT] = "out_weight"
 };
 #define NAME_IN(list, i) \
   ((size_t)(i) < sizeof list / sizeof list[0] ? list[i] : NULL)

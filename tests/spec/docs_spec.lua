@@ -82,3 +82,33 @@ describe("the repository's documents", function()
     end
   end)
 end)
+
+-- The tree as the docs draw it: every object src/LAYERS names has its row
+-- in the README's layout table and its place in docs/c.md's diagram.
+describe("the layout the docs show", function()
+  local function read(path)
+    local f = assert(io.open(path))
+    local text = f:read("*a")
+    f:close()
+    return text
+  end
+  local readme, cdoc = read("README.md"), read("docs/c.md")
+  local objects = {}
+  for line in read("src/LAYERS"):gmatch("[^\n]+") do
+    local list = line:match("^%d+ [^:]*:(.*)$")
+    for name in (list or ""):gmatch("%S+") do objects[#objects + 1] = name end
+  end
+
+  it("reads the layers", function() assert.is_true(#objects > 40) end)
+
+  for _, name in ipairs(objects) do
+    it(name .. " is in the README's table and in docs/c.md", function()
+      local dir = name:match("^spl_") and "core" or "lua"
+      assert(readme:find("`src/" .. dir .. "/" .. name .. ".c`", 1, true)
+             or readme:find("`" .. name .. ".c`", 1, true),
+             name .. ": no row in the README's layout table")
+      assert(cdoc:find("%f[%w_]" .. name .. "%f[^%w_]"),
+             name .. ": not in docs/c.md's layer diagram")
+    end)
+  end
+end)
