@@ -274,13 +274,13 @@ static spl_code check_scale_by (const spl_spline *s, const plan *W,
   spl_domain(s, &a, &b);
   if (spl_dim(s) != 1 || a > W->l0 || b < W->l1)
     return spl__fail(st, SPL_EARG, spl__at(SPL_FIELD_SCALE, SPL_ITEM_NONE, 0),
-                     NULL, "scale: a 1-D spline of the arc length over [%g, "
+                     "scale", ": a 1-D spline of the arc length over [%g, "
                      "%g] expected (got d = %zu over [%g, %g])", W->l0, W->l1,
                      spl_dim(s), a, b);
   spl_bounds(s, (size_t)-1, &lo, &hi, NULL);
   if (!(fmax(fabs(lo), fabs(hi)) < INFINITY))
     return spl__fail(st, SPL_EARG, spl__at(SPL_FIELD_SCALE, SPL_ITEM_NONE, 0),
-                     NULL, "scale: the spline is not bounded");
+                     "scale", ": the spline is not bounded");
   return SPL_OK;
 }
 
@@ -297,8 +297,8 @@ static spl_code check_range (const spl_sweep_opts *o, plan *W,
                      spl__at_value(SPL_FIELD_RANGE, SPL_ITEM_NONE, 0,
                                    SPL_NO_COORD,
                                    !(W->l0 >= -slack) || !(W->l0 < W->l1)
-                                   ? W->l0 : W->l1), NULL,
-                     "range {%.17g, %.17g} must satisfy 0 <= l0 < l1 <= %.17g "
+                                   ? W->l0 : W->l1), "range",
+                     " {%.17g, %.17g} must satisfy 0 <= l0 < l1 <= %.17g "
                      "(the path's length)", W->l0, W->l1, W->L);
   if (W->l0 < 0.0) W->l0 = 0.0;
   if (W->l1 > W->L) W->l1 = W->L;
@@ -348,8 +348,8 @@ static spl_code check_opts (const spl_spline *s, const double *cum,
   if (!(W->scale > 0.0) || !(W->scale < INFINITY))
     return spl__fail(st, SPL_EARG,
                      spl__at_value(SPL_FIELD_SCALE, SPL_ITEM_NONE, 0,
-                                   SPL_NO_COORD, o->scale), NULL,
-                     "scale must be a positive number, got %g",
+                                   SPL_NO_COORD, o->scale), "scale",
+                     " must be a positive number, got %g",
                      spl__shown(o->scale));
   W->smax = W->scale;
   if (o->scale_by) {
@@ -361,9 +361,9 @@ static spl_code check_opts (const spl_spline *s, const double *cum,
   if (!isfinite(o->twist) || (d == 2 && o->twist != 0.0))
     return spl__fail(st, SPL_EARG,
                      spl__at_value(SPL_FIELD_TWIST, SPL_ITEM_NONE, 0,
-                                   SPL_NO_COORD, o->twist), NULL,
-                     d == 2 ? "twist needs a 3-D path (a 2-D sweep stays in "
-                     "its plane)" : "twist must be a finite number, got %g",
+                                   SPL_NO_COORD, o->twist), "twist",
+                     d == 2 ? " needs a 3-D path (a 2-D sweep stays in "
+                     "its plane)" : " must be a finite number, got %g",
                      spl__shown(o->twist));
   W->rate = fabs(o->twist);
   if (d == 3 && periodic(s) && o->frames.up == NULL
@@ -384,8 +384,8 @@ static spl_code check_opts (const spl_spline *s, const double *cum,
       if (d != 3 || !P->closed || W->cap_k < 3 || W->seam
           || (periodic(s) && o->range == NULL))
         return spl__fail(st, SPL_EARG, spl__at(SPL_FIELD_CAPS, SPL_ITEM_NONE,
-                                               0), NULL,
-                         "caps need a closed profile of 3 or more points "
+                                               0), "caps",
+                         " need a closed profile of 3 or more points "
                          "swept along an open 3-D path (or a range of a "
                          "closed one)");
       W->caps = 1;

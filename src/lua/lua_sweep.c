@@ -203,9 +203,10 @@ static int sweep_error (lua_State *L, const lspl_rail *R,
     case SPL_FIELD_CAPS: name = names[3]; break;
     default: return lspl_rail_error(L, R, FNAME, st);
   }
-  if (strncmp(st->message, name, strlen(name)) == 0)
-    return lspl_argfail(L, 3, FNAME, "opts.%s", st->message);
-  return lspl_argfail(L, 3, FNAME, "opts.%s: %s", name, st->message);
+  /* the core's message begins with the option's name where st->subject
+  ** says so: "opts.scale must be ...", else "opts.caps: ..." */
+  return lspl_status_fail(L, 3, FNAME, st, name,
+                          lua_pushfstring(L, "opts.%s", name));
 }
 
 
