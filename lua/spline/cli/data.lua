@@ -40,6 +40,21 @@ local function split(line, delim)
   return fields, cols
 end
 
+-- The delimiter the first line shows: "," for CSV; a tab for TSV only
+-- when a field between tabs is quoted and holds a blank ("x pos"); else
+-- nil, whitespace: any run of spaces and tabs separates fields, as awk
+-- and numpy's loadtxt read them, so a file may mix tabs on one row with
+-- spaces on the next.
+local function delimiter(line)
+  if line:find(",", 1, true) then return "," end
+  for f in line:gmatch("[^\t]+") do
+    if line:find("\t", 1, true) and f:find('^%s*".*%s.*"%s*$') then
+      return "\t"
+    end
+  end
+  return nil
+end
+
 -- The rows of a delimited text: { header = names or nil, rows = { {
 -- fields, cols, line } } }.
 local function read_table(name, text)
@@ -49,10 +64,7 @@ local function read_table(name, text)
     lineno = lineno + 1
     local line = raw:gsub("#.*$", "")
     if line:find("%S") then
-      if delim == false then
-        delim = line:find(",", 1, true) and ","
-                or line:find("\t", 1, true) and "\t" or nil
-      end
+      if delim == false then delim = delimiter(line) end
       local fields, cols = split(line, delim)
       if width == nil then
         width = #fields
