@@ -168,3 +168,62 @@ ref = floor.eval_many_ns(package.searchpath("spline.core", package.cpath), c,
                          cta, cout, 5)
 common.ratio("lua54_eval_array_3d_vs_c_eval_many", ours, ref)
 end
+
+do
+-- The per-frame lines (docs/lua.md, "Per-frame calls"): on the helix of
+-- common.helix, 2000 queries moving along it, best of 9 rounds, each call
+-- against the C call on the same spline (bench/floor.c), ratios from this
+-- one run. The non-allocating forms are held to C + 100 ns; the
+-- allocating ones are shown beside them.
+local floor = require "floor"
+local path = package.searchpath("spline.core", package.cpath)
+local M, R = 2000, 9
+local s, qs, ts, roll = common.helix(spline, M)
+local qa, ta = spline.array(qs), spline.array(ts)
+local function per_call(f) return common.best(M, R, f) end
+local c_plain = floor.closest_ns(path, s, qa, false, R)
+local c_hint, c_last = floor.closest_ns(path, s, qa, true, R)
+local last
+local o = { point = false }
+local plain = per_call(function()
+  for i = 1, M do last = s:closest(qs[i], o) end
+end)
+common.target("lua54_closest_vs_c", plain, c_plain, 100)
+local ho = { hint = ts[1], point = false }
+local hinted = per_call(function()
+  ho.hint = nil
+  for i = 1, M do ho.hint = s:closest(qs[i], ho) end
+end)
+assert(ho.hint == c_last, ("the hinted answers differ from C's: %.17g %.17g"):format(ho.hint, c_last))
+common.target("lua54_closest_hint_vs_c", hinted, c_hint, 100)
+common.target("lua54_closest_hint_vs_unhinted", hinted, plain, nil, 0.35)
+local h = nil
+common.target("lua54_closest_hint_number_vs_c", per_call(function()
+  for i = 1, M do h = s:closest(qs[i], h) end
+end), c_hint, 100)
+local out = {}
+local po = { hint = ts[1], point = out }
+local into = per_call(function()
+  po.hint = nil
+  for i = 1, M do po.hint = s:closest(qs[i], po) end
+end)
+common.target("lua54_closest_hint_point_out_vs_c", into, c_hint, 100)
+local ao = { hint = ts[1] }
+common.target("lua54_closest_hint_alloc_vs_out", per_call(function()
+  ao.hint = nil
+  for i = 1, M do ao.hint = s:closest(qs[i], ao) end
+end), into, 100)
+local f = {}
+for _, mode in ipairs { "up", "roll" } do
+  local fo = mode == "up" and { up = { 0, 0, 1 } } or { roll = roll }
+  local c = floor.frame_ns(path, s, ta, mode == "roll" and roll or nil, R)
+  s:frame(ts[1], fo, f)
+  local ours = per_call(function()
+    for i = 1, M do s:frame(ts[i], fo, f) end
+  end)
+  common.target("lua54_frame_" .. mode .. "_out_vs_c", ours, c, 100)
+  common.target("lua54_frame_" .. mode .. "_alloc_vs_out", per_call(function()
+    for i = 1, M do s:frame(ts[i], fo) end
+  end), ours, 300)
+end
+end

@@ -68,4 +68,37 @@ function common.hermite(s)
   end
 end
 
+--- The per-frame workload: a helix of 1e5 points, 100 a turn, fitted;
+-- m queries, each 0.02 off the curve and 4e-6 of the domain further along
+-- than the last (as tables {x, y, z}); the ts of the curve there (a
+-- table); a roll spline over the knots (one angle per point).
+function common.helix(spline, m)
+  local n, pts, angles = 100000, {}, {}
+  for i = 1, n do
+    local a = 2 * math.pi * (i - 1) / 100
+    pts[i] = { math.cos(a), math.sin(a), 0.01 * (i - 1) }
+    angles[i] = 0.3 * math.sin(0.01 * i)
+  end
+  local s = spline.fit(pts)
+  local t0, t1 = s:domain()
+  local qs, ts = {}, {}
+  for i = 1, m do
+    local t = t0 + (t1 - t0) * (0.3 + 4e-6 * (i - 1))
+    local x, y, z = s:eval(t)
+    qs[i], ts[i] = { x * 1.02, y * 1.02, z }, t
+  end
+  return s, qs, ts, spline.fit(angles, { knots = s:knots() })
+end
+
+--- bench: <workload> ours_ns= ref_ns= ratio= over_ns= and the target it
+-- is held to: ours <= ref + add (ns), or ours <= mult * ref.
+function common.target(name, ours, ref, add, mult)
+  local ok = add and ours <= ref + add or mult and ours <= mult * ref
+  print(("bench: %s ours_ns=%.1f ref_ns=%.1f ratio=%.3f over_ns=%.1f "
+         .. "target=%s %s"):format(name, ours, ref, ours / ref, ours - ref,
+         add and ("C+%dns"):format(add) or ("%.2fx"):format(mult),
+         ok and "met" or "MISSED"))
+  io.stdout:flush()
+end
+
 return common

@@ -11,9 +11,20 @@
 **     what s:eval(ts, out) costs beyond it is the binding's. Both are
 **     taken from the module's own shared object at path (already loaded),
 **     so that the very code s:eval runs is timed, not a copy of it.
+**   floor.closest_ns(path, s, qs, hinted, runs) -> ns per query of the C
+**     call spl_closest_opts on the spline behind s with its hierarchy
+**     (spl_bvh_build, made once here), over the m queries of the
+**     spline.array qs (m by 3), each hinted with the answer before it when
+**     hinted is true, the first with none, no point wanted; best of runs.
+**     Then the t of the last query, to check that both paths agree.
+**   floor.frame_ns(path, s, ts, roll, runs) -> ns per call of spl_frame
+**     at each t of the spline.array ts: with up = {0, 0, 1} when roll is
+**     nil, else with the 1-D spline behind roll as the roll; best of runs.
 */
 #define _POSIX_C_SOURCE 199309L
 #include <dlfcn.h>
+#include <stdlib.h>
+#include <string.h>
 #include <time.h>
 
 #include "lua.h"
@@ -100,12 +111,142 @@ static int f_eval_many_ns (lua_State *L) {
 }
 
 
+/* The module's own function name from the shared object at path. */
+static void *module_sym (lua_State *L, const char *path, const char *name) {
+  void *lib = dlopen(path, RTLD_NOW | RTLD_NOLOAD), *f;
+  if (lib == NULL) luaL_error(L, "%s is not loaded", path);
+  f = dlsym(lib, name);
+  dlclose(lib);  /* (the module keeps it loaded) */
+  if (f == NULL) luaL_error(L, "%s lacks %s", path, name);
+  return f;
+}
+
+
+typedef size_t (*bvh_size_fn) (size_t n, size_t d);
+typedef spl_code (*bvh_build_fn) (const spl_spline *s, double *bvh,
+                                  spl_status *st);
+typedef spl_code (*closest_fn) (const spl_spline *s, const double *bvh,
+                                const double *q, const spl_near_opts *o,
+                                double *t, double *dist, double *point,
+                                spl_status *st);
+typedef size_t (*count_fn) (const spl_spline *s);
+
+static int f_closest_ns (lua_State *L) {
+  const char *path = luaL_checkstring(L, 1);
+  const int hinted = lua_toboolean(L, 4);
+  const int runs = (int)luaL_optinteger(L, 5, 3);
+  tospline_fn tospline;
+  bvh_size_fn bvh_size;
+  bvh_build_fn bvh_build;
+  closest_fn closest;
+  count_fn count;
+  const spl_spline *s;
+  size_t m, i;
+  const double *qs = array_of(L, 3, &m);
+  double *bvh, best = 1e30, t = 0.0, dist;
+  int r;
+  *(void **)&tospline = module_sym(L, path, "spline_lua_tospline");
+  *(void **)&bvh_size = module_sym(L, path, "spl_bvh_size");
+  *(void **)&bvh_build = module_sym(L, path, "spl_bvh_build");
+  *(void **)&closest = module_sym(L, path, "spl_closest_opts");
+  *(void **)&count = module_sym(L, path, "spl_count");
+  s = tospline(L, 2);
+  luaL_argcheck(L, s != NULL, 2, "spline expected");
+  luaL_argcheck(L, qs != NULL && m > 0, 3, "a spline.array expected");
+  /* (#qs is its number of rows: points of 3) */
+  bvh = (double *)malloc(bvh_size(count(s), 3) * sizeof(double));
+  if (bvh == NULL || bvh_build(s, bvh, NULL) != SPL_OK) {
+    free(bvh);
+    return luaL_error(L, "no hierarchy");
+  }
+  for (r = 0; r < runs; r++) {
+    spl_near_opts o = {NULL, NULL, 0};
+    const double t0 = cpu_now();
+    double dt;
+    for (i = 0; i < m; i++) {
+      closest(s, bvh, qs + 3 * i, &o, &t, &dist, NULL, NULL);
+      if (hinted) o.hint = &t;
+    }
+    dt = cpu_now() - t0;
+    if (dt < best) best = dt;
+  }
+  free(bvh);
+  lua_pushnumber(L, best * 1e9 / (double)m);
+  lua_pushnumber(L, t);
+  return 2;
+}
+
+
+typedef size_t (*table_size_fn) (size_t n);
+typedef spl_code (*table_fn) (const spl_spline *s, const spl_frame_opts *o,
+                              double *table, spl_status *st);
+typedef spl_code (*frame_fn) (const spl_spline *s, const double *cum,
+                              const double *table, double t,
+                              const spl_frame_opts *o, spl_pose *out,
+                              spl_status *st);
+
+static int f_frame_ns (lua_State *L) {
+  static const double up[3] = {0.0, 0.0, 1.0};
+  const char *path = luaL_checkstring(L, 1);
+  const int runs = (int)luaL_optinteger(L, 5, 3);
+  tospline_fn tospline;
+  frame_fn frame;
+  table_size_fn table_size;
+  table_fn make_table;
+  count_fn count;
+  const spl_spline *s;
+  spl_frame_opts o;
+  spl_pose f;
+  size_t m, i;
+  const double *ts = array_of(L, 3, &m);
+  double best = 1e30, sink = 0.0, *table = NULL;
+  int r;
+  *(void **)&tospline = module_sym(L, path, "spline_lua_tospline");
+  *(void **)&frame = module_sym(L, path, "spl_frame");
+  *(void **)&table_size = module_sym(L, path, "spl_frame_table_size");
+  *(void **)&make_table = module_sym(L, path, "spl_frame_table");
+  *(void **)&count = module_sym(L, path, "spl_count");
+  s = tospline(L, 2);
+  luaL_argcheck(L, s != NULL, 2, "spline expected");
+  luaL_argcheck(L, ts != NULL && m > 0, 3, "a spline.array expected");
+  memset(&o, 0, sizeof o);
+  if (lua_isnil(L, 4)) o.up = up;
+  else {
+    o.roll = tospline(L, 4);
+    luaL_argcheck(L, o.roll != NULL, 4, "a 1-D spline expected");
+  }
+  if (o.roll != NULL) {  /* the rotation-minimising frames' table, once */
+    table = (double *)malloc(table_size(count(s)) * sizeof(double));
+    if (table == NULL || make_table(s, NULL, table, NULL) != SPL_OK) {
+      free(table);
+      return luaL_error(L, "no frame table");
+    }
+  }
+  for (r = 0; r < runs; r++) {
+    const double t0 = cpu_now();
+    double dt;
+    for (i = 0; i < m; i++) {
+      frame(s, NULL, table, ts[i], &o, &f, NULL);
+      sink += f.normal[0];
+    }
+    dt = cpu_now() - t0;
+    if (dt < best) best = dt;
+  }
+  free(table);
+  lua_pushnumber(L, best * 1e9 / (double)m);
+  lua_pushnumber(L, sink);
+  return 2;
+}
+
+
 int luaopen_floor (lua_State *L);
 
 int luaopen_floor (lua_State *L) {
   static const luaL_Reg methods[] = {{"eval", f_eval}, {NULL, NULL}};
   static const luaL_Reg funcs[] = {{"new", f_new},
                                    {"eval_many_ns", f_eval_many_ns},
+                                   {"closest_ns", f_closest_ns},
+                                   {"frame_ns", f_frame_ns},
                                    {NULL, NULL}};
   luaL_newmetatable(L, FLOOR_T);
   luaL_newlib(L, methods);

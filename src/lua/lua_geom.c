@@ -63,6 +63,9 @@ static const double *length_table (lua_State *L, int blk,
 /* The bounding-volume hierarchy over the segments. */
 static const double *hierarchy (lua_State *L, int blk, const spl_spline *s,
                                 const char *fname) {
+  if (lua_getiuservalue(L, blk, LSPL_CACHE_BVH) == LUA_TUSERDATA)
+    return (const double *)lua_touserdata(L, -1);  /* made: no size */
+  lua_pop(L, 1);
   return lspl_cached(L, blk, s, LSPL_CACHE_BVH,
                      spl_bvh_size(spl_count(s), spl_dim(s)), spl_bvh_build,
                      fname);
@@ -200,16 +203,35 @@ static int m_bounds (lua_State *L) {
 }
 
 
+/* Queries of at most this dimension keep their doubles on the C stack:
+** a scratch userdata costs an allocation per call. */
+#define LOCAL_D 4
+
+/* Where closest's point goes: a new table, nowhere (point = false), or
+** into the caller's table (point = out) at stack index `into`. */
+typedef struct near_out {
+  int none, into, positional;
+} near_out;
+
+
 /* The options of closest (at index idx, or none) into o: range = {t0, t1},
-** hint = t; range points into r. */
+** hint = t, point = false | out; range points into r. A number at idx is
+** the hint itself: s:closest(q, hint). */
 static void read_near (lua_State *L, int idx, spl_near_opts *o, double *r,
-                       double *hint, const char *fname) {
-  static const char *const keys[] = {"range", "hint", NULL};
+                       double *hint, near_out *w, const char *fname) {
+  static const char *const keys[] = {"range", "hint", "point", NULL};
   memset(o, 0, sizeof *o);
+  memset(w, 0, sizeof *w);
   if (lua_isnoneornil(L, idx)) return;
+  if (lua_type(L, idx) == LUA_TNUMBER) {
+    *hint = (double)lua_tonumber(L, idx);
+    o->hint = hint;
+    w->positional = 1;
+    return;
+  }
   if (!lua_istable(L, idx))
-    lspl_argfail(L, idx - 1, fname, "table of options expected, got %s",
-                 luaL_typename(L, idx));
+    lspl_argfail(L, idx - 1, fname, "a hint (number) or a table of options "
+                 "expected, got %s", luaL_typename(L, idx));
   lspl_check_keys(L, idx, keys, idx - 1, fname, "unknown option");
   if (lspl_optfield(L, idx, "range") != LUA_TNIL) {
     if (!lua_istable(L, -1) || lua_rawlen(L, -1) != 2)
@@ -230,12 +252,28 @@ static void read_near (lua_State *L, int idx, spl_near_opts *o, double *r,
     o->hint = hint;
   }
   lua_pop(L, 1);
+  switch (lspl_optfield(L, idx, "point")) {
+    case LUA_TNIL: lua_pop(L, 1); break;
+    case LUA_TTABLE: w->into = lua_gettop(L); break;  /* kept there */
+    default:
+      if (lua_type(L, -1) == LUA_TBOOLEAN && !lua_toboolean(L, -1)) {
+        w->none = 1;
+        lua_pop(L, 1);
+        break;
+      }
+      lspl_argfail(L, idx - 1, fname, "opts.point: a table to fill or false "
+                   "expected, got %s", lua_type(L, -1) == LUA_TBOOLEAN
+                   ? "true" : luaL_typename(L, -1));
+  }
 }
 
 
-/* A failed query's message: the options' names for their fields. */
+/* A failed query's message: the options' names for their fields (the hint
+** as argument #2 when it was given as a number). */
 static int near_error (lua_State *L, int arg, const char *fname,
-                       const spl_status *st) {
+                       const spl_status *st, const near_out *w) {
+  if (st->field == SPL_FIELD_HINT && w->positional)
+    return lspl_status_fail(L, arg, fname, st, "hint", "hint");
   if (st->field == SPL_FIELD_RANGE || st->field == SPL_FIELD_HINT)
     return lspl_option_fail(L, arg, fname, st,
                             st->field == SPL_FIELD_RANGE ? "range" : "hint");
@@ -243,25 +281,41 @@ static int near_error (lua_State *L, int arg, const char *fname,
 }
 
 
-/* s:closest(p [, opts]) -> t, distance, point */
+/* p[0..d-1] into the table at index t, at 1..d. */
+static void fill_point (lua_State *L, int t, const double *p, size_t d) {
+  size_t j;
+  for (j = 0; j < d; j++) {
+    lua_pushnumber(L, p[j]);
+    lua_rawseti(L, t, (lua_Integer)j + 1);
+  }
+}
+
+
+/* s:closest(p [, opts | hint]) -> t, distance [, point] */
 static int m_closest (lua_State *L) {
   const spl_spline *s;
   spl_near_opts o;
+  near_out w;
   size_t d;
-  double *q, t, dist, r[2], hint;
+  double local[2 * LOCAL_D], *q, t, dist, r[2], hint;
   spl_status st;
   lua_settop(L, 3);
   s = lspl_hold(L);  /* index 4 */
   d = spl_dim(s);
-  q = lspl_scratch(L, 2 * d);
+  q = d <= LOCAL_D ? local : lspl_scratch(L, 2 * d);
   lspl_read_point(L, 2, d, q, 1, "closest", "point", 0);
-  read_near(L, 3, &o, r, &hint, "closest");
+  read_near(L, 3, &o, r, &hint, &w, "closest");
   if (spl_closest_opts(s, hierarchy(L, 4, s, "closest"), q, &o, &t, &dist,
                        q + d, &st) != SPL_OK)
-    return near_error(L, 2, "closest", &st);
+    return near_error(L, 2, "closest", &st, &w);
   lua_pushnumber(L, t);
   lua_pushnumber(L, dist);
-  lspl_push_point(L, q + d, d);
+  if (w.none) return 2;
+  if (w.into) {
+    fill_point(L, w.into, q + d, d);
+    lua_pushvalue(L, w.into);
+  }
+  else lspl_push_point(L, q + d, d);
   return 3;
 }
 

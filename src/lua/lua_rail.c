@@ -258,6 +258,37 @@ static void set_vec (lua_State *L, const char *k, const double *v, size_t d) {
 }
 
 
+/* The vector field k of the frame table at index t: the table already
+** there, refilled, or a new one. */
+static void fill_vec (lua_State *L, int t, const char *k, const double *v,
+                      size_t d) {
+  size_t j;
+  if (lua_getfield(L, t, k) != LUA_TTABLE) {
+    lua_pop(L, 1);
+    set_vec(L, k, v, d);
+    return;
+  }
+  for (j = 0; j < d; j++) {
+    lua_pushnumber(L, v[j]);
+    lua_rawseti(L, -2, (lua_Integer)j + 1);
+  }
+  lua_pop(L, 1);
+}
+
+
+/* The frame into the caller's table at index t: its t, and its vectors
+** into the tables already there (new ones where there are none). */
+static void fill_frame (lua_State *L, int t, const spl_pose *f, size_t d) {
+  lua_pushvalue(L, t);
+  lua_pushnumber(L, f->t);
+  lua_setfield(L, -2, "t");
+  fill_vec(L, -1, "point", f->point, d);
+  fill_vec(L, -1, "tangent", f->tangent, d);
+  fill_vec(L, -1, "normal", f->normal, d);
+  if (d == 3) fill_vec(L, -1, "binormal", f->binormal, 3);
+}
+
+
 /* { t =, point =, tangent =, normal = [, binormal =] } */
 static void push_frame (lua_State *L, const spl_pose *f, size_t d) {
   lua_createtable(L, 0, 5);
@@ -351,7 +382,8 @@ static spl_code fill_frame_table (const spl_spline *s, double *out,
 }
 
 
-/* s:frame(t [, opts]) -> the frame at t (t wraps on a closed curve) */
+/* s:frame(t [, opts [, out]]) -> the frame at t (t wraps on a closed
+** curve): a new table, or out filled */
 static int m_frame (lua_State *L) {
   const spl_spline *s = tospline(L, 1);
   const double t = lspl_checknumber(L, 2, "frame");
@@ -361,21 +393,24 @@ static int m_frame (lua_State *L) {
   spl_status st;
   rail R;
   memset(&R, 0, sizeof R);
-  lua_settop(L, 3);
+  if (!lua_isnoneornil(L, 4) && !lua_istable(L, 4))
+    return lspl_argfail(L, 3, "frame", "out: a table to fill expected, got "
+                        "%s", luaL_typename(L, 4));
+  lua_settop(L, 4);
   check_frame_dim(L, s, "frame");
-  s = lspl_hold(L);  /* index 4 */
+  s = lspl_hold(L);  /* index 5 */
   read_rail(L, 3, s, 0, &R, "frame");
   if (R.roll_fn) {  /* the function first; then the spline as it is */
     angle = call_roll(L, R.roll_fn, t, "frame", R.arg);
     R.o.angles = &angle;
-    lua_settop(L, 3);
+    lua_settop(L, 4);
     s = lspl_hold(L);
     R.o.roll = NULL;  /* (a function, not a table) */
   }
-  if (need_lengths(s, &R)) cum = lspl_length_table(L, 4, s, "frame");
+  if (need_lengths(s, &R)) cum = lspl_length_table(L, 5, s, "frame");
   if (spl_dim(s) == 3 && R.o.up == NULL) {
     if (R.o.normal == NULL)
-      table = lspl_cached(L, 4, s, LSPL_CACHE_FRAMES,
+      table = lspl_cached(L, 5, s, LSPL_CACHE_FRAMES,
                           spl_frame_table_size(spl_count(s)),
                           fill_frame_table, "frame");
     else {
@@ -387,7 +422,8 @@ static int m_frame (lua_State *L) {
   }
   if (spl_frame(s, cum, table, t, &R.o, &f, &st) != SPL_OK)
     return rail_error(L, &R, "frame", &st);
-  push_frame(L, &f, spl_dim(s));
+  if (lua_isnil(L, 4)) push_frame(L, &f, spl_dim(s));
+  else fill_frame(L, 4, &f, spl_dim(s));
   return 1;
 }
 

@@ -130,8 +130,9 @@ describe("closest", function()
     fails_with("unknown option 'hnit' (did you mean 'hint'?)", function()
       return s:closest({ 1, 1 }, { hnit = 1 })
     end)
-    fails_with("bad argument #2 to 'closest' (table of options expected, got "
-               .. "number)", function() return s:closest({ 1, 1 }, 3) end)
+    fails_with("bad argument #2 to 'closest' (a hint (number) or a table of "
+               .. "options expected, got string)",
+               function() return s:closest({ 1, 1 }, "3") end)
     fails_with("coordinate 1 of the query point is not finite", function()
       return s:closest({ 0 / 0, 1 })
     end)
