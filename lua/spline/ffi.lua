@@ -34,6 +34,23 @@ typedef struct spline_ffi_status {
   size_t subject;
   char message[160];
 } spline_ffi_status;
+typedef struct spline_ffi_near {
+  const double *range, *hint;
+  int chain;
+} spline_ffi_near;
+typedef struct spline_ffi_frame_opts {
+  const double *normal, *up;
+  const void *roll;
+  const double *angles;
+  int closed;
+} spline_ffi_frame_opts;
+typedef struct spline_ffi_pose {
+  double t, point[3], tangent[3], normal[3], binormal[3];
+} spline_ffi_pose;
+int spl_end_of (const void *s, int last);
+int spl_frame (const void *s, const double *cum, const double *table,
+               double t, const spline_ffi_frame_opts *o, spline_ffi_pose *out,
+               void *st);
 int spl_eval (const void *s, double t, int order, double *out, size_t *cur,
               void *st);
 int spl_eval_many_cur (const void *s, const double *ts, size_t m, int order,
@@ -45,7 +62,8 @@ size_t spl_dim (const void *s);
 int spl_at_length (const void *s, const double *cum, double L, double *t,
                    void *st);
 int spl_closest_opts (const void *s, const double *bvh, const double *q,
-                      const void *o, double *t, double *dist, double *point,
+                      const spline_ffi_near *o, double *t, double *dist,
+                      double *point,
                       void *st);
 ]]
 
@@ -55,9 +73,13 @@ local FIELDS = {
   spline_ffi_array = { "m", "d" },
   spline_ffi_status = { "code", "field", "item", "index", "coord", "value",
                         "subject", "message" },
+  spline_ffi_near = { "range", "hint", "chain" },
+  spline_ffi_frame_opts = { "normal", "up", "roll", "angles", "closed" },
+  spline_ffi_pose = { "t", "point", "tangent", "normal", "binormal" },
 }
 local STRUCTS = { "spline_ffi_object", "spline_ffi_array",
-                  "spline_ffi_status" }
+                  "spline_ffi_status", "spline_ffi_near",
+                  "spline_ffi_frame_opts", "spline_ffi_pose" }
 
 -- Set by M.install: the FFI, the module's library, the C module and its
 -- C methods, the types and metatables the methods tell objects by, and
@@ -65,7 +87,7 @@ local STRUCTS = { "spline_ffi_object", "spline_ffi_array",
 local ffi, lib, core, C
 local OBJ, ARR, DPTR, FPTR, DVLA, FVLA
 local MT, SMT, AMT
-local out, q, r, st, NO_COORD
+local out, q, r, st, NO_COORD, near, nr, nh, fopts, pose, up, PERIODIC
 
 --- The layout of CDEF's structs as the FFI lays them out: { struct = {
 -- size = , field = offset, ... } }, an array's `v` where its doubles begin.
@@ -308,7 +330,8 @@ end
 -- than its data). A stale one is asked for again: the C side makes it
 -- once, for the C methods and this path alike.
 local caches = { length = setmetatable({}, { __mode = "k" }),
-                 hierarchy = setmetatable({}, { __mode = "k" }) }
+                 hierarchy = setmetatable({}, { __mode = "k" }),
+                 frames = setmetatable({}, { __mode = "k" }) }
 
 local function cached(kind, s, p)
   local c = caches[kind][s]
@@ -343,6 +366,14 @@ local function query(x, d)
     return true
   end
   if type(x) ~= "table" or #x ~= d or d > 16 then return false end  -- # raw
+  if d == 3 then  -- unrolled: a loop here would end the caller's trace
+    local a, b, c = rawget(x, 1), rawget(x, 2), rawget(x, 3)
+    if type(a) ~= "number" or type(b) ~= "number" or type(c) ~= "number" then
+      return false
+    end
+    q[0], q[1], q[2] = a, b, c
+    return true
+  end
   for j = 1, d do
     local v = rawget(x, j)
     if type(v) ~= "number" then return false end
@@ -351,23 +382,167 @@ local function query(x, d)
   return true
 end
 
---- s:closest(point) -> t, distance, point. With options (range, hint)
---- or anything unusual, the C method answers.
+local NEAR_KEYS = { range = true, hint = true, point = true }
+
+-- closest's options o (nil, a hint, or a table: read as Lua reads it,
+-- __index and all) into near; then where the point goes (nil: a new
+-- table; false: nowhere; a table to fill), or "C" for anything the C
+-- method must answer (it also raises the errors).
+local function near_opts(o)
+  near.range, near.hint = nil, nil
+  if o == nil then return nil end
+  if type(o) == "number" then
+    nh[0] = o
+    near.hint = nh
+    return nil
+  end
+  if type(o) ~= "table" then return "C" end
+  -- the unknown-key check, over the table's own keys: at most three,
+  -- unrolled (a loop here would end the caller's trace)
+  local k = next(o)
+  if k ~= nil then
+    if not NEAR_KEYS[k] then return "C" end
+    k = next(o, k)
+    if k ~= nil then
+      if not NEAR_KEYS[k] then return "C" end
+      k = next(o, k)
+      if k ~= nil and (not NEAR_KEYS[k] or next(o, k) ~= nil) then
+        return "C"
+      end
+    end
+  end
+  local range, hint, pt = o.range, o.hint, o.point
+  if hint ~= nil then
+    if type(hint) ~= "number" then return "C" end
+    nh[0] = hint
+    near.hint = nh
+  end
+  if range ~= nil then
+    if type(range) ~= "table" or #range ~= 2 then return "C" end
+    local a, b = rawget(range, 1), rawget(range, 2)
+    if type(a) ~= "number" or type(b) ~= "number" then return "C" end
+    nr[0], nr[1] = a, b
+    near.range = nr
+  end
+  if pt == nil or pt == false or type(pt) == "table" then return pt end
+  return "C"
+end
+
+--- s:closest(point [, opts | hint]) -> t, distance [, point], as the C
+-- method; anything unusual (an error above all) goes to it.
 local function closest(...)
-  local s, x = ...
-  local p = select("#", ...) == 2 and object(s) or nil
+  local n = select("#", ...)
+  local s, x, o = ...
+  local p = n <= 3 and object(s) or nil
   if p ~= nil then
     local d = tonumber(lib.spl_dim(p.s))
-    local b = query(x, d) and cached("hierarchy", s, p)
-    if b and lib.spl_closest_opts(p.s, b, q, nil, r, r + 1, q + 16,
+    local into = near_opts(o)
+    local b = into ~= "C" and query(x, d) and cached("hierarchy", s, p)
+    if b and lib.spl_closest_opts(p.s, b, q, near, r, r + 1, q + 16,
                                   nil) == 0 then
-      if d == 1 then return r[0], r[1], q[16] end
-      local pt = {}
-      for j = 1, d do pt[j] = q[15 + j] end
+      if into == false then return r[0], r[1] end
+      if into == nil and d == 1 then return r[0], r[1], q[16] end
+      local pt = into or {}
+      if d == 3 then  -- unrolled, as query
+        rawset(pt, 1, q[16])
+        rawset(pt, 2, q[17])
+        rawset(pt, 3, q[18])
+      else
+        for j = 1, d do rawset(pt, j, q[15 + j]) end
+      end
       return r[0], r[1], pt
     end
   end
   return C.closest(...)
+end
+
+local FRAME_KEYS = { up = true, roll = true, closed = true }
+
+-- s:frame's options o (nil or a table, read as Lua reads it) into fopts:
+-- up (3 finite numbers, not all zero), roll (a 1-D spline object), closed
+-- (a boolean); true if they are all this path takes (a normal, a roll
+-- table or function, anything wrong: the C method).
+local function frame_opts(o)
+  fopts.up, fopts.roll, fopts.closed = nil, nil, 0
+  if o == nil then return true end
+  if type(o) ~= "table" then return false end
+  local k = next(o)  -- the unknown-key check, unrolled (at most three keys)
+  if k ~= nil then
+    if not FRAME_KEYS[k] then return false end
+    k = next(o, k)
+    if k ~= nil then
+      if not FRAME_KEYS[k] then return false end
+      k = next(o, k)
+      if k ~= nil and (not FRAME_KEYS[k] or next(o, k) ~= nil) then
+        return false
+      end
+    end
+  end
+  local u, roll, closed = o.up, o.roll, o.closed
+  if u ~= nil then
+    if type(u) ~= "table" or #u ~= 3 then return false end
+    local a, b, c = rawget(u, 1), rawget(u, 2), rawget(u, 3)
+    if type(a) ~= "number" or type(b) ~= "number" or type(c) ~= "number"
+        or a - a ~= 0 or b - b ~= 0 or c - c ~= 0  -- not finite
+        or math.abs(a) + math.abs(b) + math.abs(c) == 0 then
+      return false
+    end
+    up[0], up[1], up[2] = a, b, c
+    fopts.up = up
+  end
+  if roll ~= nil then
+    local rp = object(roll)
+    if rp == nil then return false end
+    fopts.roll = rp.s
+  end
+  if closed ~= nil then
+    if type(closed) ~= "boolean" then return false end
+    fopts.closed = closed and 2 or 1  -- SPL_CLOSE_YES, SPL_CLOSE_NO
+  end
+  return true
+end
+
+-- The vector field k of out: the table there, refilled, or a new one.
+local function fill_vec(o, k, v)
+  local x = o[k]
+  if type(x) ~= "table" then
+    x = {}
+    o[k] = x
+  end
+  rawset(x, 1, v[0])
+  rawset(x, 2, v[1])
+  rawset(x, 3, v[2])
+end
+
+--- s:frame(t [, opts [, out]]) -> the frame at t, as the C method; a 3-D
+-- curve with up, a roll spline or closed, or none of them; anything else
+-- goes to it.
+local function frame(...)
+  local n = select("#", ...)
+  local s, t, o, res = ...
+  local p = n <= 4 and object(s) or nil
+  if p ~= nil and type(t) == "number" and lib.spl_dim(p.s) == 3
+      and (res == nil or type(res) == "table") and frame_opts(o) then
+    local cum, tb = nil, nil
+    if fopts.up == nil then
+      tb = cached("frames", s, p)
+      if lib.spl_end_of(p.s, 0) == PERIODIC and fopts.closed ~= 1 then
+        cum = cached("length", s, p)  -- closing spreads the twist by length
+        if cum == nil then tb = nil end
+      end
+    end
+    if (fopts.up ~= nil or tb ~= nil)
+        and lib.spl_frame(p.s, cum, tb, t, fopts, pose, nil) == 0 then
+      res = res or {}
+      res.t = pose.t
+      fill_vec(res, "point", pose.point)
+      fill_vec(res, "tangent", pose.tangent)
+      fill_vec(res, "normal", pose.normal)
+      fill_vec(res, "binormal", pose.binormal)
+      return res
+    end
+  end
+  return C.frame(...)
 end
 
 -- The FFI and the module's library, or nil where there is no FFI path;
@@ -410,9 +585,16 @@ function M.install(the_core, methods)
   q = ffi.new("double[32]")     -- closest's query, then its answer
   r = ffi.new("double[2]")      -- at_length's t, closest's t and distance
   st = ffi.new("spline_ffi_status")
+  near = ffi.new("spline_ffi_near")  -- closest's options
+  nr, nh = ffi.new("double[2]"), ffi.new("double[1]")
+  fopts, pose = ffi.new("spline_ffi_frame_opts"), ffi.new("spline_ffi_pose")
+  up = ffi.new("double[3]")
+  PERIODIC = lib.spl_end_of(ffi.cast(OBJ, core.fit({ 0, 1, 0 },
+                                                   { ends = "periodic" })).s, 0)
   NO_COORD = ffi.cast("size_t", -1)
   methods.eval, methods.deriv = eval, deriv
   methods.at_length, methods.closest = at_length, closest
+  methods.frame = frame
   return true
 end
 

@@ -185,6 +185,8 @@ const double *lspl_length_table (lua_State *L, int blk, const spl_spline *s,
 
 /* lua_rail.c: frames, ribbons, split */
 extern const luaL_Reg lspl_rail_methods[];
+spl_code lspl_fill_frame_table (const spl_spline *s, double *out,
+                                spl_status *st);
 
 /* lua_recipe.c */
 extern const luaL_Reg lspl_recipe_methods[];

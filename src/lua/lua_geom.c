@@ -72,17 +72,23 @@ static const double *hierarchy (lua_State *L, int blk, const spl_spline *s,
 }
 
 
-/* core.ffi_cache(s, "length" | "hierarchy") -> the cached array itself (a
-** userdata of doubles), made now if need be: the FFI path
-** (lua/spline/ffi.lua) reads the very caches the C methods use. */
+/* core.ffi_cache(s, "length" | "hierarchy" | "frames") -> the cached
+** array itself (a userdata of doubles), made now if need be: the FFI path
+** (lua/spline/ffi.lua) reads the very caches the C methods use (frames:
+** s:frame's table of the rotation-minimising frames, d = 3). */
 static int l_ffi_cache (lua_State *L) {
-  static const char *const kinds[] = {"length", "hierarchy", NULL};
+  static const char *const kinds[] = {"length", "hierarchy", "frames", NULL};
   const int kind = luaL_checkoption(L, 2, NULL, kinds);
   const spl_spline *s;
   lua_settop(L, 1);
   s = lspl_hold(L);
   if (kind == 0) length_table(L, 2, s);
-  else hierarchy(L, 2, s, "closest");
+  else if (kind == 1) hierarchy(L, 2, s, "closest");
+  else if (spl_dim(s) != 3)
+    return lspl_argfail(L, 1, "ffi_cache", "frames: d = 3 only");
+  else
+    lspl_cached(L, 2, s, LSPL_CACHE_FRAMES, spl_frame_table_size(spl_count(s)),
+                lspl_fill_frame_table, "frame");
   return 1;
 }
 

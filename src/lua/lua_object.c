@@ -150,6 +150,19 @@ static const lspl_field_at status_fields[] = {
   FIELD_AT(spl_status, coord), FIELD_AT(spl_status, value),
   FIELD_AT(spl_status, subject), FIELD_AT(spl_status, message), {NULL, 0}
 };
+static const lspl_field_at frame_fields[] = {
+  FIELD_AT(spl_frame_opts, normal), FIELD_AT(spl_frame_opts, up),
+  FIELD_AT(spl_frame_opts, roll), FIELD_AT(spl_frame_opts, angles),
+  FIELD_AT(spl_frame_opts, closed), {NULL, 0}
+};
+static const lspl_field_at pose_fields[] = {
+  FIELD_AT(spl_pose, t), FIELD_AT(spl_pose, point), FIELD_AT(spl_pose, tangent),
+  FIELD_AT(spl_pose, normal), FIELD_AT(spl_pose, binormal), {NULL, 0}
+};
+static const lspl_field_at near_fields[] = {
+  FIELD_AT(spl_near_opts, range), FIELD_AT(spl_near_opts, hint),
+  FIELD_AT(spl_near_opts, chain), {NULL, 0}
+};
 
 
 /* t[name] = { size = size, field = offset, ... }, t on top of the stack. */
@@ -169,10 +182,13 @@ static void set_layout (lua_State *L, const char *name, size_t size,
 /* The layout of every struct lua/spline/ffi.lua reads or fills, by the
 ** name it gives them. */
 static void push_layouts (lua_State *L) {
-  lua_createtable(L, 0, 3);
+  lua_createtable(L, 0, 6);
   set_layout(L, "spline_ffi_object", sizeof(lspline), object_fields);
   set_layout(L, "spline_ffi_array", sizeof(lspl_array), array_fields);
   set_layout(L, "spline_ffi_status", sizeof(spl_status), status_fields);
+  set_layout(L, "spline_ffi_near", sizeof(spl_near_opts), near_fields);
+  set_layout(L, "spline_ffi_frame_opts", sizeof(spl_frame_opts), frame_fields);
+  set_layout(L, "spline_ffi_pose", sizeof(spl_pose), pose_fields);
 }
 
 

@@ -376,8 +376,10 @@ static int m_frames (lua_State *L) {
 }
 
 
-static spl_code fill_frame_table (const spl_spline *s, double *out,
-                                  spl_status *st) {
+/* The rotation-minimising frames' table from the Frenet normal: the
+** block's cache LSPL_CACHE_FRAMES (s:frame here, core.ffi_cache). */
+spl_code lspl_fill_frame_table (const spl_spline *s, double *out,
+                                spl_status *st) {
   return spl_frame_table(s, NULL, out, st);
 }
 
@@ -412,7 +414,7 @@ static int m_frame (lua_State *L) {
     if (R.o.normal == NULL)
       table = lspl_cached(L, 5, s, LSPL_CACHE_FRAMES,
                           spl_frame_table_size(spl_count(s)),
-                          fill_frame_table, "frame");
+                          lspl_fill_frame_table, "frame");
     else {
       double *tb = lspl_scratch(L, spl_frame_table_size(spl_count(s)));
       if (spl_frame_table(s, &R.o, tb, &st) != SPL_OK)

@@ -2,6 +2,13 @@
 -- any run of spaces and tabs separates fields, leading and trailing
 -- blanks are ignored; CSV and TSV (a tab between fields that hold
 -- blanks) keep their rules; errors are FILE:LINE:COLUMN.
+if _VERSION ~= "Lua 5.4" or jit then  -- make test-compat
+  describe("whitespace columns", function()
+    pending("the command's reader is Lua 5.4 code: its specs run there")
+  end)
+  return
+end
+
 local data = require "spline.cli.data"
 
 local function failure(f, ...)

@@ -9,7 +9,7 @@ local fails_with = support.fails_with
 
 local unpack = table.unpack or unpack
 local C, F = core.methods, spline.methods
-local NAMES = { "eval", "deriv", "at_length", "closest" }
+local NAMES = { "eval", "deriv", "at_length", "closest", "frame" }
 
 local function pack(...) return { n = select("#", ...), ... } end
 
