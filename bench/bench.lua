@@ -197,6 +197,7 @@ end)
 assert(ho.hint == c_last, ("the hinted answers differ from C's: %.17g %.17g"):format(ho.hint, c_last))
 common.target("lua54_closest_hint_vs_c", hinted, c_hint, 100)
 common.target("lua54_closest_hint_vs_unhinted", hinted, plain, nil, 0.35)
+common.target("c_closest_hint_vs_unhinted_lua54", c_hint, c_plain, nil, 0.35)
 local h = nil
 common.target("lua54_closest_hint_number_vs_c", per_call(function()
   for i = 1, M do h = s:closest(qs[i], h) end

@@ -91,12 +91,13 @@ function common.helix(spline, m)
 end
 
 --- bench: <workload> ours_ns= ref_ns= ratio= over_ns= and the target it
--- is held to: ours <= ref + add (ns), or ours <= mult * ref.
+-- is held to: ours <= ref + add (ns), or ours <= mult * ref (met or
+-- MISSED).
 function common.target(name, ours, ref, add, mult)
   local ok = add and ours <= ref + add or mult and ours <= mult * ref
   print(("bench: %s ours_ns=%.1f ref_ns=%.1f ratio=%.3f over_ns=%.1f "
          .. "target=%s %s"):format(name, ours, ref, ours / ref, ours - ref,
-         add and ("C+%dns"):format(add) or ("%.2fx"):format(mult),
+         add and ("ref+%dns"):format(add) or ("%.2fx"):format(mult),
          ok and "met" or "MISSED"))
   io.stdout:flush()
 end
