@@ -131,6 +131,8 @@ spl_spline *lspl_new_spline (lua_State *L, const lspl_who *who, size_t n,
 int lspl_find_name (const char *name, const char *const list[]);
 int lspl_rawfield (lua_State *L, int t, const char *k);  /* data tables */
 int lspl_optfield (lua_State *L, int t, const char *k);  /* option tables */
+unsigned lspl_opt_present (lua_State *L, int t, const char *const known[],
+                           int arg, const char *fname);
 void lspl_check_keys (lua_State *L, int t, const char *const known[],
                       int arg, const char *fname, const char *what);
 

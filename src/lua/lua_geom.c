@@ -226,6 +226,7 @@ typedef struct near_out {
 static void read_near (lua_State *L, int idx, spl_near_opts *o, double *r,
                        double *hint, near_out *w, const char *fname) {
   static const char *const keys[] = {"range", "hint", "point", NULL};
+  unsigned present;
   memset(o, 0, sizeof *o);
   memset(w, 0, sizeof *w);
   if (lua_isnoneornil(L, idx)) return;
@@ -238,8 +239,8 @@ static void read_near (lua_State *L, int idx, spl_near_opts *o, double *r,
   if (!lua_istable(L, idx))
     lspl_argfail(L, idx - 1, fname, "a hint (number) or a table of options "
                  "expected, got %s", luaL_typename(L, idx));
-  lspl_check_keys(L, idx, keys, idx - 1, fname, "unknown option");
-  if (lspl_optfield(L, idx, "range") != LUA_TNIL) {
+  present = lspl_opt_present(L, idx, keys, idx - 1, fname);
+  if ((present & 1u) && lspl_optfield(L, idx, "range") != LUA_TNIL) {
     if (!lua_istable(L, -1) || lua_rawlen(L, -1) != 2)
       lspl_argfail(L, idx - 1, fname, "opts.range: a table of 2 numbers {t0, "
                    "t1} expected, got %s", lua_istable(L, -1)
@@ -249,15 +250,16 @@ static void read_near (lua_State *L, int idx, spl_near_opts *o, double *r,
     r[1] = lspl_number_at(L, -1, 2, idx - 1, fname, "opts.range");
     o->range = r;
   }
-  lua_pop(L, 1);
-  if (lspl_optfield(L, idx, "hint") != LUA_TNIL) {
+  if (present & 1u) lua_pop(L, 1);
+  if ((present & 2u) && lspl_optfield(L, idx, "hint") != LUA_TNIL) {
     if (lua_type(L, -1) != LUA_TNUMBER)
       lspl_argfail(L, idx - 1, fname, "opts.hint: number expected, got %s",
                    luaL_typename(L, -1));
     *hint = (double)lua_tonumber(L, -1);
     o->hint = hint;
   }
-  lua_pop(L, 1);
+  if (present & 2u) lua_pop(L, 1);
+  if (!(present & 4u)) return;
   switch (lspl_optfield(L, idx, "point")) {
     case LUA_TNIL: lua_pop(L, 1); break;
     case LUA_TTABLE: w->into = lua_gettop(L); break;  /* kept there */

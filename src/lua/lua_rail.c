@@ -147,13 +147,16 @@ static void read_rail (lua_State *L, int idx, const spl_spline *s, int by,
   static const char *const keys[] = {"by", "normal", "roll", "up", "closed",
                                      NULL};
   const int arg = idx - 1;
+  unsigned has;
   R->arg = arg;
   if (lua_isnoneornil(L, idx)) return;
   if (!lua_istable(L, idx))
     lspl_argfail(L, arg, fname, "table of options expected, got %s",
                  luaL_typename(L, idx));
-  lspl_check_keys(L, idx, by ? keys : keys + 1, arg, fname, "unknown option");
-  if (by && lspl_optfield(L, idx, "by") != LUA_TNIL) {
+  /* bits of the options present, as in keys: by 1, normal 2, roll 4, ... */
+  has = lspl_opt_present(L, idx, by ? keys : keys + 1, arg, fname)
+        << (by ? 0 : 1);
+  if (by && (has & 1u) && lspl_optfield(L, idx, "by") != LUA_TNIL) {
     const char *m = lua_tostring(L, -1);
     if (lua_type(L, -1) != LUA_TSTRING
         || (strcmp(m, "t") != 0 && strcmp(m, "length") != 0))
@@ -161,24 +164,25 @@ static void read_rail (lua_State *L, int idx, const spl_spline *s, int by,
                    shown(L, -1));
     R->by_t = m[0] == 't';
   }
-  if (by) lua_pop(L, 1);
-  if (lspl_optfield(L, idx, "normal") != LUA_TNIL) {
+  if (by && (has & 1u)) lua_pop(L, 1);
+  if ((has & 2u) && lspl_optfield(L, idx, "normal") != LUA_TNIL) {
     read_vec3(L, -1, R->normal, arg, fname, "normal", "opts.normal");
     R->o.normal = R->normal;
   }
-  lua_pop(L, 1);
-  if (lspl_optfield(L, idx, "up") != LUA_TNIL) {
+  if (has & 2u) lua_pop(L, 1);
+  if ((has & 8u) && lspl_optfield(L, idx, "up") != LUA_TNIL) {
     read_vec3(L, -1, R->up, arg, fname, "up", "opts.up");
     R->o.up = R->up;
   }
-  lua_pop(L, 1);
-  if (lspl_optfield(L, idx, "closed") != LUA_TNIL) {
+  if (has & 8u) lua_pop(L, 1);
+  if ((has & 16u) && lspl_optfield(L, idx, "closed") != LUA_TNIL) {
     if (lua_type(L, -1) != LUA_TBOOLEAN)
       lspl_argfail(L, arg, fname, "opts.closed: boolean expected, got %s",
                    luaL_typename(L, -1));
     R->o.closed = lua_toboolean(L, -1) ? SPL_CLOSE_YES : SPL_CLOSE_NO;
   }
-  lua_pop(L, 1);
+  if (has & 16u) lua_pop(L, 1);
+  if (!(has & 4u)) return;
   switch (lspl_optfield(L, idx, "roll")) {
     case LUA_TNIL: lua_pop(L, 1); break;
     case LUA_TFUNCTION: R->roll_fn = lua_gettop(L); break;  /* kept there */

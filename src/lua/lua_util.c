@@ -681,6 +681,35 @@ void lspl_check_keys (lua_State *L, int t, const char *const known[],
 }
 
 
+/* The options present in table t, as bits (1 << i for known[i]), after
+** the unknown-key check (lspl_check_keys' errors): a table without a
+** metatable has only its own fields, so one pass over its keys says which
+** to read; with a metatable any may come from __index, so all are read.
+** On the per-frame path this spares a lookup per absent option. */
+unsigned lspl_opt_present (lua_State *L, int t, const char *const known[],
+                           int arg, const char *fname) {
+  unsigned present = 0;
+  t = lua_absindex(L, t);
+  if (lua_getmetatable(L, t)) {
+    lua_pop(L, 1);
+    lspl_check_keys(L, t, known, arg, fname, "unknown option");
+    return ~0u;
+  }
+  lua_pushnil(L);
+  while (lua_next(L, t)) {
+    const int i = lua_type(L, -2) == LUA_TSTRING
+                  ? lspl_find_name(lua_tostring(L, -2), known) : -1;
+    lua_pop(L, 1);
+    if (i < 0) {  /* the check names it */
+      lua_pop(L, 1);
+      lspl_check_keys(L, t, known, arg, fname, "unknown option");
+    }
+    present |= 1u << i;
+  }
+  return present;
+}
+
+
 /* t[k] pushed, read raw (data tables: no __index runs), and its type. */
 int lspl_rawfield (lua_State *L, int t, const char *k) {
   t = lua_absindex(L, t);
