@@ -84,6 +84,10 @@ if spline.ffi then
   common.target("luajit_closest_hint_vs_c", hinted, c_hint, nil, 1.5)
   common.target("luajit_closest_hint_vs_unhinted", hinted, plain, nil, 0.3)
   common.target("c_closest_hint_vs_unhinted_luajit", c_hint, c_plain, nil, 0.3)
+  local hn
+  common.target("luajit_closest_hint_number_vs_c", per_call(function()
+    for i = 1, PM do hn = h:closest(qs[i], hn) end
+  end), c_hint, nil, 1.5)
   local out = {}
   local po = { point = out }
   local into = per_call(function()
