@@ -172,6 +172,8 @@ extern const luaL_Reg lspl_edit_functions[];
 ** dropped after an edit */
 extern const luaL_Reg lspl_geometry_methods[];
 extern const luaL_Reg lspl_geometry_functions[];  /* core.ffi_cache */
+spl_code lspl_fill_frame_table (const spl_spline *s, double *out,
+                                spl_status *st);  /* s:frame's table */
 void lspl_forget_caches (lua_State *L, int obj);
 enum { LSPL_CACHE_CUM = 1, LSPL_CACHE_BVH, LSPL_CACHE_FRAMES,
        LSPL_CACHE_SMOOTHING };
@@ -187,8 +189,6 @@ const double *lspl_length_table (lua_State *L, int blk, const spl_spline *s,
 
 /* lua_rail.c: frames, ribbons, split */
 extern const luaL_Reg lspl_rail_methods[];
-spl_code lspl_fill_frame_table (const spl_spline *s, double *out,
-                                spl_status *st);
 
 /* lua_recipe.c */
 extern const luaL_Reg lspl_recipe_methods[];

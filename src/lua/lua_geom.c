@@ -72,6 +72,14 @@ static const double *hierarchy (lua_State *L, int blk, const spl_spline *s,
 }
 
 
+/* The rotation-minimising frames' table from the Frenet normal: the
+** block's cache LSPL_CACHE_FRAMES (s:frame in lua_rail.c, ffi_cache). */
+spl_code lspl_fill_frame_table (const spl_spline *s, double *out,
+                                spl_status *st) {
+  return spl_frame_table(s, NULL, out, st);
+}
+
+
 /* core.ffi_cache(s, "length" | "hierarchy" | "frames") -> the cached
 ** array itself (a userdata of doubles), made now if need be: the FFI path
 ** (lua/spline/ffi.lua) reads the very caches the C methods use (frames:

@@ -380,14 +380,6 @@ static int m_frames (lua_State *L) {
 }
 
 
-/* The rotation-minimising frames' table from the Frenet normal: the
-** block's cache LSPL_CACHE_FRAMES (s:frame here, core.ffi_cache). */
-spl_code lspl_fill_frame_table (const spl_spline *s, double *out,
-                                spl_status *st) {
-  return spl_frame_table(s, NULL, out, st);
-}
-
-
 /* s:frame(t [, opts [, out]]) -> the frame at t (t wraps on a closed
 ** curve): a new table, or out filled */
 static int m_frame (lua_State *L) {

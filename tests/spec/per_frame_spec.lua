@@ -216,28 +216,58 @@ describe("the FFI path of the per-frame calls", function()
     return
   end
 
-  -- Runs body(i) for i = 1..m in a loop of its own, recording the traces
-  -- that start there: true if one of them holds the whole loop (it links
-  -- back to itself: a call through the Lua C API would have ended it, to
-  -- be stitched to another) and none aborted.
+  -- Runs body(i) for i = 1..m, 20 times over, in a loop of its own (long
+  -- enough for LuaJIT's counters to make it hot), watching the traces
+  -- made meanwhile and the C methods: true if the loop ended compiled (a
+  -- trace started there links back to it, or to a trace the callee's
+  -- entry already had, as LuaJIT's counters decide), no trace was
+  -- stitched (what a call through the Lua C API makes) and no C method
+  -- was called (the FFI path never handed over). A recording LuaJIT
+  -- abandons and retries (an inner loop compiled first) is its business;
+  -- without a compiled loop the aborts are the reason given.
   local function compiled(body, m)
-    local starts, stopped, aborted = {}, 0, {}
-    local function loop() for i = 1, m do body(i) end end
+    local starts, stopped, bad, aborts, links = {}, 0, {}, {}, {}
+    -- a loop of its own prototype: penalties an earlier case's traces
+    -- earned at a shared loop would not carry over
+    local loop = assert(loadstring("local body, m = ... "
+                                   .. "return function() for i = 1, 20 * m "
+                                   .. "do body((i - 1) % m + 1) end end"))(
+                                     body, m)
+    local util, vmdef = require "jit.util", require "jit.vmdef"
     local function watch(what, tr, func, _, otr, oex)
       if what == "start" then starts[tr] = func == loop
-      elseif what == "stop" and starts[tr]
-          and require("jit.util").traceinfo(tr).linktype == "loop" then
-        stopped = stopped + 1  -- the whole loop in one trace: no stitch
+      elseif what == "stop" then
+        local link = util.traceinfo(tr).linktype
+        links[#links + 1] = tostring(starts[tr]) .. " " .. link
+        if link == "stitch" then bad[#bad + 1] = "a trace stitched"
+        elseif starts[tr] and (link == "loop" or link == "root") then
+          stopped = stopped + 1
+        end
       elseif what == "abort" and starts[tr] then
-        aborted[#aborted + 1] = tostring(otr) .. " " .. tostring(oex)
+        aborts[#aborts + 1] = vmdef.traceerr[otr]:format(oex)
+      end
+    end
+    local real, names = {}, { "closest", "frame", "at_length", "eval" }
+    for _, name in ipairs(names) do
+      real[name] = C[name]
+      C[name] = function(...)
+        bad[#bad + 1] = "the C method " .. name .. " was called"
+        return real[name](...)
       end
     end
     jit.flush()
     jit.attach(watch, "trace")
     local ok, err = pcall(loop)
     jit.attach(watch)
+    for _, name in ipairs(names) do C[name] = real[name] end
     assert(ok, err)
-    return stopped > 0 and #aborted == 0, table.concat(aborted, "; ")
+    if stopped == 0 then
+      bad[#bad + 1] = "no compiled loop (" .. table.concat(links, ", ") .. ")"
+    end
+    if stopped == 0 and #aborts > 0 then
+      bad[#bad + 1] = "aborts: " .. table.concat(aborts, "; ")
+    end
+    return #bad == 0, table.concat(bad, "; ")
   end
 
   local cases = {
@@ -271,8 +301,15 @@ describe("the FFI path of the per-frame calls", function()
   }
   for name, body in pairs(cases) do
     it("stays compiled: " .. name, function()
+      -- LuaJIT's hot counters are shared, hashed by address: now and
+      -- then another counter starves the loop's. A fresh loop is tried
+      -- again, twice at most; a stitch or a C method called is final.
       local ok, why = compiled(body, #ts)
-      assert(ok, name .. ": " .. (why ~= "" and why or "no trace compiled"))
+      for _ = 1, 2 do
+        if ok or not why:find("^no compiled loop") then break end
+        ok, why = compiled(body, #ts)
+      end
+      assert(ok, name .. ": " .. why)
     end)
   end
 end)
