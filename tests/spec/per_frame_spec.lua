@@ -227,6 +227,7 @@ describe("the FFI path of the per-frame calls", function()
   -- without a compiled loop the aborts are the reason given.
   local function compiled(body, m)
     local starts, stopped, bad, aborts, links = {}, 0, {}, {}, {}
+    local stitched = false
     -- a loop of its own prototype: penalties an earlier case's traces
     -- earned at a shared loop would not carry over
     local loop = assert(loadstring("local body, m = ... "
@@ -239,7 +240,7 @@ describe("the FFI path of the per-frame calls", function()
       elseif what == "stop" then
         local link = util.traceinfo(tr).linktype
         links[#links + 1] = tostring(starts[tr]) .. " " .. link
-        if link == "stitch" then bad[#bad + 1] = "a trace stitched"
+        if link == "stitch" then stitched = true
         elseif starts[tr] and (link == "loop" or link == "root") then
           stopped = stopped + 1
         end
@@ -247,11 +248,12 @@ describe("the FFI path of the per-frame calls", function()
         aborts[#aborts + 1] = vmdef.traceerr[otr]:format(oex)
       end
     end
-    local real, names = {}, { "closest", "frame", "at_length", "eval" }
+    local real, called = {}, {}
+    local names = { "closest", "frame", "at_length", "eval" }
     for _, name in ipairs(names) do
       real[name] = C[name]
       C[name] = function(...)
-        bad[#bad + 1] = "the C method " .. name .. " was called"
+        called[name] = true
         return real[name](...)
       end
     end
@@ -259,8 +261,12 @@ describe("the FFI path of the per-frame calls", function()
     jit.attach(watch, "trace")
     local ok, err = pcall(loop)
     jit.attach(watch)
-    for _, name in ipairs(names) do C[name] = real[name] end
+    for _, name in ipairs(names) do
+      C[name] = real[name]
+      if called[name] then bad[#bad + 1] = "the C method " .. name .. " ran" end
+    end
     assert(ok, err)
+    if stitched then bad[#bad + 1] = "a trace was stitched" end
     if stopped == 0 then
       bad[#bad + 1] = "no compiled loop (" .. table.concat(links, ", ") .. ")"
     end
