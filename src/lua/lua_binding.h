@@ -135,6 +135,8 @@ spl_spline *lspl_new_spline (lua_State *L, const lspl_who *who, size_t n,
 int lspl_find_name (const char *name, const char *const list[]);
 int lspl_rawfield (lua_State *L, int t, const char *k);  /* data tables */
 int lspl_optfield (lua_State *L, int t, const char *k);  /* option tables */
+unsigned lspl_opt_present (lua_State *L, int t, const char *const known[],
+                           int arg, const char *fname);
 void lspl_check_keys (lua_State *L, int t, const char *const known[],
                       int arg, const char *fname, const char *what);
 
@@ -174,6 +176,8 @@ extern const luaL_Reg lspl_edit_functions[];
 ** dropped after an edit */
 extern const luaL_Reg lspl_geometry_methods[];
 extern const luaL_Reg lspl_geometry_functions[];  /* core.ffi_cache */
+spl_code lspl_fill_frame_table (const spl_spline *s, double *out,
+                                spl_status *st);  /* s:frame's table */
 void lspl_forget_caches (lua_State *L, int obj);
 enum { LSPL_CACHE_CUM = 1, LSPL_CACHE_BVH, LSPL_CACHE_FRAMES,
        LSPL_CACHE_SMOOTHING };

@@ -63,23 +63,40 @@ static const double *length_table (lua_State *L, int blk,
 /* The bounding-volume hierarchy over the segments. */
 static const double *hierarchy (lua_State *L, int blk, const spl_spline *s,
                                 const char *fname) {
+  if (lua_getiuservalue(L, blk, LSPL_CACHE_BVH) == LUA_TUSERDATA)
+    return (const double *)lua_touserdata(L, -1);  /* made: no size */
+  lua_pop(L, 1);
   return lspl_cached(L, blk, s, LSPL_CACHE_BVH,
                      spl_bvh_size(spl_count(s), spl_dim(s)), spl_bvh_build,
                      fname);
 }
 
 
-/* core.ffi_cache(s, "length" | "hierarchy") -> the cached array itself (a
-** userdata of doubles), made now if need be: the FFI path
-** (lua/spline/ffi.lua) reads the very caches the C methods use. */
+/* The rotation-minimising frames' table from the Frenet normal: the
+** block's cache LSPL_CACHE_FRAMES (s:frame in lua_rail.c, ffi_cache). */
+spl_code lspl_fill_frame_table (const spl_spline *s, double *out,
+                                spl_status *st) {
+  return spl_frame_table(s, NULL, out, st);
+}
+
+
+/* core.ffi_cache(s, "length" | "hierarchy" | "frames") -> the cached
+** array itself (a userdata of doubles), made now if need be: the FFI path
+** (lua/spline/ffi.lua) reads the very caches the C methods use (frames:
+** s:frame's table of the rotation-minimising frames, d = 3). */
 static int l_ffi_cache (lua_State *L) {
-  static const char *const kinds[] = {"length", "hierarchy", NULL};
+  static const char *const kinds[] = {"length", "hierarchy", "frames", NULL};
   const int kind = luaL_checkoption(L, 2, NULL, kinds);
   const spl_spline *s;
   lua_settop(L, 1);
   s = lspl_hold(L);
   if (kind == 0) length_table(L, 2, s);
-  else hierarchy(L, 2, s, "closest");
+  else if (kind == 1) hierarchy(L, 2, s, "closest");
+  else if (spl_dim(s) != 3)
+    return lspl_argfail(L, 1, "ffi_cache", "frames: d = 3 only");
+  else
+    lspl_cached(L, 2, s, LSPL_CACHE_FRAMES, spl_frame_table_size(spl_count(s)),
+                lspl_fill_frame_table, "frame");
   return 1;
 }
 
@@ -200,18 +217,38 @@ static int m_bounds (lua_State *L) {
 }
 
 
+/* Queries of at most this dimension keep their doubles on the C stack:
+** a scratch userdata costs an allocation per call. */
+#define LOCAL_D 4
+
+/* Where closest's point goes: a new table, nowhere (point = false), or
+** into the caller's table (point = out) at stack index `into`. */
+typedef struct near_out {
+  int none, into, positional;
+} near_out;
+
+
 /* The options of closest (at index idx, or none) into o: range = {t0, t1},
-** hint = t; range points into r. */
+** hint = t, point = false | out; range points into r. A number at idx is
+** the hint itself: s:closest(q, hint). */
 static void read_near (lua_State *L, int idx, spl_near_opts *o, double *r,
-                       double *hint, const char *fname) {
-  static const char *const keys[] = {"range", "hint", NULL};
+                       double *hint, near_out *w, const char *fname) {
+  static const char *const keys[] = {"range", "hint", "point", NULL};
+  unsigned present;
   memset(o, 0, sizeof *o);
+  memset(w, 0, sizeof *w);
   if (lua_isnoneornil(L, idx)) return;
+  if (lua_type(L, idx) == LUA_TNUMBER) {
+    *hint = (double)lua_tonumber(L, idx);
+    o->hint = hint;
+    w->positional = 1;
+    return;
+  }
   if (!lua_istable(L, idx))
-    lspl_argfail(L, idx - 1, fname, "table of options expected, got %s",
-                 luaL_typename(L, idx));
-  lspl_check_keys(L, idx, keys, idx - 1, fname, "unknown option");
-  if (lspl_optfield(L, idx, "range") != LUA_TNIL) {
+    lspl_argfail(L, idx - 1, fname, "a hint (number) or a table of options "
+                 "expected, got %s", luaL_typename(L, idx));
+  present = lspl_opt_present(L, idx, keys, idx - 1, fname);
+  if ((present & 1u) && lspl_optfield(L, idx, "range") != LUA_TNIL) {
     if (!lua_istable(L, -1) || lua_rawlen(L, -1) != 2)
       lspl_argfail(L, idx - 1, fname, "opts.range: a table of 2 numbers {t0, "
                    "t1} expected, got %s", lua_istable(L, -1)
@@ -221,21 +258,38 @@ static void read_near (lua_State *L, int idx, spl_near_opts *o, double *r,
     r[1] = lspl_number_at(L, -1, 2, idx - 1, fname, "opts.range");
     o->range = r;
   }
-  lua_pop(L, 1);
-  if (lspl_optfield(L, idx, "hint") != LUA_TNIL) {
+  if (present & 1u) lua_pop(L, 1);
+  if ((present & 2u) && lspl_optfield(L, idx, "hint") != LUA_TNIL) {
     if (lua_type(L, -1) != LUA_TNUMBER)
       lspl_argfail(L, idx - 1, fname, "opts.hint: number expected, got %s",
                    luaL_typename(L, -1));
     *hint = (double)lua_tonumber(L, -1);
     o->hint = hint;
   }
-  lua_pop(L, 1);
+  if (present & 2u) lua_pop(L, 1);
+  if (!(present & 4u)) return;
+  switch (lspl_optfield(L, idx, "point")) {
+    case LUA_TNIL: lua_pop(L, 1); break;
+    case LUA_TTABLE: w->into = lua_gettop(L); break;  /* kept there */
+    default:
+      if (lua_type(L, -1) == LUA_TBOOLEAN && !lua_toboolean(L, -1)) {
+        w->none = 1;
+        lua_pop(L, 1);
+        break;
+      }
+      lspl_argfail(L, idx - 1, fname, "opts.point: a table to fill or false "
+                   "expected, got %s", lua_type(L, -1) == LUA_TBOOLEAN
+                   ? "true" : luaL_typename(L, -1));
+  }
 }
 
 
-/* A failed query's message: the options' names for their fields. */
+/* A failed query's message: the options' names for their fields (the hint
+** as argument #2 when it was given as a number). */
 static int near_error (lua_State *L, int arg, const char *fname,
-                       const spl_status *st) {
+                       const spl_status *st, const near_out *w) {
+  if (st->field == SPL_FIELD_HINT && w->positional)
+    return lspl_status_fail(L, arg, fname, st, "hint", "hint");
   if (st->field == SPL_FIELD_RANGE || st->field == SPL_FIELD_HINT)
     return lspl_option_fail(L, arg, fname, st,
                             st->field == SPL_FIELD_RANGE ? "range" : "hint");
@@ -243,25 +297,41 @@ static int near_error (lua_State *L, int arg, const char *fname,
 }
 
 
-/* s:closest(p [, opts]) -> t, distance, point */
+/* p[0..d-1] into the table at index t, at 1..d. */
+static void fill_point (lua_State *L, int t, const double *p, size_t d) {
+  size_t j;
+  for (j = 0; j < d; j++) {
+    lua_pushnumber(L, p[j]);
+    lua_rawseti(L, t, (lua_Integer)j + 1);
+  }
+}
+
+
+/* s:closest(p [, opts | hint]) -> t, distance [, point] */
 static int m_closest (lua_State *L) {
   const spl_spline *s;
   spl_near_opts o;
+  near_out w;
   size_t d;
-  double *q, t, dist, r[2], hint;
+  double local[2 * LOCAL_D], *q, t, dist, r[2], hint;
   spl_status st;
   lua_settop(L, 3);
   s = lspl_hold(L);  /* index 4 */
   d = spl_dim(s);
-  q = lspl_scratch(L, 2 * d);
+  q = d <= LOCAL_D ? local : lspl_scratch(L, 2 * d);
   lspl_read_point(L, 2, d, q, 1, "closest", "point", 0);
-  read_near(L, 3, &o, r, &hint, "closest");
+  read_near(L, 3, &o, r, &hint, &w, "closest");
   if (spl_closest_opts(s, hierarchy(L, 4, s, "closest"), q, &o, &t, &dist,
                        q + d, &st) != SPL_OK)
-    return near_error(L, 2, "closest", &st);
+    return near_error(L, 2, "closest", &st, &w);
   lua_pushnumber(L, t);
   lua_pushnumber(L, dist);
-  lspl_push_point(L, q + d, d);
+  if (w.none) return 2;
+  if (w.into) {
+    fill_point(L, w.into, q + d, d);
+    lua_pushvalue(L, w.into);
+  }
+  else lspl_push_point(L, q + d, d);
   return 3;
 }
 

@@ -140,13 +140,16 @@ static void read_rail (lua_State *L, int idx, const spl_spline *s, int by,
   static const char *const keys[] = {"by", "normal", "roll", "up", "closed",
                                      "rotations", "rotations_at", NULL};
   const int arg = idx - 1;
+  unsigned has;
   R->arg = arg;
   if (lua_isnoneornil(L, idx)) return;
   if (!lua_istable(L, idx))
     lspl_argfail(L, arg, fname, "table of options expected, got %s",
                  luaL_typename(L, idx));
-  lspl_check_keys(L, idx, by ? keys : keys + 1, arg, fname, "unknown option");
-  if (by && lspl_optfield(L, idx, "by") != LUA_TNIL) {
+  /* bits of the options present, as in keys: by 1, normal 2, roll 4, ... */
+  has = lspl_opt_present(L, idx, by ? keys : keys + 1, arg, fname)
+        << (by ? 0 : 1);
+  if (by && (has & 1u) && lspl_optfield(L, idx, "by") != LUA_TNIL) {
     const char *m = lua_tostring(L, -1);
     if (lua_type(L, -1) != LUA_TSTRING
         || (strcmp(m, "t") != 0 && strcmp(m, "length") != 0))
@@ -154,24 +157,25 @@ static void read_rail (lua_State *L, int idx, const spl_spline *s, int by,
                    shown(L, -1));
     R->by_t = m[0] == 't';
   }
-  if (by) lua_pop(L, 1);
-  if (lspl_optfield(L, idx, "normal") != LUA_TNIL) {
+  if (by && (has & 1u)) lua_pop(L, 1);
+  if ((has & 2u) && lspl_optfield(L, idx, "normal") != LUA_TNIL) {
     read_vec3(L, -1, R->normal, arg, fname, "normal", "opts.normal");
     R->o.normal = R->normal;
   }
-  lua_pop(L, 1);
-  if (lspl_optfield(L, idx, "up") != LUA_TNIL) {
+  if (has & 2u) lua_pop(L, 1);
+  if ((has & 8u) && lspl_optfield(L, idx, "up") != LUA_TNIL) {
     read_vec3(L, -1, R->up, arg, fname, "up", "opts.up");
     R->o.up = R->up;
   }
-  lua_pop(L, 1);
-  if (lspl_optfield(L, idx, "closed") != LUA_TNIL) {
+  if (has & 8u) lua_pop(L, 1);
+  if ((has & 16u) && lspl_optfield(L, idx, "closed") != LUA_TNIL) {
     if (lua_type(L, -1) != LUA_TBOOLEAN)
       lspl_argfail(L, arg, fname, "opts.closed: boolean expected, got %s",
                    luaL_typename(L, -1));
     R->o.closed = lua_toboolean(L, -1) ? SPL_CLOSE_YES : SPL_CLOSE_NO;
   }
-  lua_pop(L, 1);
+  if (has & 16u) lua_pop(L, 1);
+  if (!(has & 4u)) return;
   switch (lspl_optfield(L, idx, "roll")) {
     case LUA_TNIL: lua_pop(L, 1); break;
     case LUA_TFUNCTION: R->roll_fn = lua_gettop(L); break;  /* kept there */
@@ -248,6 +252,37 @@ static int need_lengths (const spl_spline *s, const rail *R) {
 static void set_vec (lua_State *L, const char *k, const double *v, size_t d) {
   lspl_push_point(L, v, d);
   lua_setfield(L, -2, k);
+}
+
+
+/* The vector field k of the frame table at index t: the table already
+** there, refilled, or a new one. */
+static void fill_vec (lua_State *L, int t, const char *k, const double *v,
+                      size_t d) {
+  size_t j;
+  if (lua_getfield(L, t, k) != LUA_TTABLE) {
+    lua_pop(L, 1);
+    set_vec(L, k, v, d);
+    return;
+  }
+  for (j = 0; j < d; j++) {
+    lua_pushnumber(L, v[j]);
+    lua_rawseti(L, -2, (lua_Integer)j + 1);
+  }
+  lua_pop(L, 1);
+}
+
+
+/* The frame into the caller's table at index t: its t, and its vectors
+** into the tables already there (new ones where there are none). */
+static void fill_frame (lua_State *L, int t, const spl_pose *f, size_t d) {
+  lua_pushvalue(L, t);
+  lua_pushnumber(L, f->t);
+  lua_setfield(L, -2, "t");
+  fill_vec(L, -1, "point", f->point, d);
+  fill_vec(L, -1, "tangent", f->tangent, d);
+  fill_vec(L, -1, "normal", f->normal, d);
+  if (d == 3) fill_vec(L, -1, "binormal", f->binormal, 3);
 }
 
 
@@ -345,13 +380,8 @@ static int m_frames (lua_State *L) {
 }
 
 
-static spl_code fill_frame_table (const spl_spline *s, double *out,
-                                  spl_status *st) {
-  return spl_frame_table(s, NULL, out, st);
-}
-
-
-/* s:frame(t [, opts]) -> the frame at t (t wraps on a closed curve) */
+/* s:frame(t [, opts [, out]]) -> the frame at t (t wraps on a closed
+** curve): a new table, or out filled */
 static int m_frame (lua_State *L) {
   const spl_spline *s = tospline(L, 1);
   const double t = lspl_checknumber(L, 2, "frame");
@@ -361,23 +391,26 @@ static int m_frame (lua_State *L) {
   spl_status st;
   rail R;
   memset(&R, 0, sizeof R);
-  lua_settop(L, 3);
+  if (!lua_isnoneornil(L, 4) && !lua_istable(L, 4))
+    return lspl_argfail(L, 3, "frame", "out: a table to fill expected, got "
+                        "%s", luaL_typename(L, 4));
+  lua_settop(L, 4);
   check_frame_dim(L, s, "frame");
-  s = lspl_hold(L);  /* index 4 */
+  s = lspl_hold(L);  /* index 5 */
   read_rail(L, 3, s, 0, &R, "frame");
   if (R.roll_fn) {  /* the function first; then the spline as it is */
     angle = call_roll(L, R.roll_fn, t, "frame", R.arg);
     R.o.angles = &angle;
-    lua_settop(L, 3);
+    lua_settop(L, 4);
     s = lspl_hold(L);
     R.o.roll = NULL;  /* (a function, not a table) */
   }
-  if (need_lengths(s, &R)) cum = lspl_length_table(L, 4, s, "frame");
+  if (need_lengths(s, &R)) cum = lspl_length_table(L, 5, s, "frame");
   if (spl_dim(s) == 3 && R.o.up == NULL) {
     if (R.o.normal == NULL)
-      table = lspl_cached(L, 4, s, LSPL_CACHE_FRAMES,
+      table = lspl_cached(L, 5, s, LSPL_CACHE_FRAMES,
                           spl_frame_table_size(spl_count(s)),
-                          fill_frame_table, "frame");
+                          lspl_fill_frame_table, "frame");
     else {
       double *tb = lspl_scratch(L, spl_frame_table_size(spl_count(s)));
       if (spl_frame_table(s, &R.o, tb, &st) != SPL_OK)
@@ -388,7 +421,8 @@ static int m_frame (lua_State *L) {
   if (spl_frame(s, cum, table, t, &R.o, &f, &st) != SPL_OK)
     return rail_error(L, &R, "frame", &st);
   rq = lspl_rail_rotations(L, 3, s, &f, 1, R.arg, "frame");
-  push_frame(L, &f, spl_dim(s));
+  if (lua_isnil(L, 4)) push_frame(L, &f, spl_dim(s));
+  else fill_frame(L, 4, &f, spl_dim(s));
   if (rq) {
     lspl_push_point(L, rq, 4);
     lua_setfield(L, -2, "rotation");
