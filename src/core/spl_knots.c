@@ -105,9 +105,11 @@ static int near_duplicate (const double *p, size_t k, size_t d) {
 }
 
 
-/* The parameter length of segment k (0-based) from its two points. */
+/* The parameter length of segment k (0-based) from its two points. With
+** ties (smoothing) a zero length is no error: the two observations share a
+** parameter value, as repeated given knots do. */
 static spl_code segment_length (const spl_fit_opts *o, const double *p,
-                                size_t d, size_t k, double *h,
+                                size_t d, size_t k, int ties, double *h,
                                 spl_status *st) {
   double len, t;
   /* |dP|^0 is 1 whatever dP is, repeated points included: uniform */
@@ -118,6 +120,10 @@ static spl_code segment_length (const spl_fit_opts *o, const double *p,
   }
   if (o->param == SPL_PARAM_LENGTHS) {
     t = o->lengths[k];
+    if (ties && t == 0.0) {
+      *h = 0.0;
+      return SPL_OK;
+    }
     if (!(t > 0.0) || !isfinite(t))
       return spl__fail(st, SPL_EZEROLEN,
                        spl__at_value(SPL_FIELD_LENGTHS, SPL_ITEM_SEGMENT, k,
@@ -128,6 +134,10 @@ static spl_code segment_length (const spl_fit_opts *o, const double *p,
     return SPL_OK;
   }
   len = spl__norm(p + (k + 1) * d, p + k * d, d);
+  if (ties && (len == 0.0 || near_duplicate(p, k, d))) {
+    *h = 0.0;
+    return SPL_OK;
+  }
   if (len == 0.0 || near_duplicate(p, k, d))
     return spl__fail(st, SPL_EZEROLEN,
                      spl__at(SPL_FIELD_POINTS, SPL_ITEM_SEGMENT, k), NULL,
@@ -159,9 +169,10 @@ static spl_code segment_length (const spl_fit_opts *o, const double *p,
 ** changed is not NULL, knots holds the knots of before, and changed[0..1]
 ** receives the first and last segment whose length differs from before in
 ** any bit (first > last: none), so that an edit recomputes exactly the
-** tangents a fresh fit would compute differently. */
+** tangents a fresh fit would compute differently. ties: as
+** segment_length's (a length that rounding loses stays an error). */
 static spl_code sum_knots (const double *points, size_t n, size_t d,
-                           const spl_fit_opts *o, double *knots,
+                           const spl_fit_opts *o, int ties, double *knots,
                            size_t *changed, spl_status *st) {
   /* whose fault a length is: the user's lengths, or the points */
   const spl_field from = o->param == SPL_PARAM_LENGTHS ? SPL_FIELD_LENGTHS
@@ -174,14 +185,15 @@ static spl_code sum_knots (const double *points, size_t n, size_t d,
   for (k = 0; k + 1 < n; k++) {
     const double old_next = knots[k + 1];
     double h = 0.0;
-    if ((rc = segment_length(o, points, d, k, &h, st)) != SPL_OK) return rc;
+    if ((rc = segment_length(o, points, d, k, ties, &h, st)) != SPL_OK)
+      return rc;
     knots[k + 1] = knots[k] + h;
     if (!isfinite(knots[k + 1]))
       return spl__fail(st, SPL_ENONFINITE, spl__at(from, SPL_ITEM_SEGMENT, k),
                        NULL, "the knots overflow at segment %zu (%g + %g)",
                        k + 1, knots[k], h);
     /* a length lost in rounding against a large knot leaves no segment */
-    if (!(knots[k + 1] > knots[k]))
+    if (!(knots[k + 1] > knots[k]) && h != 0.0)
       return spl__fail(st, SPL_EZEROLEN, spl__at(from, SPL_ITEM_SEGMENT, k),
                        NULL, "segment %zu (length %g) vanishes against knot "
                        "%g", k + 1, h, knots[k]);
@@ -195,9 +207,25 @@ static spl_code sum_knots (const double *points, size_t n, size_t d,
 }
 
 
-spl_code spl__make_knots (const double *points, size_t n, size_t d,
-                          const spl_fit_opts *o, double *knots,
-                          spl_status *st) {
+/* Smoothing's knots may repeat, but not all be one: then there is
+** nothing to smooth along. */
+static spl_code check_spread (const double *knots, size_t n,
+                              const spl_fit_opts *o, spl_status *st) {
+  const int given = o->param == SPL_PARAM_LENGTHS;
+  if (n < 2 || knots[n - 1] > knots[0]) return SPL_OK;
+  return spl__fail(st, SPL_EZEROLEN,
+                   spl__at(given ? SPL_FIELD_LENGTHS : SPL_FIELD_POINTS,
+                           SPL_ITEM_NONE, 0), NULL,
+                   "every segment has zero length (%s): the %zu points "
+                   "share one parameter value",
+                   given ? "the lengths are all 0" : "the points all coincide",
+                   n);
+}
+
+
+static spl_code make_knots (const double *points, size_t n, size_t d,
+                            const spl_fit_opts *o, int ties, double *knots,
+                            spl_status *st) {
   spl_code rc;
   if ((rc = check_points(points, n, d, st)) != SPL_OK) return rc;
   switch (o->param) {
@@ -229,7 +257,23 @@ spl_code spl__make_knots (const double *points, size_t n, size_t d,
                      spl__at_value(SPL_FIELD_T0, SPL_ITEM_NONE, 0,
                                    SPL_NO_COORD, o->t0), NULL,
                      "t0 is not finite (%g)", o->t0);
-  return sum_knots(points, n, d, o, knots, NULL, st);
+  if ((rc = sum_knots(points, n, d, o, ties, knots, NULL, st)) != SPL_OK)
+    return rc;
+  return ties ? check_spread(knots, n, o, st) : SPL_OK;
+}
+
+
+spl_code spl__make_knots (const double *points, size_t n, size_t d,
+                          const spl_fit_opts *o, double *knots,
+                          spl_status *st) {
+  return make_knots(points, n, d, o, 0, knots, st);
+}
+
+
+spl_code spl__make_tied_knots (const double *points, size_t n, size_t d,
+                               const spl_fit_opts *o, double *knots,
+                               spl_status *st) {
+  return make_knots(points, n, d, o, 1, knots, st);
 }
 
 
@@ -245,7 +289,7 @@ int spl__knots_agree (const spl_spline *s) {
   if (T[0] != s->t0) return 0;
   for (k = 0, t = s->t0; k + 1 < s->n; k++) {
     double h;
-    if (segment_length(&o, SPL__POINTS(s), s->d, k, &h, NULL) != SPL_OK)
+    if (segment_length(&o, SPL__POINTS(s), s->d, k, 0, &h, NULL) != SPL_OK)
       return 0;
     t += h;
     if (T[k + 1] != t) return 0;
@@ -264,6 +308,6 @@ spl_code spl__knots_again (spl_spline *s, size_t changed[2],
   o.t0 = s->t0;
   if ((rc = check_points(SPL__POINTS(s), s->n, s->d, st)) != SPL_OK)
     return rc;
-  return sum_knots(SPL__POINTS(s), s->n, s->d, &o, SPL__KNOTS(s), changed,
+  return sum_knots(SPL__POINTS(s), s->n, s->d, &o, 0, SPL__KNOTS(s), changed,
                    st);
 }

@@ -13,6 +13,14 @@ spl_code spl__make_knots (const double *points, size_t n, size_t d,
                           const spl_fit_opts *o, double *knots,
                           spl_status *st);
 
+/* The same for smoothing, where parameter values may repeat: a segment of
+** zero length (two points that coincide, a length of 0) gives a repeated
+** knot instead of an error; all knots equal is SPL_EZEROLEN. Given knots
+** are checked as spl__make_knots checks them. */
+spl_code spl__make_tied_knots (const double *points, size_t n, size_t d,
+                               const spl_fit_opts *o, double *knots,
+                               spl_status *st);
+
 /* The knots again from the block's own points under its stored
 ** parameterisation (not for the user's knots or lengths, which stay), and
 ** changed[0..1], the first and last segment whose length changed in any

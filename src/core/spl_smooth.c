@@ -128,16 +128,28 @@ size_t spl_smooth_scratch_size (size_t n, size_t d,
   return scratch_bytes(n, d, opts, 0);
 }
 
-/* Whether knots may repeat: a tolerance, or given knots not increasing. */
+/* Whether knots may repeat: a tolerance, given knots not increasing, a
+** length of 0, or a parameterisation by the points' distances (two that
+** coincide share a parameter value; the points are not known here).
+** Uniform never repeats. */
 static int may_pool (size_t n, const spl_fit_opts *fo,
                      const spl_smooth_opts *so) {
   size_t i;
   if (so != NULL && so->tie_tolerance > 0.0) return 1;
-  if (fo == NULL || fo->param != SPL_PARAM_KNOTS || fo->knots == NULL)
-    return 0;
-  for (i = 1; i < n; i++)
-    if (!(fo->knots[i] > fo->knots[i - 1])) return 1;
-  return 0;
+  if (fo == NULL) return 1;  /* the default: chord lengths */
+  switch (fo->param) {
+    case SPL_PARAM_KNOTS:
+      for (i = 1; fo->knots != NULL && i < n; i++)
+        if (!(fo->knots[i] > fo->knots[i - 1])) return 1;
+      return 0;
+    case SPL_PARAM_LENGTHS:
+      for (i = 0; fo->lengths != NULL && i + 1 < n; i++)
+        if (fo->lengths[i] == 0.0) return 1;
+      return 0;
+    case SPL_PARAM_UNIFORM: return 0;
+    case SPL_PARAM_POWER: return fo->alpha != 0.0;
+    default: return 1;
+  }
 }
 
 size_t spl_smooth_scratch_size_for (size_t n, size_t d,
@@ -1084,6 +1096,24 @@ static spl_code pool_runs (smoother *S, double tol, double *pool,
 }
 
 
+/* The closed curve's last point made the first (spl__close_curve), its
+** knots then made again as smoothing makes them: the closing segment's
+** length from the copied point, and repeated points allowed, which the
+** fit's recomputation would refuse. */
+static spl_code close_tied (spl_spline *s, const spl_fit_opts *fo,
+                            spl_status *st) {
+  const spl_param param = s->param;
+  spl_code rc;
+  if (SPL__FIXED_KNOTS(s)) return spl__close_curve(s, st);
+  s->param = SPL_PARAM_KNOTS;  /* the copy and its check, not the knots */
+  rc = spl__close_curve(s, st);
+  s->param = param;
+  if (rc != SPL_OK) return rc;
+  return spl__make_tied_knots(SPL__POINTS(s), s->n, s->d, fo, SPL__KNOTS(s),
+                              st);
+}
+
+
 /* The block becomes that of the distinct knots: their knots and smoothed
 ** points moved to where a block of S->n points keeps them, which is the
 ** first spl_size(S->n, d) bytes of it. A placed block is then that size
@@ -1124,7 +1154,8 @@ spl_code spl_smooth_solve (spl_spline *s, const spl_fit_opts *opts,
   S.w = so.weights;
   S.T = SPL__KNOTS(s);
   S.P = SPL__POINTS(s);
-  rc = spl__make_knots(SPL__POINTS(s), S.n, S.d, &fo, SPL__KNOTS(s), st);
+  rc = spl__make_tied_knots(SPL__POINTS(s), S.n, S.d, &fo, SPL__KNOTS(s),
+                            st);
   if (rc == SPL_EKNOTS && fo.param == SPL_PARAM_KNOTS)
     rc = repeated_knots(fo.knots, S.n, SPL__KNOTS(s), st);
   if (rc != SPL_OK) return rc;
@@ -1132,7 +1163,7 @@ spl_code spl_smooth_solve (spl_spline *s, const spl_fit_opts *opts,
   if (S.per) {
     if (S.n < 4)  /* fewer than 3 distinct points: said as for weights */
       return check_weights(&S, st);
-    if ((rc = spl__close_curve(s, st)) != SPL_OK) return rc;
+    if ((rc = close_tied(s, &fo, st)) != SPL_OK) return rc;
   }
   if ((rc = check_weights(&S, st)) != SPL_OK) return rc;
   S.nobs = S.neff;

@@ -6,8 +6,9 @@
 ** its second derivatives); GCV over the observations from the residuals
 ** evaluated here; CV equal to the residuals of leave-one-out smoothings;
 ** dof met; CV's choice against a scan; the tie tolerance; the fit's
-** message; placement; every bad input. References in 45 digits for
-** measured data: tests/c/tied_smooth.h.
+** message; placement; every bad input. Repeated points (chord-like
+** parameterisations) and lengths of 0 are repeated knots too. References
+** in 45 digits for measured data: tests/c/tied_smooth.h.
 */
 #include <float.h>
 #include <stdlib.h>
@@ -556,6 +557,258 @@ static void bad_tied_input (void **state) {
 }
 
 
+/* 2-D observations along a curve with repeats: point 2 twice, point 5
+** three times (a sensor that reported one position again), 9 in all at 6
+** distinct positions. */
+#define NREP 9
+#define NDIS 6
+static const size_t REPEAT_OF[NREP] = {0, 1, 1, 2, 3, 4, 4, 4, 5};
+
+static void repeated_points (double *p, double *pd) {
+  size_t i;
+  for (i = 0; i < NDIS; i++) {
+    pd[2 * i] = cos(0.7 * (double)i) + 0.05 * (double)(i % 2);
+    pd[2 * i + 1] = sin(0.9 * (double)i) - 0.03 * (double)(i % 3);
+  }
+  for (i = 0; i < NREP; i++) {
+    p[2 * i] = pd[2 * REPEAT_OF[i]];
+    p[2 * i + 1] = pd[2 * REPEAT_OF[i] + 1];
+  }
+}
+
+/* The knots the parameterisation implies: those of the distinct points
+** (the same chords), each repeated as its point is. */
+static void implied_knots (const double *pd, const spl_fit_opts *o,
+                           double *kd, double *k) {
+  spl_status st;
+  size_t i;
+  assert_int_equal(spl_knots_for(pd, NDIS, 2, o, kd, &st), SPL_OK);
+  for (i = 0; i < NREP; i++) k[i] = kd[REPEAT_OF[i]];
+}
+
+/* The same spline and tr A; with every observation (same), the same
+** residual and criteria too, which the pooled data count differently. */
+static void assert_same_smoothing (const spl_spline *s, const spl_spline *t,
+                                   const spl_smooth_info *a,
+                                   const spl_smooth_info *b, double tol,
+                                   int same) {
+  size_t i;
+  assert_int_equal(spl_count(s), spl_count(t));
+  for (i = 0; i < spl_count(s); i++)
+    assert_near(spl_knots(s)[i], spl_knots(t)[i], tol);
+  for (i = 0; i < 2 * spl_count(s); i++)
+    assert_near(spl_points(s)[i], spl_points(t)[i], tol);
+  assert_near(a->lambda, b->lambda, tol * (1.0 + fabs(b->lambda)));
+  assert_near(a->dof, b->dof, tol * 10.0);
+  if (!same) return;
+  assert_true(a->residual == b->residual);
+  assert_true(a->gcv == b->gcv);
+  assert_true(a->cv == b->cv);
+}
+
+/* Repeated points under a chord-like parameterisation share a parameter
+** value: the smoothing equals that of the implied repeated knots (the
+** same knots, so bit for bit: by a given lambda, GCV and CV over every
+** observation) and, at the same lambda, that of the pooled distinct points
+** (the runs' counts as weights). */
+static void repeated_points_are_ties (void **state) {
+  const spl_param params[3] = {SPL_PARAM_CHORD, SPL_PARAM_CENTRIPETAL,
+                               SPL_PARAM_POWER};
+  const spl_smooth_mode modes[3] = {SPL_SMOOTH_LAMBDA, SPL_SMOOTH_GCV,
+                                    SPL_SMOOTH_CV};
+  const double wd[NDIS] = {1, 2, 1, 1, 3, 1};
+  double p[2 * NREP], pd[2 * NDIS], k[NREP], kd[NDIS];
+  size_t ip, im;
+  (void)state;
+  repeated_points(p, pd);
+  for (ip = 0; ip < 3; ip++)
+    for (im = 0; im < 3; im++) {
+      spl_fit_opts o = spl_fit_opts_default(), ok, od;
+      const spl_smooth_opts so = mode_opts(modes[im], 0.05, NULL);
+      spl_smooth_opts sd = mode_opts(SPL_SMOOTH_LAMBDA, 0.0, wd);
+      spl_smooth_info a, b, c;
+      spl_spline *s, *t, *u;
+      o.param = params[ip];
+      o.alpha = 0.3;
+      implied_knots(pd, &o, kd, k);
+      ok = knots_opts(k);
+      od = knots_opts(kd);
+      s = smooth_ok(p, NREP, 2, &o, &so, &a);
+      t = smooth_ok(p, NREP, 2, &ok, &so, &b);
+      assert_same_smoothing(s, t, &a, &b, 0.0, 1);
+      spl_free(t);
+      sd.lambda = a.lambda;  /* the criteria count the observations */
+      u = smooth_ok(pd, NDIS, 2, &od, &sd, &c);
+      assert_same_smoothing(s, u, &a, &c, 1e-12, 0);
+      assert_near(a.residual, c.residual, 1e-14);  /* runs without scatter */
+      spl_free(s);
+      spl_free(u);
+    }
+}
+
+/* Lengths containing zeros are repeated knots: their running sums. */
+static void zero_lengths_are_ties (void **state) {
+  const double len[NREP - 1] = {0.5, 0.0, 1.25, 0.75, 2.0, 0.0, 0.0, 1.0};
+  const double wd[NDIS] = {1, 2, 1, 1, 3, 1};
+  double p[2 * NREP], pd[2 * NDIS], k[NREP], kd[NDIS];
+  spl_fit_opts o = spl_fit_opts_default(), ok = knots_opts(k),
+               od = knots_opts(kd);
+  spl_smooth_opts so = mode_opts(SPL_SMOOTH_GCV, 0.0, NULL);
+  spl_smooth_opts sd = mode_opts(SPL_SMOOTH_LAMBDA, 0.0, wd);
+  spl_smooth_info a, b, c;
+  spl_spline *s, *t, *u;
+  size_t i, j = 1;
+  (void)state;
+  /* distinct positions, each repeat of a point moved off it a little:
+  ** pooled, the means stand for them */
+  repeated_points(p, pd);
+  for (i = 0; i < NREP; i++) p[2 * i] += 0.01 * (double)(i % 2);
+  o.param = SPL_PARAM_LENGTHS;
+  o.lengths = len;
+  k[0] = kd[0] = 0.0;
+  for (i = 0; i + 1 < NREP; i++) {
+    k[i + 1] = k[i] + len[i];
+    if (len[i] != 0.0) kd[j++] = k[i + 1];
+  }
+  for (i = 0; i < NDIS; i++) {  /* the runs' means by hand */
+    size_t r, cnt = 0;
+    pd[2 * i] = pd[2 * i + 1] = 0.0;
+    for (r = 0; r < NREP; r++)
+      if (REPEAT_OF[r] == i) {
+        pd[2 * i] += p[2 * r];
+        pd[2 * i + 1] += p[2 * r + 1];
+        cnt++;
+      }
+    pd[2 * i] /= (double)cnt;
+    pd[2 * i + 1] /= (double)cnt;
+  }
+  s = smooth_ok(p, NREP, 2, &o, &so, &a);
+  t = smooth_ok(p, NREP, 2, &ok, &so, &b);
+  assert_same_smoothing(s, t, &a, &b, 0.0, 1);
+  spl_free(t);
+  sd.lambda = a.lambda;
+  u = smooth_ok(pd, NDIS, 2, &od, &sd, &c);
+  assert_same_smoothing(s, u, &a, &c, 1e-12, 0);
+  spl_free(s);
+  spl_free(u);
+  so = mode_opts(SPL_SMOOTH_LAMBDA, 0.0, NULL);  /* the means' interpolant */
+  sd = mode_opts(SPL_SMOOTH_LAMBDA, 0.0, wd);
+  s = smooth_ok(p, NREP, 2, &o, &so, &a);
+  u = smooth_ok(pd, NDIS, 2, &od, &sd, &c);
+  for (i = 0; i < 2 * NDIS; i++)
+    assert_near(spl_points(s)[i], pd[i], 1e-12);
+  assert_true(isfinite(a.gcv));  /* n - tr A is the 3 repeats */
+  spl_free(s);
+  spl_free(u);
+}
+
+/* A closed chord-parameterised curve with a repeated point: as its implied
+** knots (the closing point's chord from the copied first point). */
+static void repeated_points_closed (void **state) {
+  double p[2 * (NREP + 1)], pd[2 * (NDIS + 1)], k[NREP + 1], kd[NDIS + 1];
+  spl_fit_opts o = spl_fit_opts_default(), ok = knots_opts(k);
+  const spl_smooth_opts so = mode_opts(SPL_SMOOTH_GCV, 0.0, NULL);
+  spl_smooth_info a, b;
+  spl_spline *s, *t;
+  spl_status st;
+  size_t i;
+  (void)state;
+  repeated_points(p, pd);
+  p[2 * NREP] = pd[2 * NDIS] = p[0];
+  p[2 * NREP + 1] = pd[2 * NDIS + 1] = p[1];
+  o.first.kind = o.last.kind = SPL_END_PERIODIC;
+  ok.first.kind = ok.last.kind = SPL_END_PERIODIC;
+  assert_int_equal(spl_knots_for(pd, NDIS + 1, 2, &o, kd, &st), SPL_OK);
+  for (i = 0; i < NREP; i++) k[i] = kd[REPEAT_OF[i]];
+  k[NREP] = kd[NDIS];
+  s = smooth_ok(p, NREP + 1, 2, &o, &so, &a);
+  t = smooth_ok(p, NREP + 1, 2, &ok, &so, &b);
+  assert_int_equal(spl_count(s), NDIS + 1);
+  assert_same_smoothing(s, t, &a, &b, 0.0, 1);
+  spl_free(s);
+  spl_free(t);
+}
+
+/* The fit still refuses a zero-length segment, with the same words; and
+** smoothing refuses points that all share one parameter value. */
+static void zero_length_refusals (void **state) {
+  const double len[NREP - 1] = {0.5, 0.0, 1.25, 0.75, 2.0, 0.0, 0.0, 1.0};
+  const double zeros[4] = {0, 0, 0, 0}, same[5] = {2, 2, 2, 2, 2};
+  double p[2 * NREP], pd[2 * NDIS];
+  spl_fit_opts o = spl_fit_opts_default();
+  spl_smooth_opts so = mode_opts(SPL_SMOOTH_GCV, 0.0, NULL);
+  spl_spline *s = NULL;
+  spl_status st;
+  (void)state;
+  repeated_points(p, pd);
+  assert_fails(spl_fit(p, NREP, 2, &o, NULL, NULL, &s, &st), st,
+               SPL_EZEROLEN, "segment 2 has zero length: points 2 and 3 "
+               "coincide");
+  assert_null(s);
+  o.param = SPL_PARAM_CENTRIPETAL;
+  assert_fails(spl_fit(p, NREP, 2, &o, NULL, NULL, &s, &st), st,
+               SPL_EZEROLEN, "segment 2 has zero length");
+  o.param = SPL_PARAM_LENGTHS;
+  o.lengths = len;
+  assert_fails(spl_fit(p, NREP, 2, &o, NULL, NULL, &s, &st), st,
+               SPL_EZEROLEN, "segment 2 has length 0: lengths must be "
+               "positive and finite");
+  o.param = SPL_PARAM_CHORD;
+  smooth_fails(same, 5, &o, &so, SPL_EZEROLEN, SPL_FIELD_POINTS,
+               "every segment has zero length (the points all coincide): "
+               "the 5 points share one parameter value");
+  o.param = SPL_PARAM_LENGTHS;
+  o.lengths = zeros;
+  smooth_fails(same, 5, &o, &so, SPL_EZEROLEN, SPL_FIELD_LENGTHS,
+               "every segment has zero length (the lengths are all 0)");
+  o.param = SPL_PARAM_UNIFORM;  /* never repeats: the constant */
+  spl_free(smooth_ok(same, 5, 1, &o, &so, NULL));
+}
+
+
+/* The scratch for a chord-like parameterisation counts the pool (the
+** points are not known when it is sized); lengths only with a 0, uniform
+** never. A placed smoothing with it is the allocating one's. */
+static void scratch_for_repeated_points (void **state) {
+  const double len[NREP - 1] = {0.5, 0.0, 1.25, 0.75, 2.0, 0.0, 0.0, 1.0};
+  const double pos[NREP - 1] = {1, 1, 1, 1, 1, 1, 1, 1};
+  const spl_smooth_opts so = mode_opts(SPL_SMOOTH_GCV, 0.0, NULL);
+  spl_fit_opts o = spl_fit_opts_default();
+  const size_t bytes = spl_size(NREP, 2);
+  const size_t need = spl_smooth_scratch_size_for(NREP, 2, &o, &so);
+  double p[2 * NREP], pd[2 * NDIS];
+  double *mem = (double *)malloc(bytes), *scratch = (double *)malloc(need);
+  spl_smooth_info info;
+  spl_spline *pl = NULL, *s;
+  spl_status st;
+  size_t j;
+  (void)state;
+  repeated_points(p, pd);
+  assert_true(need > spl_smooth_scratch_size(NREP, 2, &o));
+  assert_int_equal(spl_smooth_scratch_size_for(NREP, 2, NULL, &so), need);
+  assert_int_equal(spl_place(mem, bytes, NREP, 2, &pl, &st), SPL_OK);
+  memcpy(spl_points_buffer(pl), p, sizeof p);
+  assert_int_equal(spl_smooth_solve(pl, &o, &so, scratch, need, &info, &st),
+                   SPL_OK);
+  s = smooth_ok(p, NREP, 2, &o, &so, NULL);
+  assert_int_equal(spl_count(pl), NDIS);
+  for (j = 0; j < 2 * NDIS; j++)
+    assert_true(spl_points(pl)[j] == spl_points(s)[j]);
+  spl_free(s);
+  o.param = SPL_PARAM_LENGTHS;
+  o.lengths = len;
+  assert_int_equal(spl_smooth_scratch_size_for(NREP, 2, &o, &so), need);
+  o.lengths = pos;
+  assert_int_equal(spl_smooth_scratch_size_for(NREP, 2, &o, &so),
+                   spl_smooth_scratch_size(NREP, 2, &o));
+  o.param = SPL_PARAM_UNIFORM;
+  assert_int_equal(spl_smooth_scratch_size_for(NREP, 2, &o, &so),
+                   spl_smooth_scratch_size(NREP, 2, &o));
+  free(scratch);
+  free(mem);
+}
+
+
 static void measured_data_against_45_digits (void **state) {
   size_t i, j;
   (void)state;
@@ -603,6 +856,11 @@ int main (void) {
     cmocka_unit_test(placed_tied),
     cmocka_unit_test(memory_of_tied_smoothing),
     cmocka_unit_test(bad_tied_input),
+    cmocka_unit_test(repeated_points_are_ties),
+    cmocka_unit_test(zero_lengths_are_ties),
+    cmocka_unit_test(repeated_points_closed),
+    cmocka_unit_test(zero_length_refusals),
+    cmocka_unit_test(scratch_for_repeated_points),
     cmocka_unit_test(measured_data_against_45_digits),
   };
   return cmocka_run_group_tests_name("ties", tests, NULL, NULL);

@@ -293,6 +293,91 @@ describe("spline.smooth of repeated knots", function()
   end)
 end)
 
+describe("spline.smooth of repeated points", function()
+  -- 2-D readings at 6 distinct positions, position 2 read twice and
+  -- position 5 three times: chord-like parameter values repeat
+  local D = { { 1, 0 }, { 0.8, 0.7 }, { 0.2, 1.0 }, { -0.5, 0.6 },
+              { -0.9, -0.1 }, { -0.3, -0.8 } }
+  local OF = { 1, 2, 2, 3, 4, 5, 5, 5, 6 }
+  local P, COUNT = {}, { 1, 2, 1, 1, 3, 1 }
+  for i, j in ipairs(OF) do P[i] = { D[j][1], D[j][2] } end
+
+  -- the knots the parameterisation implies: the distinct points' (their
+  -- fit's, the same chords), each repeated as its point is
+  local function implied(opts)
+    local kd = spline.fit(D, opts):knots()
+    local k = {}
+    for i, j in ipairs(OF) do k[i] = kd[j] end
+    return k, kd
+  end
+
+  local function same(s, t, tol)
+    assert.are.equal(#t, #s)
+    near(s:knots(), t:knots(), tol)
+    local a, b = s:points(), t:points()
+    for i = 1, #s do near(a[i], b[i], tol) end
+  end
+
+  for _, param in ipairs { "chord", "centripetal" } do
+    it("pools " .. param .. " parameter values that repeat", function()
+      local k, kd = implied { param = param }
+      for _, o in ipairs { { lambda = 0.05 }, {}, { criterion = "cv" } } do
+        o.param = param
+        local s = spline.smooth(P, o)
+        o.param, o.knots = nil, k
+        local t = spline.smooth(P, o)
+        same(s, t, 0)
+        local a, b = s:smoothing(), t:smoothing()
+        for _, f in ipairs { "lambda", "gcv", "cv", "dof", "residual" } do
+          assert.are.equal(b[f], a[f])
+        end
+        -- the pooled points with the runs' counts as weights, at its lambda
+        local u = spline.smooth(D, { knots = kd, weights = COUNT,
+                                     lambda = a.lambda })
+        same(s, u, 1e-12)
+        near(a.dof, u:smoothing().dof, 1e-11)
+      end
+    end)
+  end
+
+  it("pools the observations of lengths that are 0", function()
+    local len = { 0.5, 0, 1.25, 0.75, 2, 0, 0, 1 }
+    local k, kd = { 0 }, { 0 }
+    for i, h in ipairs(len) do
+      k[i + 1] = k[i] + h
+      if h ~= 0 then kd[#kd + 1] = k[i + 1] end
+    end
+    local s = spline.smooth(P, { param = len })
+    local t = spline.smooth(P, { knots = k })
+    same(s, t, 0)
+    assert.are.equal(t:smoothing().gcv, s:smoothing().gcv)
+    local u = spline.smooth(D, { knots = kd, weights = COUNT,
+                                 lambda = s:smoothing().lambda })
+    same(s, u, 1e-12)
+  end)
+
+  it("is refused by spline.fit as a zero-length segment", function()
+    fails_with("bad argument #1 to 'fit' (segment 2 has zero length: points "
+               .. "2 and 3 coincide)", spline.fit, P)
+    fails_with("segment 2 has zero length", spline.fit, P,
+               { param = "centripetal" })
+    fails_with("segment 2 has length 0: lengths must be positive",
+               spline.fit, P, { param = { 0.5, 0, 1, 1, 1, 0, 0, 1 } })
+  end)
+
+  it("needs more than one parameter value", function()
+    local same_pts = { { 1, 2 }, { 1, 2 }, { 1, 2 }, { 1, 2 } }
+    fails_with("(every segment has zero length (the points all coincide): "
+               .. "the 4 points share one parameter value)", spline.smooth,
+               same_pts)
+    fails_with("every segment has zero length (the lengths are all 0)",
+               spline.smooth, same_pts, { param = { 0, 0, 0 } })
+    -- uniform parameter values never repeat: the points' constant
+    near(pack(spline.smooth(same_pts, { param = "uniform" }):eval(1.5)),
+         { 1, 2 }, 1e-14)
+  end)
+end)
+
 describe("bad input to spline.smooth", function()
   local PTS = trail(10, 0.1)
   local X = { 0, 1, 2, 3, 4, 5, 6, 7, 8, 9 }
