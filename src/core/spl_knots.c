@@ -105,6 +105,22 @@ static int near_duplicate (const double *p, size_t k, size_t d) {
 }
 
 
+/* Whether segment k's two points are one for the parameterisation: no
+** chord (len, their distance, is 0) or one lost to rounding. */
+static int coincide (const double *p, size_t k, size_t d, double len) {
+  return len == 0.0 || near_duplicate(p, k, d);
+}
+
+int spl__points_coincide (const double *points, size_t n, size_t d) {
+  size_t k;
+  for (k = 0; k + 1 < n; k++)
+    if (coincide(points, k, d, spl__norm(points + (k + 1) * d,
+                                         points + k * d, d)))
+      return 1;
+  return 0;
+}
+
+
 /* The parameter length of segment k (0-based) from its two points. With
 ** ties (smoothing) a zero length is no error: the two observations share a
 ** parameter value, as repeated given knots do. */
@@ -134,11 +150,11 @@ static spl_code segment_length (const spl_fit_opts *o, const double *p,
     return SPL_OK;
   }
   len = spl__norm(p + (k + 1) * d, p + k * d, d);
-  if (ties && (len == 0.0 || near_duplicate(p, k, d))) {
+  if (ties && coincide(p, k, d, len)) {
     *h = 0.0;
     return SPL_OK;
   }
-  if (len == 0.0 || near_duplicate(p, k, d))
+  if (coincide(p, k, d, len))
     return spl__fail(st, SPL_EZEROLEN,
                      spl__at(SPL_FIELD_POINTS, SPL_ITEM_SEGMENT, k), NULL,
                      "segment %zu has zero length: points %zu and %zu "

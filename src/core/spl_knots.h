@@ -13,6 +13,11 @@ spl_code spl__make_knots (const double *points, size_t n, size_t d,
                           const spl_fit_opts *o, double *knots,
                           spl_status *st);
 
+/* Whether two consecutive points of n coincide as the distance-based
+** parameterisations see them (the test behind "segment k has zero length"):
+** only then can chord, centripetal or power knots repeat. */
+int spl__points_coincide (const double *points, size_t n, size_t d);
+
 /* The same for smoothing, where parameter values may repeat: a segment of
 ** zero length (two points that coincide, a length of 0) gives a repeated
 ** knot instead of an error; all knots equal is SPL_EZEROLEN. Given knots

@@ -158,6 +158,22 @@ size_t spl_smooth_scratch_size_for (size_t n, size_t d,
   return scratch_bytes(n, d, opts, may_pool(n, opts, sopts));
 }
 
+/* The same knowing the points, for spl_smooth's own scratch: a
+** parameterisation by distances repeats a knot only where two consecutive
+** points coincide, so data without such a pair need no room for pooling
+** (for 1e6 points of d = 2, 40 MB that would go unused). */
+static size_t scratch_bytes_of (const double *points, size_t n, size_t d,
+                                const spl_fit_opts *fo,
+                                const spl_smooth_opts *so) {
+  int pooled = may_pool(n, fo, so);
+  const int by_distance = fo == NULL || fo->param == SPL_PARAM_CHORD
+                          || fo->param == SPL_PARAM_CENTRIPETAL
+                          || fo->param == SPL_PARAM_POWER;
+  if (pooled && by_distance && !(so != NULL && so->tie_tolerance > 0.0))
+    pooled = spl__points_coincide(points, n, d);
+  return scratch_bytes(n, d, fo, pooled);
+}
+
 
 /* }====================================================== */
 
@@ -1215,7 +1231,7 @@ spl_code spl_smooth (const double *points, size_t n, size_t d,
                      const spl_fit_opts *opts, const spl_smooth_opts *sopts,
                      spl_alloc_fn alloc, void *ud, spl_spline **out,
                      spl_smooth_info *info, spl_status *st) {
-  const size_t extra = spl_smooth_scratch_size_for(n, d, opts, sopts);
+  const size_t extra = scratch_bytes_of(points, n, d, opts, sopts);
   void *scratch = NULL;
   spl_spline *s;
   spl_code rc;
