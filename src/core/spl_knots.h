@@ -18,7 +18,7 @@ spl_code spl__make_knots (const double *points, size_t n, size_t d,
 ** only then can chord, centripetal or power knots repeat. */
 int spl__points_coincide (const double *points, size_t n, size_t d);
 
-/* The same for smoothing, where parameter values may repeat: a segment of
+/* spl__make_knots for smoothing, where parameter values may repeat: a segment of
 ** zero length (two points that coincide, a length of 0) gives a repeated
 ** knot instead of an error; all knots equal is SPL_EZEROLEN. Given knots
 ** are checked as spl__make_knots checks them. */

@@ -724,7 +724,11 @@ SPL_API size_t spl_smooth_scratch_size (size_t n, size_t d,
 
 /* The same for these options, knots that may repeat included: more than
 ** spl_smooth_scratch_size (when the dimension is small) if they may:
-** opts->knots not increasing, or sopts->tie_tolerance > 0. */
+** opts->knots not increasing, a length of 0, sopts->tie_tolerance > 0, or
+** a parameterisation by the points' distances (chord, the default;
+** centripetal; a power above 0), whose knots repeat where two consecutive
+** points coincide (the points are not known here; spl_smooth, which has
+** them, asks for the room only when they do). */
 SPL_API size_t spl_smooth_scratch_size_for (size_t n, size_t d,
                                             const spl_fit_opts *opts,
                                             const spl_smooth_opts *sopts);
