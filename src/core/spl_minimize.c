@@ -2,6 +2,8 @@
 ** spl_minimize.c -- Brent's minimiser and root finder (spl_minimize.h),
 ** for functions of one variable whose every value costs a solve.
 */
+#include "spl_fp.h"  /* no contracted multiply-adds, whatever the build */
+
 #include <float.h>
 #include <math.h>
 

@@ -3,6 +3,8 @@
 ** smoothing objective summed over every observation is that of the
 ** distinct knots with summed weights and weighted means, plus a constant.
 */
+#include "spl_fp.h"  /* no contracted multiply-adds, whatever the build */
+
 #include <string.h>
 
 #include "spl_pool.h"

@@ -12,6 +12,8 @@
 ** the inner slerp are functions of squared norms, smooth where the two
 ** slerps meet (at the ends, where s_k = q_k).
 */
+#include "spl_fp.h"  /* no contracted multiply-adds, whatever the build */
+
 #include <float.h>
 #include <math.h>
 #include <string.h>
