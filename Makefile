@@ -72,7 +72,7 @@ CORE_OBJ = $(CORE_SRC:src/core/%.c=$(B)/obj/%.o)
 CORE_HDR = $(wildcard src/core/*.h)
 C_TESTS = rot scipy identities eval errors memory blend rules edit index numbers \
           threads big geometry attach semantics null energy length bvh frames \
-          tess paths smooth surface bezier ties sweep keys detmath
+          tess paths smooth surface bezier ties sweep keys detmath simd
 C_TEST_BIN = $(C_TESTS:%=$(B)/test_%)
 
 .PHONY: all lib module test check env test-c test-lua test-rock demo run-demo \
@@ -154,7 +154,8 @@ layers-check: $(CORE_OBJ) $(LUA_OBJ)
 # baked by the whole library must evaluate the same, bit for bit.
 EVAL_ONLY_OBJ = $(addprefix $(B)/obj/,spl_status.o spl_kinds.o spl_block.o \
                   spl_knots.o \
-                  spl_segment.o spl_index.o spl_eval.o spl_attach.o)
+                  spl_segment.o spl_index.o spl_eval_simd.o spl_eval.o \
+                  spl_attach.o)
 
 $(B)/eval_only: tests/c/eval_only.c $(EVAL_ONLY_OBJ)
 	$(CC) $(ALL_CFLAGS) -Isrc/core $< $(EVAL_ONLY_OBJ) -lm -o $@

@@ -23,6 +23,7 @@
 #include <time.h>
 
 #include "spline.h"
+#include "spl_eval_simd.h"  /* the kernel name, printed */
 
 #ifdef HAVE_GSL
 #include <gsl/gsl_errno.h>
@@ -34,6 +35,14 @@
 static double now (void) {
   struct timespec ts;
   clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* The thread's CPU time: a machine busy with other work stretches the
+** wall clock of a short run, not this. */
+static double cpu_now (void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
@@ -130,9 +139,9 @@ static spl_spline *ours_spline (const data *D) {
 
 
 static double ours_eval (const data *D, const spl_spline *s, double *out) {
-  double t = now();
+  double t = cpu_now();
   if (spl_eval_many(s, D->ts, D->m, 0, out, NULL) != SPL_OK) exit(3);
-  t = now() - t;
+  t = cpu_now() - t;
   sink = out[D->m / 3];
   return t;
 }
@@ -184,10 +193,10 @@ static double gsl_fit (const data *D, size_t d, gsl_spline **gs, double *T,
 
 static double gsl_eval (const data *D, gsl_spline *g, double *out) {
   gsl_interp_accel *acc = gsl_interp_accel_alloc();
-  double t = now();
+  double t = cpu_now();
   size_t i;
   for (i = 0; i < D->m; i++) out[i] = gsl_spline_eval(g, D->ts[i], acc);
-  t = now() - t;
+  t = cpu_now() - t;
   gsl_interp_accel_free(acc);
   sink = out[D->m / 3];
   return t;
@@ -326,13 +335,6 @@ static void closest_benches (void) {
 
 static void report (const char *name, double ours, double gsl, size_t per);
 
-/* The thread's CPU time: a machine busy with other work stretches the
-** wall clock of a short run, not this. */
-static double cpu_now (void) {
-  struct timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 #define SCALAR_M 200000
 #define SCALAR_RUNS 25
 
@@ -889,12 +891,102 @@ static void bench_sweep (void) {
 }
 
 
-int main (int argc, char **argv) {
+/* ---------------------------------------------------------- batches */
+
+/* The 3-D batch: spl_eval_many on the 3-D spline at sorted t. */
+static double ours_eval3 (const data *D, const spl_spline *s, double *out) {
+  double t = cpu_now();
+  if (spl_eval_many(s, D->ts, D->m, 0, out, NULL) != SPL_OK) exit(3);
+  t = cpu_now() - t;
+  sink = out[D->m];
+  return t;
+}
+
+
+#ifdef HAVE_GSL
+/* The same with three GSL splines, one per coordinate, on our knots. */
+static double gsl_eval3 (const data *D, gsl_spline *const *g, double *out) {
+  gsl_interp_accel *acc[3];
+  double t;
+  size_t i, j;
+  for (j = 0; j < 3; j++) acc[j] = gsl_interp_accel_alloc();
+  t = cpu_now();
+  for (i = 0; i < D->m; i++)
+    for (j = 0; j < 3; j++)
+      out[3 * i + j] = gsl_spline_eval(g[j], D->ts[i], acc[j]);
+  t = cpu_now() - t;
+  for (j = 0; j < 3; j++) gsl_interp_accel_free(acc[j]);
+  sink = out[D->m];
+  return t;
+}
+#endif
+
+
+/* Batch evaluation, warm: the output buffer is written once before the
+** best of RUNS is taken, so no figure includes its page faults (both
+** sides write the same buffer); CPU time, as the scalar lines. 1e7 sorted t write 80 MB and read 80 MB:
+** that line runs at memory speed. */
+static void bench_eval (void) {
   data D;
   double ours, gsl = 0.0, *out;
   spl_spline *s;
+  size_t j;
 #ifdef HAVE_GSL
-  gsl_spline *g;
+  gsl_spline *g, *g3[3];
+#endif
+  spl_fit_opts o = spl_fit_opts_default();
+  printf("bench: batches warm (output written before timing), kernel %s\n",
+         spl__path_name(spl__path_best()));
+  make_data(&D, 100000, 10000000, 1);
+  out = malloc(3 * D.m * sizeof(double));
+  if (out == NULL) { fprintf(stderr, "oom\n"); exit(1); }
+  memset(out, 0, 3 * D.m * sizeof(double));
+  s = ours_spline(&D);
+  BEST(ours, ours_eval(&D, s, out));
+#ifdef HAVE_GSL
+  g = gsl_spline_alloc(gsl_interp_cspline, D.n);
+  gsl_spline_init(g, D.x, D.y, D.n);
+  BEST(gsl, gsl_eval(&D, g, out));
+#endif
+  report("eval_sorted_1e7", ours, gsl, D.m);
+  free_data(&D);
+
+  make_data(&D, 100000, 1000000, 0);
+  BEST(ours, ours_eval(&D, s, out));
+#ifdef HAVE_GSL
+  BEST(gsl, gsl_eval(&D, g, out));
+  gsl_spline_free(g);
+#endif
+  report("eval_random_1e6", ours, gsl, D.m);
+  spl_free(s);
+  free_data(&D);
+
+  make_data(&D, 100000, 1000000, 1);  /* 3-D, sorted over its domain */
+  if (spl_fit(D.p3, D.n, 3, &o, NULL, NULL, &s, NULL) != SPL_OK) exit(2);
+  for (j = 0; j < D.m; j++)
+    D.ts[j] = spl_knots(s)[D.n - 1] * (double)j / (double)(D.m - 1);
+  BEST(ours, ours_eval3(&D, s, out));
+#ifdef HAVE_GSL
+  for (j = 0; j < 3; j++) {
+    size_t i;
+    for (i = 0; i < D.n; i++) D.y[i] = D.p3[3 * i + j];
+    g3[j] = gsl_spline_alloc(gsl_interp_cspline, D.n);
+    gsl_spline_init(g3[j], spl_knots(s), D.y, D.n);
+  }
+  BEST(gsl, gsl_eval3(&D, g3, out));
+  for (j = 0; j < 3; j++) gsl_spline_free(g3[j]);
+#endif
+  report("eval3d_sorted_1e6", ours, gsl, D.m);
+  spl_free(s);
+  free(out);
+  free_data(&D);
+}
+
+
+int main (int argc, char **argv) {
+  data D;
+  double ours, gsl = 0.0;
+#ifdef HAVE_GSL
   gsl_set_error_handler_off();
 #endif
   if (argc > 1 && strcmp(argv[1], "closest") == 0) {  /* those alone */
@@ -915,6 +1007,10 @@ int main (int argc, char **argv) {
   }
   if (argc > 1 && strcmp(argv[1], "keys") == 0) {
     bench_keys();
+    return 0;
+  }
+  if (argc > 1 && strcmp(argv[1], "eval") == 0) {
+    bench_eval();
     return 0;
   }
 #ifndef HAVE_GSL
@@ -965,29 +1061,7 @@ int main (int argc, char **argv) {
   }
   free_data(&D);
 
-  make_data(&D, 100000, 10000000, 1);
-  out = malloc(D.m * sizeof(double));
-  s = ours_spline(&D);
-  BEST(ours, ours_eval(&D, s, out));
-#ifdef HAVE_GSL
-  g = gsl_spline_alloc(gsl_interp_cspline, D.n);
-  gsl_spline_init(g, D.x, D.y, D.n);
-  BEST(gsl, gsl_eval(&D, g, out));
-#endif
-  report("eval_sorted_1e7", ours, gsl, D.m);
-  free_data(&D);
-
-  make_data(&D, 100000, 1000000, 0);
-  BEST(ours, ours_eval(&D, s, out));
-#ifdef HAVE_GSL
-  BEST(gsl, gsl_eval(&D, g, out));
-  gsl_spline_free(g);
-#endif
-  report("eval_random_1e6", ours, gsl, D.m);
-  spl_free(s);
-  free(out);
-  free_data(&D);
-
+  bench_eval();
   closest_benches();
   bench_smoothing();
   bench_rotations();

@@ -37,6 +37,8 @@ while IFS='|' read -r name cc run; do
     cat "$out/$name.err"
     echo "determinism: $name: the corpus failed"; failed=$((failed + 1))
   fi
+  echo "determinism: $name: $(sed -n 's/^batch kernel: /batch kernel /p' \
+    "$out/$name.err")"
   [ -z "$first" ] && first=$name
   if [ "$update" = --update ] && [ "$name" = "$first" ]; then
     cp "$out/$name.txt" "$golden" && echo "determinism: $golden from $name"

@@ -15,6 +15,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "spl_eval_simd.h"
 #include "spl_index.h"
 #include "spl_segment.h"
 
@@ -27,20 +28,6 @@
 #define OFF_PATH
 #define ON_PATH inline
 #endif
-
-
-/* Derivative of the given order with respect to t at u of the cubic with
-** u-form coefficients C, every coordinate. */
-static void horner (const double *C, size_t d, double u, int order,
-                    const spl__span *g, double *out) {
-  size_t j;
-  int r;
-  for (j = 0; j < d; j++) {
-    double v = spl__ucubic(C + j, d, order, u);
-    for (r = 0; r < order; r++) v /= g->h;
-    out[j] = v;
-  }
-}
 
 
 /* The point of segment k at tau = t - T_k, coordinates j0..j1-1 into
@@ -353,38 +340,6 @@ typedef struct sink {
 } sink;
 
 
-/* The sorted-sweep kernel for points of a 1-D spline into doubles: the
-** segment's ends and coefficients live in registers, and a t outside them
-** either moves to the right segment or (outside the domain, not finite, a
-** knot) goes the slow way. Returns how many t it did before one it could
-** not (m if all). */
-static size_t sweep_1d (const spl_spline *s, const double *ts, size_t m,
-                        double *out, spl_cursor *cur) {
-  const double *T = SPL__KNOTS(s);
-  const double t0 = T[0], t1 = T[s->n - 1];
-  size_t i, k = cur->seg <= s->n - 2 ? cur->seg : 0;
-  double C[4], hi = T[k + 1];
-  spl__span g;
-  spl__ucoeffs(s, k, C, &g);
-  for (i = 0; i < m; i++) {
-    const double t = ts[i];
-    double u;
-    if (!(t > g.lo && t < hi)) {
-      if (!(t > t0 && t < t1)) break;
-      if (t >= hi && t < T[k + 2]) k++;  /* the next segment: no search */
-      else k = spl__find_segment(s, t, cur);
-      spl__ucoeffs(s, k, C, &g);
-      hi = T[k + 1];
-      if (t == g.lo) break;  /* a knot: its stored point */
-    }
-    u = spl__u_of(&g, t - g.lo);
-    out[i] = C[0] + u * (C[1] + u * (C[2] + u * C[3]));
-  }
-  cur->seg = k;
-  return i;
-}
-
-
 /* Coordinates j0.. of point i, computed in v[0..count-1], into floats. */
 static void put (const sink *o, size_t i, size_t j0, const double *v,
                  size_t count) {
@@ -421,40 +376,62 @@ static spl_code many_slow (const spl_spline *s, const double *ts, size_t i,
 }
 
 
-/* The batch kernel: arguments checked, every t into the sink. */
+/* Random t wait on memory (a spline of 1e5 points is megabytes): asks for
+** the knots, points and tangents that the lookup of a t 8 ahead will read
+** (its bucket's first segment). No value changes. */
+static ON_PATH void prefetch_lookup (const spl_spline *s, double t) {
+#if defined(__GNUC__)
+  const double x = (t - SPL__KNOTS(s)[0]) * s->bucket_scale;
+  if (x >= 0.0 && x < (double)s->nbuckets) {
+    const size_t k = SPL__INDEX(s)[(size_t)x], d = s->d;
+    __builtin_prefetch(SPL__KNOTS(s) + k);
+    __builtin_prefetch(SPL__POINTS(s) + k * d);
+    __builtin_prefetch(SPL__TOUT(s) + k * d);
+    __builtin_prefetch(SPL__TIN(s) + (k + 1) * d);
+  }
+#else
+  (void)s, (void)t;
+#endif
+}
+
+
+/* The batch driver: arguments checked, every t into the sink. A t strictly
+** inside a segment (the previous one's, the next, or one sought) starts a
+** run of the t after it in the same segment, which the vector kernel of
+** this CPU evaluates (spl_eval_simd.h; a sorted sweep is mostly runs);
+** the coefficients are computed once per segment. Anything else
+** (outside the domain, not finite, a knot, d > 8) goes the slow way. */
 static spl_code many (const spl_spline *s, const double *ts, size_t m,
                       int order, const sink *o, spl_cursor *cur,
                       spl_status *st) {
   const double *T = SPL__KNOTS(s);
   const size_t d = s->d;
   const double t0 = T[0], t1 = T[s->n - 1];
+  const spl__path path = spl__path_best();
   double C[32];  /* the current segment's coefficients, d <= 8 */
-  size_t i, k = cur->seg <= s->n - 2 ? cur->seg : 0, have = (size_t)-1;
-  spl__span g;
+  size_t i = 0, k = cur->seg <= s->n - 2 ? cur->seg : 0, have = (size_t)-1;
+  spl__run r;
   spl_code rc;
-  for (i = 0; i < m; i++) {
+  r.C = C, r.d = d, r.stride = o->stride, r.order = order;
+  while (i < m) {
     const double t = ts[i];
-    if (order == 0 && d == 1 && o->d != NULL && o->stride == 1) {
-      cur->seg = k;
-      i += sweep_1d(s, ts + i, m - i, o->d + i, cur);
-      k = cur->seg;
-      if (i == m) break;
-    }
-    else if (d <= 8 && t > t0 && t < t1) {
-      /* inside the domain, the segment usually the previous one; its
-      ** coefficients are computed once per segment */
+    if (d <= 8 && t > t0 && t < t1) {
       if (!(T[k] <= t && t < T[k + 1])) {
-        cur->seg = k;
-        k = spl__find_segment(s, t, cur);
+        if (t >= T[k + 1] && t < T[k + 2]) k++;  /* the next: no search */
+        else {  /* (both tried already): likely random t */
+          if (i + 8 < m && s->nbuckets) prefetch_lookup(s, ts[i + 8]);
+          k = spl__lookup(s, t);
+        }
       }
       if (t != T[k]) {  /* (at a knot, the stored values) */
-        double v[8], *dst = o->d ? o->d + i * o->stride : v;
         if (k != have) {
-          spl__ucoeffs(s, k, C, &g);
+          spl__ucoeffs(s, k, C, &r.g);
+          r.hi = T[k + 1];
           have = k;
         }
-        horner(C, d, spl__u_of(&g, t - g.lo), order, &g, dst);
-        if (o->d == NULL) put(o, i, 0, v, d);
+        r.od = o->d ? o->d + i * o->stride : NULL;
+        r.of = o->f ? o->f + i * o->stride : NULL;
+        i += spl__run_eval(path, &r, ts + i, m - i);  /* at least t */
         continue;
       }
     }
@@ -464,6 +441,7 @@ static spl_code many (const spl_spline *s, const double *ts, size_t m,
       return rc;
     }
     k = cur->seg <= s->n - 2 ? cur->seg : 0;
+    i++;
   }
   cur->seg = k;
   return SPL_OK;

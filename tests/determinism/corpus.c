@@ -19,6 +19,7 @@
 #include <string.h>
 
 #include "spline.h"
+#include "spl_eval_simd.h"  /* which batch kernel ran, told on stderr */
 
 #define MAXN 64    /* the most points of a data set */
 #define MAXM 512   /* the most parameters of a sweep */
@@ -753,6 +754,7 @@ static void more_geometry (const data *open[3], const data *closed[3]) {
 int main (void) {
   data o1, o2, o3, c1, c2, c3;
   const data *open[3], *closed[3];
+  fprintf(stderr, "batch kernel: %s\n", spl__path_name(spl__path_best()));
   open_curve(&o1, 30, 1, 1);
   open_curve(&o2, 25, 2, 3);
   open_curve(&o3, 40, 3, 2);
