@@ -26,6 +26,11 @@
 
 #define MAX_ITER 100
 #define CUBIC_ITER 8  /* then bisection alone */
+#define STEP_DONE 1e-6  /* a Chebyshev step this small leaves rounding */
+/* How far in s a cursor's anchor solve serves as the first guess: its
+** Taylor polynomial of degree 2 is then off by |u(3)| ANCHOR_REACH^3 / 6,
+** about 1e-7 for moderate weights, so that one step finishes. */
+#define ANCHOR_REACH 0.01
 
 
 spl_code spl__keys_check (const spl_keys *c, spl_status *st) {
@@ -36,11 +41,39 @@ spl_code spl__keys_check (const spl_keys *c, spl_status *st) {
 }
 
 
+/* x(u) = u (c1 + u (c2 + u c3)) in units of the segment's duration, from
+** the weights a (leaving) and b (arriving). */
+typedef struct spl__xcubic {
+  double c1, c2, c3;
+} spl__xcubic;
+
+static ON_PATH spl__xcubic xcubic_of (double a, double b) {
+  spl__xcubic x;
+  x.c1 = 3.0 * a;
+  x.c2 = 3.0 - 6.0 * a - 3.0 * b;
+  x.c3 = 3.0 * a + 3.0 * b - 2.0;
+  return x;
+}
+
+
+/* One Chebyshev step at u towards x(u) = s: u - f/x' - x'' f^2 / (2 x'^3),
+** cubic like Halley's, with the reciprocal alone. Sets *f to x(u) - s and
+** *r to 1 / x'(u) (the one division of a step). */
+static ON_PATH double chebyshev_step (const spl__xcubic *x, double u,
+                                      double s, double *f, double *r) {
+  const double d1 = x->c1 + u * (2.0 * x->c2 + 3.0 * u * x->c3);
+  const double d2 = 2.0 * x->c2 + 6.0 * u * x->c3;
+  double newton;
+  *f = u * (x->c1 + u * (x->c2 + u * x->c3)) - s;
+  *r = 1.0 / d1;
+  newton = *f * *r;
+  return -newton * (1.0 + 0.5 * newton * d2 * *r);
+}
+
+
 double spl__keys_u_of (double a, double b, double s, double guess,
                        double *duds) {
-  /* x(u) = u (c1 + u (c2 + u c3)) in units of the segment's duration */
-  const double c1 = 3.0 * a, c2 = 3.0 - 6.0 * a - 3.0 * b;
-  const double c3 = 3.0 * a + 3.0 * b - 2.0;
+  const spl__xcubic x = xcubic_of(a, b);
   const double tol = 4.0 * DBL_EPSILON * s;  /* x's own rounding, at u ~ s */
   double lo = 0.0, hi = 1.0, u = guess;
   int i;
@@ -50,31 +83,25 @@ double spl__keys_u_of (double a, double b, double s, double guess,
   if (!(u > 0.0 && u < 1.0)) {
     /* the cubic through the inverse's ends with its end slopes 1 / x'(0)
     ** = 1 / (3a) and 1 / x'(1) = 1 / (3b) */
-    const double m0 = 1.0 / c1 - 1.0, m1 = 1.0 / (3.0 * b) - 1.0;
+    const double m0 = 1.0 / x.c1 - 1.0, m1 = 1.0 / (3.0 * b) - 1.0;
     const double r = 1.0 - s;
     u = s + s * r * (r * m0 - s * m1);
     if (!(u > 0.0 && u < 1.0)) u = s;
   }
   for (i = 0; i < MAX_ITER; i++) {
-    const double f = u * (c1 + u * (c2 + u * c3)) - s;
-    const double d1 = c1 + u * (2.0 * c2 + 3.0 * u * c3);
-    const double r = 1.0 / d1;  /* the one division of a step */
-    if (duds != NULL) *duds = d1 > 0.0 ? r : 0.0;
+    double f, r;
+    const double step = chebyshev_step(&x, u, s, &f, &r);
+    if (duds != NULL) *duds = r > 0.0 ? r : 0.0;
     if (fabs(f) <= tol) return u;  /* x(u) = s to rounding */
     if (f < 0.0) lo = u;
     else hi = u;
     if (i < CUBIC_ITER) {
-      /* Chebyshev's step, u - f/x' - x'' f^2 / (2 x'^3): cubic like
-      ** Halley's, with the reciprocal alone */
-      const double d2 = 2.0 * c2 + 6.0 * u * c3;
-      const double newton = f * r;
-      const double step = -newton * (1.0 + 0.5 * newton * d2 * r);
       const double next = u + step;
       if (next > lo && next < hi) {
         /* the error cubes: after a step of 1e-6 the next one (in u, whose
         ** range is [0, 1]), and x's residual, would be below rounding */
         u = next;
-        if (fabs(step) <= 1e-6) return u;
+        if (fabs(step) <= STEP_DONE) return u;
         continue;
       }
     }
@@ -149,18 +176,33 @@ static double by_t (int order, double y1, double y2, double x1, double x2,
 }
 
 
-/* The Bezier parameter of a weighted segment k at s, warm-started from
-** the cursor's last solve in the same segment (the inverse's Taylor
-** polynomial of degree 2 about it), which the cursor then remembers. */
+/* The Bezier parameter of a weighted segment k at s, from the cursor's
+** anchor: a solve in the same segment within ANCHOR_REACH of s, whose
+** Taylor polynomial of degree 2 for the inverse is the first guess. One
+** Chebyshev step from it, with no bracket, when that step is small enough
+** to have reached rounding (spl__keys_u_of's test); else that function's
+** loop from the guess, whose answer becomes the anchor. The anchor stays
+** put while it serves, so that consecutive calls do not wait for each
+** other's answers (each guess depends on the anchor alone). */
 static ON_PATH double u_at (const spl_keys *c, size_t k, double s,
                             spl_keys_cursor *cur) {
   const double a = SPL__KWOUT(c)[k], b = SPL__KWIN(c)[k + 1];
-  double du, u, ds;
+  double du, u, ds, guess = -1.0;
   if (cur == NULL) return spl__keys_u_of(a, b, s, -1.0, NULL);
   ds = s - cur->s;
-  u = spl__keys_u_of(a, b, s, cur->du > 0.0
-                              ? cur->u + ds * (cur->du + 0.5 * ds * cur->d2u)
-                              : -1.0, &du);
+  if (cur->du > 0.0) {
+    guess = cur->u + ds * (cur->du + 0.5 * ds * cur->d2u);
+    if (fabs(ds) <= ANCHOR_REACH && s > 0.0 && guess > 0.0 && guess < 1.0) {
+      const spl__xcubic x = xcubic_of(a, b);
+      double f, r;
+      const double step = chebyshev_step(&x, guess, s, &f, &r);
+      const double next = guess + step;
+      if (fabs(f) <= 4.0 * DBL_EPSILON * s) return guess;
+      if (r > 0.0 && fabs(step) <= STEP_DONE && next > 0.0 && next < 1.0)
+        return next;
+    }
+  }
+  u = spl__keys_u_of(a, b, s, guess, &du);
   cur->s = s;
   cur->u = u;
   cur->du = du;  /* u'(s) = 1 / x'(u), u''(s) = -x''(u) u'(s)^3 */
