@@ -1359,7 +1359,7 @@ SPL_API void spl_keys_domain (const spl_keys *c, double *t_first,
 ** cursor is always safe. One cursor per thread. */
 typedef struct spl_keys_cursor {
   size_t seg;
-  double s, u;   /* the last solve: x(u) = s in the segment's units */
+  double s, u;   /* the anchor solve: x(u) = s in the segment's units */
   double du;     /* du/ds there; 0: none */
   double d2u;    /* d2u/ds2 there */
 } spl_keys_cursor;
