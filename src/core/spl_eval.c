@@ -19,15 +19,6 @@
 #include "spl_index.h"
 #include "spl_segment.h"
 
-/* The paths off the straight one stay out of line, so that it saves no
-** registers for them. */
-#if defined(__GNUC__)
-#define OFF_PATH __attribute__((noinline))
-#define ON_PATH __attribute__((always_inline)) inline
-#else
-#define OFF_PATH
-#define ON_PATH inline
-#endif
 
 
 /* The point of segment k at tau = t - T_k, coordinates j0..j1-1 into

@@ -15,14 +15,6 @@
 #include "spl_poly.h"
 #include "spl_segment.h"
 
-/* The paths off the straight one stay out of line (as in spl_eval.c). */
-#if defined(__GNUC__)
-#define OFF_PATH __attribute__((noinline))
-#define ON_PATH __attribute__((always_inline)) inline
-#else
-#define OFF_PATH
-#define ON_PATH inline
-#endif
 
 #define MAX_ITER 100
 #define CUBIC_ITER 8  /* then bisection alone */

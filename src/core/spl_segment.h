@@ -75,4 +75,14 @@ static inline double spl__ucubic (const double *c, size_t stride, int order,
   }
 }
 
+/* The evaluators' paths off the straight one stay out of line, so that it
+** saves no registers for them (spl_eval.c, spl_keys_eval.c). */
+#if defined(__GNUC__)
+#define OFF_PATH __attribute__((noinline))
+#define ON_PATH __attribute__((always_inline)) inline
+#else
+#define OFF_PATH
+#define ON_PATH inline
+#endif
+
 #endif
