@@ -66,6 +66,29 @@ function blame.fail(who, which, msg, ...)
   blame.fail_at(who, which, nil, msg, ...)
 end
 
+--- A reader of the text spline.load takes, a line at a time: r.rows (every
+-- line's words, split once), r.at (the line last read), r.words() (the
+-- next line's words; {} past the end) and r.fail(msg, ...) (an error value
+-- naming line r.at: "spline.load: line N: msg"). The recipe, keyframe and
+-- rotation texts all read through it.
+function blame.text_reader(text)
+  local r = { rows = {}, at = 0 }
+  for line in (text .. "\n"):gmatch("([^\n]*)\n") do
+    local w = {}
+    for x in line:gmatch("%S+") do w[#w + 1] = x end
+    r.rows[#r.rows + 1] = w
+  end
+  function r.words()
+    r.at = r.at + 1
+    return r.rows[r.at] or {}
+  end
+  function r.fail(msg, ...)
+    blame.error { field = "text", item = "line", index = r.at,
+                  message = ("spline.load: line %d: " .. msg):format(r.at, ...) }
+  end
+  return r
+end
+
 --- f(...), protected: its (first) result, or its error raised again at
 -- the user's line (for core functions whose messages already read as
 -- they should); an error that is not an error value (a user's __index

@@ -52,19 +52,8 @@ end
 --- The keys and options in text (for spline.keys), or an error naming the
 -- line.
 function M.parse(text)
-  local rows, at = {}, 0  -- every line's words, read once
-  for line in (text .. "\n"):gmatch("([^\n]*)\n") do
-    local w = {}
-    for x in line:gmatch("%S+") do w[#w + 1] = x end
-    rows[#rows + 1] = w
-  end
-  local function fail(msg, ...)
-    blame.raise(("spline.load: line %d: " .. msg):format(at, ...))
-  end
-  local function words()
-    at = at + 1
-    return rows[at] or {}
-  end
+  local R = blame.text_reader(text)
+  local fail, words, rows = R.fail, R.words, R.rows
   local function number(s)
     local x = s and s:match("^[-+]?[%d.]") and tonumber(s)
     if s and (s == "inf" or s == "-inf") then x = nil end
@@ -101,8 +90,8 @@ function M.parse(text)
                 in_weight = number(w[3 * d + 4]),
                 out_weight = number(w[3 * d + 5]) }
   end
-  for i = at + 1, #rows do
-    if rows[i][1] then at = i fail("unexpected text") end
+  for i = R.at + 1, #rows do
+    if rows[i][1] then R.at = i fail("unexpected text") end
   end
   return list, opts
 end

@@ -104,19 +104,8 @@ function recipe.parse(text)
     blame.fail({ name = "load", text = 1 }, "text", "string expected, got %s",
                type(text))
   end
-  local lines = {}
-  for line in (text .. "\n"):gmatch("([^\n]*)\n") do lines[#lines + 1] = line end
-  local at = 0
-  local function fail(msg, ...)
-    blame.error { field = "text", item = "line", index = at,
-                  message = ("spline.load: line %d: " .. msg):format(at, ...) }
-  end
-  local function words()
-    at = at + 1
-    local w = {}
-    for x in (lines[at] or ""):gmatch("%S+") do w[#w + 1] = x end
-    return w
-  end
+  local R = blame.text_reader(text)
+  local fail, words = R.fail, R.words
   local function numbers(w, from, count)
     local v = {}
     if #w - from + 1 ~= count then
@@ -136,7 +125,7 @@ function recipe.parse(text)
   if tonumber(w[2]) ~= VERSION then fail("version %s is not %d", tostring(w[2]), VERSION) end
   local r, d, ends = { tension = 0, continuity = 0, bias = 0 }, nil, {}
   local function point(v) if d == 1 then return v[1] end return v end
-  while at < #lines do
+  while R.at < #R.rows do
     w = words()
     local key = w[1]
     if key == nil then -- a blank line
@@ -178,7 +167,7 @@ function recipe.parse(text)
         or key == "tangents-in" then
       if not d then fail("dim must come first") end
       local m = tonumber(w[2])
-      if not m or m < 0 or m % 1 ~= 0 or m > #lines then fail("bad count") end
+      if not m or m < 0 or m % 1 ~= 0 or m > #R.rows then fail("bad count") end
       local list = {}
       for i = 1, m do
         list[i] = key == "knots" and numbers(words(), 1, 1)[1]
@@ -192,7 +181,7 @@ function recipe.parse(text)
       fail("unknown keyword '%s'", key)
     end
   end
-  if not r.points then at = #lines; fail("no points") end
+  if not r.points then R.at = #R.rows; fail("no points") end
   if type(r.ends) ~= "string" and #ends == 2 then
     r.ends = { ends[1], ends[2] }
   end

@@ -41,18 +41,8 @@ end
 --- The rotation spline of a recipe's text, or an error naming the line.
 -- Never runs code from the text: words, and tonumber on numbers.
 function rotations.load(text)
-  local lines = {}
-  for line in (text .. "\n"):gmatch("([^\n]*)\n") do lines[#lines + 1] = line end
-  local at = 0
-  local function fail(msg, ...)
-    blame.raise(("spline.load: line %d: " .. msg):format(at, ...))
-  end
-  local function words()
-    at = at + 1
-    local w = {}
-    for x in (lines[at] or ""):gmatch("%S+") do w[#w + 1] = x end
-    return w
-  end
+  local R = blame.text_reader(text)
+  local fail, words = R.fail, R.words
   local function number(word)
     local x = tonumber(word)
     if not x or not word:match("^[-+]?[%d.in]") then
@@ -65,7 +55,7 @@ function rotations.load(text)
     fail("version %s is not %d", tostring(w[2]), VERSION)
   end
   local opts, times, quats = {}, nil, {}
-  while at < #lines do
+  while R.at < #R.rows do
     w = words()
     local key = w[1]
     if key == nil then -- a blank line
@@ -78,7 +68,7 @@ function rotations.load(text)
       opts.periodic = w[2] == "true"
     elseif key == "keys" then
       local m = tonumber(w[2])
-      if not m or m < 0 or m % 1 ~= 0 or m > #lines then fail("bad count") end
+      if not m or m < 0 or m % 1 ~= 0 or m > #R.rows then fail("bad count") end
       times = {}
       for i = 1, m do
         local k = words()
@@ -90,7 +80,7 @@ function rotations.load(text)
       fail("unknown keyword '%s'", key)
     end
   end
-  if not times then at = #lines; fail("no keys") end
+  if not times then R.at = #R.rows; fail("no keys") end
   local r = rotations.new(times, quats, opts)
   return r
 end
