@@ -195,6 +195,7 @@ static int f_sweep_ns (lua_State *L) {
   }
   lua_pushnumber(L, best * 1e9 / (double)z.vertices);
   return 1;
+}
 
 
 /* The module's own function name from the shared object at path. */

@@ -70,6 +70,7 @@ typedef struct lspl_who {
 } lspl_who;
 
 /* lua_util.c */
+extern const char lspl_spline_mt, lspl_scripted_mt;  /* registry keys */
 lspline *lspl_testspline (lua_State *L, int i);
 lspline *lspl_checkspline (lua_State *L, int i);
 const spl_spline *lspl_hold (lua_State *L);
@@ -133,10 +134,12 @@ void *lspl_new_object (lua_State *L, size_t bytes);
 spl_spline *lspl_new_spline (lua_State *L, const lspl_who *who, size_t n,
                              size_t d);
 int lspl_find_name (const char *name, const char *const list[]);
+int lspl_find_name_len (const char *name, size_t len,
+                        const char *const list[]);
 int lspl_rawfield (lua_State *L, int t, const char *k);  /* data tables */
 int lspl_optfield (lua_State *L, int t, const char *k);  /* option tables */
-unsigned lspl_opt_present (lua_State *L, int t, const char *const known[],
-                           int arg, const char *fname);
+unsigned lspl_opt_read (lua_State *L, int t, const char *const known[],
+                        int arg, const char *fname, int *base);
 void lspl_check_keys (lua_State *L, int t, const char *const known[],
                       int arg, const char *fname, const char *what);
 
@@ -201,6 +204,8 @@ typedef struct lspl_rail {
   int arg;         /* the options' argument, for messages */
   int roll_fn;     /* the stack index of a roll function, or 0 */
   int by_t;        /* frames evenly spaced in t, not in length */
+  unsigned has;    /* the options given, as bits: by 1, normal 2, roll 4,
+                      up 8, closed 16, rotations 32, rotations_at 64 */
 } lspl_rail;
 void lspl_read_rail (lua_State *L, int idx, const spl_spline *s,
                      lspl_rail *R, const char *fname);

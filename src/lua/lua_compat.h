@@ -80,6 +80,22 @@ static inline void *lspl_testudata (lua_State *L, int i, const char *tname) {
 #define luaL_testudata lspl_testudata
 #endif
 
+/* the registry's slots keyed by a C address */
+static inline void lspl_rawgetp (lua_State *L, int t, const void *p) {
+  t = lua_absindex(L, t);
+  lua_pushlightuserdata(L, (void *)p);
+  lua_rawget(L, t);
+}
+#define lua_rawgetp lspl_rawgetp
+
+static inline void lspl_rawsetp (lua_State *L, int t, const void *p) {
+  t = lua_absindex(L, t);
+  lua_pushlightuserdata(L, (void *)p);
+  lua_insert(L, -2);
+  lua_rawset(L, t);
+}
+#define lua_rawsetp lspl_rawsetp
+
 #endif
 
 #if LUA_VERSION_NUM < 503  /* --------------------------- 5.2 and below */

@@ -230,11 +230,13 @@ typedef struct near_out {
 
 /* The options of closest (at index idx, or none) into o: range = {t0, t1},
 ** hint = t, point = false | out; range points into r. A number at idx is
-** the hint itself: s:closest(q, hint). */
+** the hint itself: s:closest(q, hint). The options' values stay on the
+** stack (lspl_opt_read's slots): point's table is filled from there. */
 static void read_near (lua_State *L, int idx, spl_near_opts *o, double *r,
                        double *hint, near_out *w, const char *fname) {
   static const char *const keys[] = {"range", "hint", "point", NULL};
   unsigned present;
+  int v;
   memset(o, 0, sizeof *o);
   memset(w, 0, sizeof *w);
   if (lua_isnoneornil(L, idx)) return;
@@ -247,39 +249,32 @@ static void read_near (lua_State *L, int idx, spl_near_opts *o, double *r,
   if (!lua_istable(L, idx))
     lspl_argfail(L, idx - 1, fname, "a hint (number) or a table of options "
                  "expected, got %s", luaL_typename(L, idx));
-  present = lspl_opt_present(L, idx, keys, idx - 1, fname);
-  if ((present & 1u) && lspl_optfield(L, idx, "range") != LUA_TNIL) {
-    if (!lua_istable(L, -1) || lua_rawlen(L, -1) != 2)
+  present = lspl_opt_read(L, idx, keys, idx - 1, fname, &v);
+  if (present & 1u) {  /* range */
+    if (!lua_istable(L, v) || lua_rawlen(L, v) != 2)
       lspl_argfail(L, idx - 1, fname, "opts.range: a table of 2 numbers {t0, "
-                   "t1} expected, got %s", lua_istable(L, -1)
-                   ? lua_pushfstring(L, "%d values", (int)lua_rawlen(L, -1))
-                   : luaL_typename(L, -1));
-    r[0] = lspl_number_at(L, -1, 1, idx - 1, fname, "opts.range");
-    r[1] = lspl_number_at(L, -1, 2, idx - 1, fname, "opts.range");
+                   "t1} expected, got %s", lua_istable(L, v)
+                   ? lua_pushfstring(L, "%d values", (int)lua_rawlen(L, v))
+                   : luaL_typename(L, v));
+    r[0] = lspl_number_at(L, v, 1, idx - 1, fname, "opts.range");
+    r[1] = lspl_number_at(L, v, 2, idx - 1, fname, "opts.range");
     o->range = r;
   }
-  if (present & 1u) lua_pop(L, 1);
-  if ((present & 2u) && lspl_optfield(L, idx, "hint") != LUA_TNIL) {
-    if (lua_type(L, -1) != LUA_TNUMBER)
+  if (present & 2u) {  /* hint */
+    if (lua_type(L, v + 1) != LUA_TNUMBER)
       lspl_argfail(L, idx - 1, fname, "opts.hint: number expected, got %s",
-                   luaL_typename(L, -1));
-    *hint = (double)lua_tonumber(L, -1);
+                   luaL_typename(L, v + 1));
+    *hint = (double)lua_tonumber(L, v + 1);
     o->hint = hint;
   }
-  if (present & 2u) lua_pop(L, 1);
-  if (!(present & 4u)) return;
-  switch (lspl_optfield(L, idx, "point")) {
-    case LUA_TNIL: lua_pop(L, 1); break;
-    case LUA_TTABLE: w->into = lua_gettop(L); break;  /* kept there */
-    default:
-      if (lua_type(L, -1) == LUA_TBOOLEAN && !lua_toboolean(L, -1)) {
-        w->none = 1;
-        lua_pop(L, 1);
-        break;
-      }
+  if (present & 4u) {  /* point */
+    if (lua_type(L, v + 2) == LUA_TTABLE) w->into = v + 2;
+    else if (lua_type(L, v + 2) == LUA_TBOOLEAN && !lua_toboolean(L, v + 2))
+      w->none = 1;
+    else
       lspl_argfail(L, idx - 1, fname, "opts.point: a table to fill or false "
-                   "expected, got %s", lua_type(L, -1) == LUA_TBOOLEAN
-                   ? "true" : luaL_typename(L, -1));
+                   "expected, got %s", lua_type(L, v + 2) == LUA_TBOOLEAN
+                   ? "true" : luaL_typename(L, v + 2));
   }
 }
 

@@ -107,9 +107,13 @@ static int l_set_scripted (lua_State *L) {
 }
 
 
-/* A spline metatable named tname, indexing the table on top. */
-static void new_metatable (lua_State *L, const char *tname) {
+/* A spline metatable named tname (and keyed by the address key: see
+** lspl_testspline), indexing the table on top. */
+static void new_metatable (lua_State *L, const char *tname,
+                           const void *key) {
   luaL_newmetatable(L, tname);
+  lua_pushvalue(L, -1);
+  lua_rawsetp(L, LUA_REGISTRYINDEX, key);
   luaL_setfuncs(L, lspl_object_meta, 0);
   lua_pushvalue(L, -2);
   lua_setfield(L, -2, "__index");
@@ -142,8 +146,8 @@ LUAMOD_API int luaopen_spline_core (lua_State *L) {
   luaL_setfuncs(L, lspl_recipe_methods, 0);
   luaL_setfuncs(L, lspl_smooth_methods, 0);
   luaL_setfuncs(L, lspl_bezier_methods, 0);
-  new_metatable(L, SPLINE_T);
-  new_metatable(L, SPLINE_SCRIPTED_T);
+  new_metatable(L, SPLINE_T, &lspl_spline_mt);
+  new_metatable(L, SPLINE_SCRIPTED_T, &lspl_scripted_mt);
   lua_setfield(L, -2, "methods");
   push_rules(L);
   lua_setfield(L, -2, "rules");

@@ -58,18 +58,18 @@ static void read_vec3 (lua_State *L, int v, double *out, int arg,
   if (lua_rawlen(L, v) != 3)
     lspl_fail_at(L, arg, fname, &at, "%s: 3 coordinates expected, got %d",
                  name, (int)lua_rawlen(L, v));
-  for (j = 0; j < 3; j++) {
-    lua_rawgeti(L, v, j + 1);
+  for (j = 0; j < 3; j++) {  /* (few calls: read on every s:frame) */
+    const int type = lua_rawgeti(L, v, j + 1);
     out[j] = (double)lua_tonumber(L, -1);
-    if (lua_type(L, -1) != LUA_TNUMBER || !isfinite(out[j])) {
+    if (type != LUA_TNUMBER || !isfinite(out[j])) {
       at.coordinate = j + 1;
       at.value = lua_gettop(L);
       lspl_fail_at(L, arg, fname, &at, "%s: coordinate %d is not a finite "
                    "number (%s)", name, j + 1, shown(L, -1));
     }
-    lua_pop(L, 1);
     n += fabs(out[j]);
   }
+  lua_pop(L, 3);
   if (n == 0.0)
     lspl_fail_at(L, arg, fname, &at, "%s: the zero vector has no direction",
                  name);
@@ -141,54 +141,55 @@ static void read_rail (lua_State *L, int idx, const spl_spline *s, int by,
                                      "rotations", "rotations_at", NULL};
   const int arg = idx - 1;
   unsigned has;
+  int v;
   R->arg = arg;
   if (lua_isnoneornil(L, idx)) return;
   if (!lua_istable(L, idx))
     lspl_argfail(L, arg, fname, "table of options expected, got %s",
                  luaL_typename(L, idx));
-  /* bits of the options present, as in keys: by 1, normal 2, roll 4, ... */
-  has = lspl_opt_present(L, idx, by ? keys : keys + 1, arg, fname)
-        << (by ? 0 : 1);
-  if (by && (has & 1u) && lspl_optfield(L, idx, "by") != LUA_TNIL) {
-    const char *m = lua_tostring(L, -1);
-    if (lua_type(L, -1) != LUA_TSTRING
+  /* bits of the options present, as in keys: by 1, normal 2, roll 4, ...;
+  ** their values in the slots from v (lspl_opt_read), where they stay */
+  has = lspl_opt_read(L, idx, by ? keys : keys + 1, arg, fname, &v);
+  if (!by) {
+    has <<= 1;
+    v--;  /* slot v + i is the value of keys[i] either way */
+  }
+  R->has = has;
+  if (has & 1u) {
+    const char *m = lua_tostring(L, v);
+    if (lua_type(L, v) != LUA_TSTRING
         || (strcmp(m, "t") != 0 && strcmp(m, "length") != 0))
       lspl_argfail(L, arg, fname, "opts.by: unknown mode '%s' (t or length)",
-                   shown(L, -1));
+                   shown(L, v));
     R->by_t = m[0] == 't';
   }
-  if (by && (has & 1u)) lua_pop(L, 1);
-  if ((has & 2u) && lspl_optfield(L, idx, "normal") != LUA_TNIL) {
-    read_vec3(L, -1, R->normal, arg, fname, "normal", "opts.normal");
+  if (has & 2u) {
+    read_vec3(L, v + 1, R->normal, arg, fname, "normal", "opts.normal");
     R->o.normal = R->normal;
   }
-  if (has & 2u) lua_pop(L, 1);
-  if ((has & 8u) && lspl_optfield(L, idx, "up") != LUA_TNIL) {
-    read_vec3(L, -1, R->up, arg, fname, "up", "opts.up");
+  if (has & 8u) {
+    read_vec3(L, v + 3, R->up, arg, fname, "up", "opts.up");
     R->o.up = R->up;
   }
-  if (has & 8u) lua_pop(L, 1);
-  if ((has & 16u) && lspl_optfield(L, idx, "closed") != LUA_TNIL) {
-    if (lua_type(L, -1) != LUA_TBOOLEAN)
+  if (has & 16u) {
+    if (lua_type(L, v + 4) != LUA_TBOOLEAN)
       lspl_argfail(L, arg, fname, "opts.closed: boolean expected, got %s",
-                   luaL_typename(L, -1));
-    R->o.closed = lua_toboolean(L, -1) ? SPL_CLOSE_YES : SPL_CLOSE_NO;
+                   luaL_typename(L, v + 4));
+    R->o.closed = lua_toboolean(L, v + 4) ? SPL_CLOSE_YES : SPL_CLOSE_NO;
   }
-  if (has & 16u) lua_pop(L, 1);
   if (!(has & 4u)) return;
-  switch (lspl_optfield(L, idx, "roll")) {
-    case LUA_TNIL: lua_pop(L, 1); break;
-    case LUA_TFUNCTION: R->roll_fn = lua_gettop(L); break;  /* kept there */
+  switch (lua_type(L, v + 2)) {  /* roll, kept in its slot */
+    case LUA_TFUNCTION: R->roll_fn = v + 2; break;
     case LUA_TTABLE:
-      R->o.roll = roll_spline(L, -1, s, arg, fname);  /* both stay */
+      R->o.roll = roll_spline(L, v + 2, s, arg, fname);  /* both stay */
       break;
     default: {
-      const lspline *ls = lspl_testspline(L, -1);
+      const lspline *ls = lspl_testspline(L, v + 2);
       if (ls == NULL)
         lspl_argfail(L, arg, fname, "opts.roll: a table of %d angles (one "
                      "per point), a function of t or a 1-D spline expected, "
-                     "got %s", (int)spl_count(s), luaL_typename(L, -1));
-      R->o.roll = ls->s;  /* the spline object stays on the stack */
+                     "got %s", (int)spl_count(s), luaL_typename(L, v + 2));
+      R->o.roll = ls->s;  /* the spline object stays in its slot */
     }
   }
 }
@@ -383,20 +384,22 @@ static int m_frames (lua_State *L) {
 /* s:frame(t [, opts [, out]]) -> the frame at t (t wraps on a closed
 ** curve): a new table, or out filled */
 static int m_frame (lua_State *L) {
-  const spl_spline *s = tospline(L, 1);
-  const double t = lspl_checknumber(L, 2, "frame");
+  const spl_spline *s;
   const double *cum = NULL, *table = NULL, *rq;
-  double angle;
+  double t, angle;
   spl_pose f;
   spl_status st;
   rail R;
   memset(&R, 0, sizeof R);
+  s = tospline(L, 1);
+  t = lspl_checknumber(L, 2, "frame");
   if (!lua_isnoneornil(L, 4) && !lua_istable(L, 4))
     return lspl_argfail(L, 3, "frame", "out: a table to fill expected, got "
                         "%s", luaL_typename(L, 4));
-  lua_settop(L, 4);
   check_frame_dim(L, s, "frame");
-  s = lspl_hold(L);  /* index 5 */
+  lua_settop(L, 4);
+  lua_getiuservalue(L, 1, LSPL_UV_BLOCK);  /* index 5: lspl_hold, whose
+                                            check of self is done above */
   read_rail(L, 3, s, 0, &R, "frame");
   if (R.roll_fn) {  /* the function first; then the spline as it is */
     angle = call_roll(L, R.roll_fn, t, "frame", R.arg);
@@ -420,7 +423,8 @@ static int m_frame (lua_State *L) {
   }
   if (spl_frame(s, cum, table, t, &R.o, &f, &st) != SPL_OK)
     return rail_error(L, &R, "frame", &st);
-  rq = lspl_rail_rotations(L, 3, s, &f, 1, R.arg, "frame");
+  rq = R.has & (32u | 64u)  /* read only when given: a lookup less */
+       ? lspl_rail_rotations(L, 3, s, &f, 1, R.arg, "frame") : NULL;
   if (lua_isnil(L, 4)) push_frame(L, &f, spl_dim(s));
   else fill_frame(L, 4, &f, spl_dim(s));
   if (rq) {

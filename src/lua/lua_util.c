@@ -17,10 +17,29 @@
 ** =======================================================
 */
 
+/* The registry keys (their addresses) of the two spline metatables, kept
+** there under these as well as under their names: a method's check of
+** its self then looks up a pointer, where luaL_testudata's lookup by
+** name hashes and compares the name (a third of a per-frame call's
+** overhead under Lua 5.4). */
+const char lspl_spline_mt = 'p', lspl_scripted_mt = 's';
+
+
 /* The spline object at index i, or NULL: either metatable. */
 lspline *lspl_testspline (lua_State *L, int i) {
-  lspline *ls = (lspline *)luaL_testudata(L, i, SPLINE_T);
-  return ls ? ls : (lspline *)luaL_testudata(L, i, SPLINE_SCRIPTED_T);
+  void *p = lua_touserdata(L, i);
+  int same;
+  if (p == NULL || !lua_getmetatable(L, i)) return NULL;
+  lua_rawgetp(L, LUA_REGISTRYINDEX, &lspl_spline_mt);
+  same = lua_rawequal(L, -1, -2);
+  lua_pop(L, 1);
+  if (!same) {
+    lua_rawgetp(L, LUA_REGISTRYINDEX, &lspl_scripted_mt);
+    same = lua_rawequal(L, -1, -2);
+    lua_pop(L, 1);
+  }
+  lua_pop(L, 1);
+  return same ? (lspline *)p : NULL;
 }
 
 
@@ -491,29 +510,31 @@ void lspl_read_point_of (lua_State *L, int v, size_t d, double *out, int arg,
   const char *name;
   lspl_at at;
   size_t j;
-  if (lua_type(L, v) == LUA_TNUMBER && d == 1) {
+  const int type = lua_type(L, v);
+  if (type == LUA_TNUMBER && d == 1) {
     out[0] = (double)lua_tonumber(L, v);
     return;
   }
   v = lua_absindex(L, v);
-  if (lua_istable(L, v) && lua_rawlen(L, v) == d) {
+  if (type == LUA_TTABLE && lua_rawlen(L, v) == d) {
+    /* (the fewest calls: a point is read per query on the per-frame
+    ** path, and each call into Lua costs a few ns there) */
     for (j = 0; j < d; j++) {
-      lua_rawgeti(L, v, (lua_Integer)j + 1);
-      out[j] = (double)lua_tonumber(L, -1);
-      if (lua_type(L, -1) != LUA_TNUMBER) {
+      if (lua_rawgeti(L, v, (lua_Integer)j + 1) != LUA_TNUMBER) {
         name = lua_pushfstring(L, what, idx);  /* only when one is raised */
         at = element_at(L, field, name, idx, (int)j + 1, -2);
         lspl_fail_at(L, arg, fname, &at, "%s, coordinate %d: number "
                      "expected, got %s", name, (int)j + 1,
                      luaL_typename(L, -2));
       }
-      lua_pop(L, 1);
+      out[j] = (double)lua_tonumber(L, -1);
     }
+    lua_pop(L, (int)d);
     return;
   }
   name = lua_pushfstring(L, what, idx);
   at = element_at(L, field, name, idx, 0, v);
-  if (!lua_istable(L, v))
+  if (type != LUA_TTABLE)
     lspl_fail_at(L, arg, fname, &at, "%s: %s expected, got %s", name,
                  d == 1 ? "number" : "table of numbers", luaL_typename(L, v));
   lspl_fail_at(L, arg, fname, &at, "%s has %d coordinates, expected %d", name,
@@ -666,9 +687,10 @@ void lspl_check_keys (lua_State *L, int t, const char *const known[],
   while (lua_next(L, t)) {
     lua_pop(L, 1);  /* the value */
     if (lua_type(L, -1) == LUA_TSTRING) {
-      const char *key = lua_tostring(L, -1), *near;
+      size_t len;
+      const char *key = lua_tolstring(L, -1, &len), *near;
       lspl_at at;
-      if (lspl_find_name(key, known) >= 0) continue;
+      if (lspl_find_name_len(key, len, known) >= 0) continue;
       at = element_at(L, key, NULL, 0, 0, -1);  /* the key is the value */
       near = closest_name(key, known);
       if (near)
@@ -693,29 +715,41 @@ void lspl_check_keys (lua_State *L, int t, const char *const known[],
 }
 
 
-/* The options present in table t, as bits (1 << i for known[i]), after
-** the unknown-key check (lspl_check_keys' errors): a table without a
-** metatable has only its own fields, so one pass over its keys says which
-** to read; with a metatable any may come from __index, so all are read.
-** On the per-frame path this spares a lookup per absent option. */
-unsigned lspl_opt_present (lua_State *L, int t, const char *const known[],
-                           int arg, const char *fname) {
+/* The options of table t, read in one pass after the unknown-key check
+** (lspl_check_keys' errors): one stack slot per name of known, in order
+** from *base, holding its value or nil; returns the bits of the present
+** ones (1 << i for known[i]). A table without a metatable has only its
+** own fields, so the pass over its keys that checks them also takes
+** their values; with a metatable any may come from __index, so each is
+** read as Lua reads it (lua_getfield: defaults a metatable gives apply,
+** and an error raised there reaches the caller). On the per-frame path
+** this is the whole cost of an options table: no lookup by name. */
+unsigned lspl_opt_read (lua_State *L, int t, const char *const known[],
+                        int arg, const char *fname, int *base) {
   unsigned present = 0;
+  int n, i;
   t = lua_absindex(L, t);
+  for (n = 0; known[n]; n++) continue;
+  luaL_checkstack(L, n + 2, "too many options");
+  *base = lua_gettop(L) + 1;  /* (lua_next's key sits at base + n) */
   if (lua_getmetatable(L, t)) {
     lua_pop(L, 1);
     lspl_check_keys(L, t, known, arg, fname, "unknown option");
-    return ~0u;
+    for (i = 0; i < n; i++)
+      if (lua_getfield(L, t, known[i]) != LUA_TNIL) present |= 1u << i;
+    return present;
   }
-  lua_pushnil(L);
+  lua_settop(L, *base + n);  /* the slots, nil; then the first key */
   while (lua_next(L, t)) {
-    const int i = lua_type(L, -2) == LUA_TSTRING
-                  ? lspl_find_name(lua_tostring(L, -2), known) : -1;
-    lua_pop(L, 1);
+    size_t len;
+    const char *key = lua_type(L, -2) == LUA_TSTRING
+                      ? lua_tolstring(L, -2, &len) : NULL;
+    i = key != NULL ? lspl_find_name_len(key, len, known) : -1;
     if (i < 0) {  /* the check names it */
-      lua_pop(L, 1);
+      lua_pop(L, 2);
       lspl_check_keys(L, t, known, arg, fname, "unknown option");
     }
+    lua_replace(L, *base + i);  /* the value into its slot */
     present |= 1u << i;
   }
   return present;
@@ -741,9 +775,28 @@ int lspl_optfield (lua_State *L, int t, const char *k) {
 
 /* The index of name in a NULL-terminated list, or -1. */
 int lspl_find_name (const char *name, const char *const list[]) {
+  return lspl_find_name_len(name, strlen(name), list);
+}
+
+
+/* 1 if the C string known is the len bytes of name (which may hold a
+** zero byte: known's end stops the comparison there). */
+static int same_name (const char *known, const char *name, size_t len) {
+  size_t j;
+  for (j = 0; j < len; j++)
+    if (known[j] != name[j] || known[j] == '\0') return 0;
+  return known[len] == '\0';
+}
+
+
+/* lspl_find_name for a name of len bytes (a Lua string's), without a call
+** to the C library: on the per-frame path strcmp over the option names
+** cost more than the query's own checks. */
+int lspl_find_name_len (const char *name, size_t len,
+                        const char *const list[]) {
   int i;
   for (i = 0; list[i]; i++)
-    if (strcmp(list[i], name) == 0) return i;
+    if (same_name(list[i], name, len)) return i;
   return -1;
 }
 

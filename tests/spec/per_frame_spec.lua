@@ -111,6 +111,15 @@ describe("s:closest, per frame", function()
     fails_with("unknown option 'hnit' (did you mean 'hint'?)", function()
       return s:closest(qs[1], o)
     end)
+    -- a name that starts as a known one is not it: nor is one with a
+    -- zero byte after a known name
+    o.hnit = nil
+    for _, k in ipairs { "hin", "hints", "hint\0x", "" } do
+      o[k] = 1
+      fails_with("unknown option", function() return s:closest(qs[1], o) end)
+      fails_with("unknown option", function() return s:frame(ts[1], o) end)
+      o[k] = nil
+    end
   end)
 
   it("reads options through __index", function()
