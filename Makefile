@@ -495,7 +495,8 @@ bench: lib
 	fi
 	@./$(B)/bench
 
-# bench-lua: the module against plain Lua under Lua 5.4, then the three
+# bench-lua: the module against plain Lua under Lua 5.4, the per-frame
+# lines (bench/per_frame.lua, a process of their own), then the three
 # ratio lines: Lua 5.4's scalar call against a do-nothing C method and its
 # batch against the C call (both references in bench/floor.c, built here),
 # and LuaJIT's FFI path against plain Lua compiled by the same LuaJIT.
@@ -504,6 +505,7 @@ bench-lua: module $(B)/jit/spline/core.so
 	@$(CC) -std=c99 $(CWARNS) -O2 $(FPFLAGS) -fPIC $(LIBFLAG) $(INC) -I$(LUA_INCDIR) \
 	  bench/floor.c -ldl -o $(B)/benchlua/floor.so
 	@$(LUA) bench/bench.lua
+	@$(LUA) bench/per_frame.lua
 	@$(LUAJIT) bench/jit.lua
 
 # ---------------------------------------------------------------- install

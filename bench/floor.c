@@ -5,6 +5,14 @@
 **   floor.new() -> an object whose f:eval(t) is the least a C method can
 **     do: check its userdata and one number, return three numbers. What
 **     s:eval(t) costs beyond it is the binding's and the evaluation's.
+**     Its f:closest(q, opts) is the least a nearest-point method can do
+**     under Lua 5.4's C API: read a point of 3 numbers, walk the options
+**     table once (its keys checked by their first byte only), return two
+**     numbers; its f:frame(t, opts, out) the least a frame method can
+**     do: f:closest's work on opts, then out.t and the 12 numbers of
+**     out.point, out.tangent, out.normal, out.binormal stored into the
+**     tables there. They measure what the C API itself costs a call of
+**     that shape, whatever the binding does.
 **   floor.eval_many_ns(path, s, ts, out, runs) -> ns per point of the C
 **     call spl_eval_many on the spline behind s (spline_lua_tospline),
 **     from the spline.array ts into the spline.array out, best of runs:
@@ -49,6 +57,75 @@ static int f_eval (lua_State *L) {
   lua_pushnumber(L, t);
   lua_pushnumber(L, t);
   return 3;
+}
+
+
+/* Walk the options table at index o (if a table): each key's first
+** byte looked at, the value read if it is a number; their sum. */
+static double walk_options (lua_State *L, int o) {
+  double sum = 0.0;
+  if (!lua_istable(L, o)) return sum;
+  lua_pushnil(L);
+  while (lua_next(L, o)) {
+    const char *k = lua_type(L, -2) == LUA_TSTRING ? lua_tostring(L, -2)
+                                                   : "";
+    if (k[0] != '\0' && lua_type(L, -1) == LUA_TNUMBER)
+      sum += lua_tonumber(L, -1);
+    lua_pop(L, 1);
+  }
+  return sum;
+}
+
+
+static int f_closest (lua_State *L) {
+  double q[3], h;
+  int j;
+  luaL_checkudata(L, 1, FLOOR_T);
+  lua_settop(L, 3);
+  for (j = 0; j < 3; j++) {
+    if (lua_rawgeti(L, 2, j + 1) != LUA_TNUMBER)
+      return luaL_argerror(L, 2, "point expected");
+    q[j] = lua_tonumber(L, -1);
+  }
+  lua_pop(L, 3);
+  h = walk_options(L, 3);
+  lua_pushnumber(L, q[0] + h);
+  lua_pushnumber(L, q[1]);
+  return 2;
+}
+
+
+/* out[k] (a table: refilled; else a new one) with d numbers from x. */
+static void store_vec (lua_State *L, int out, const char *k, double x,
+                       int d) {
+  int j;
+  if (lua_getfield(L, out, k) != LUA_TTABLE) {
+    lua_pop(L, 1);
+    lua_createtable(L, d, 0);
+    lua_pushvalue(L, -1);
+    lua_setfield(L, out, k);
+  }
+  for (j = 0; j < d; j++) {
+    lua_pushnumber(L, x + j);
+    lua_rawseti(L, -2, j + 1);
+  }
+  lua_pop(L, 1);
+}
+
+
+static int f_frame (lua_State *L) {
+  double t;
+  luaL_checkudata(L, 1, FLOOR_T);
+  t = luaL_checknumber(L, 2) + walk_options(L, 3);
+  luaL_checktype(L, 4, LUA_TTABLE);
+  lua_settop(L, 4);
+  lua_pushnumber(L, t);
+  lua_setfield(L, 4, "t");
+  store_vec(L, 4, "point", t, 3);
+  store_vec(L, 4, "tangent", t, 3);
+  store_vec(L, 4, "normal", t, 3);
+  store_vec(L, 4, "binormal", t, 3);
+  return 1;
 }
 
 
@@ -328,12 +405,12 @@ static int f_frame_ns (lua_State *L) {
 int luaopen_floor (lua_State *L);
 
 int luaopen_floor (lua_State *L) {
-  static const luaL_Reg methods[] = {{"eval", f_eval}, {NULL, NULL}};
+  static const luaL_Reg methods[] = {{"eval", f_eval},
+                                     {"closest", f_closest},
+                                     {"frame", f_frame}, {NULL, NULL}};
   static const luaL_Reg funcs[] = {{"new", f_new},
                                    {"eval_many_ns", f_eval_many_ns},
                                    {"sweep_ns", f_sweep_ns},
-
-
                                    {"closest_ns", f_closest_ns},
                                    {"frame_ns", f_frame_ns},
                                    {NULL, NULL}};

@@ -84,10 +84,6 @@ if spline.ffi then
   common.target("luajit_closest_hint_vs_c", hinted, c_hint, nil, 1.5)
   common.target("luajit_closest_hint_vs_unhinted", hinted, plain, nil, 0.3)
   common.target("c_closest_hint_vs_unhinted_luajit", c_hint, c_plain, nil, 0.3)
-  local hn
-  common.target("luajit_closest_hint_number_vs_c", per_call(function()
-    for i = 1, PM do hn = h:closest(qs[i], hn) end
-  end), c_hint, nil, 1.5)
   local out = {}
   local po = { point = out }
   local into = per_call(function()
@@ -99,6 +95,11 @@ if spline.ffi then
   common.target("luajit_closest_hint_alloc_vs_out", per_call(function()
     ao.hint = nil
     for i = 1, PM do ao.hint = h:closest(qs[i], ao) end
+  end), into, 100)
+  -- h:closest(q, hint): a new point table each call, as the alloc form
+  local hn
+  common.target("luajit_closest_hint_number_vs_out", per_call(function()
+    for i = 1, PM do hn = h:closest(qs[i], hn) end
   end), into, 100)
   local fo, pose = ffi.new("spline_ffi_frame_opts"), ffi.new("spline_ffi_pose")
   local upv = ffi.new("double[3]", 0, 0, 1)

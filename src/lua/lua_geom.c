@@ -237,16 +237,17 @@ static void read_near (lua_State *L, int idx, spl_near_opts *o, double *r,
   static const char *const keys[] = {"range", "hint", "point", NULL};
   unsigned present;
   int v;
+  const int type = lua_type(L, idx);
   memset(o, 0, sizeof *o);
   memset(w, 0, sizeof *w);
-  if (lua_isnoneornil(L, idx)) return;
-  if (lua_type(L, idx) == LUA_TNUMBER) {
+  if (type == LUA_TNONE || type == LUA_TNIL) return;
+  if (type == LUA_TNUMBER) {
     *hint = (double)lua_tonumber(L, idx);
     o->hint = hint;
     w->positional = 1;
     return;
   }
-  if (!lua_istable(L, idx))
+  if (type != LUA_TTABLE)
     lspl_argfail(L, idx - 1, fname, "a hint (number) or a table of options "
                  "expected, got %s", luaL_typename(L, idx));
   present = lspl_opt_read(L, idx, keys, idx - 1, fname, &v);

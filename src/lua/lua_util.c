@@ -32,13 +32,12 @@ lspline *lspl_testspline (lua_State *L, int i) {
   if (p == NULL || !lua_getmetatable(L, i)) return NULL;
   lua_rawgetp(L, LUA_REGISTRYINDEX, &lspl_spline_mt);
   same = lua_rawequal(L, -1, -2);
-  lua_pop(L, 1);
   if (!same) {
+    lua_pop(L, 1);
     lua_rawgetp(L, LUA_REGISTRYINDEX, &lspl_scripted_mt);
     same = lua_rawequal(L, -1, -2);
-    lua_pop(L, 1);
   }
-  lua_pop(L, 1);
+  lua_pop(L, 2);
   return same ? (lspline *)p : NULL;
 }
 
