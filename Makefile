@@ -78,6 +78,7 @@ C_TEST_BIN = $(C_TESTS:%=$(B)/test_%)
 .PHONY: all lib module test check env test-c test-lua test-rock demo run-demo \
         layers-check eval-only-check version-check \
         test-compat test-determinism sanitize san-check tsan-check memcheck \
+        bench-build-check \
         fuzz embed \
         plots-check pictures svg-npm-check mesh-check \
         bench bench-lua install hostlib love test-love \
@@ -167,6 +168,18 @@ eval-only-check: $(B)/eval_only $(B)/bake
 	@./$(B)/bake $(B)/baked.block $(B)/baked.values
 	@./$(B)/eval_only $(B)/baked.block $(B)/baked.values
 
+# The benchmarks' sources still build (they are not run by make test, so
+# nothing else would notice that a change broke them): bench.c without
+# GSL (its mallocs uncast: C, not C++), floor.c against Lua 5.4, with the
+# project's warnings.
+bench-build-check: lib
+	@mkdir -p $(B)/benchcheck
+	@$(CC) -std=c99 $(CWARNS) -Wno-c++-compat -O2 $(FPFLAGS) -Isrc/core bench/bench.c \
+	  $(B)/libspline.a -lm -o $(B)/benchcheck/bench
+	@$(CC) -std=c99 $(CWARNS) -O2 $(FPFLAGS) -fPIC $(LIBFLAG) $(INC) -I$(LUA_INCDIR) \
+	  bench/floor.c -ldl -o $(B)/benchcheck/floor.so
+	@echo "bench-build: 2 passed, 0 failed"
+
 # The version where it is written down: the pkg-config files as installed,
 # the Lua module's _VERSION, the newest entry of CHANGELOG.md and
 # docs/lua.md's mention, each against spline.h's numbers.
@@ -193,6 +206,7 @@ check: all $(C_TEST_BIN) $(B)/test_lua_oom $(B)/test_lua_host \
 	  "$(MAKE) --no-print-directory layers-check" \
 	  "$(MAKE) --no-print-directory eval-only-check" \
 	  "$(MAKE) --no-print-directory version-check" \
+	  "$(MAKE) --no-print-directory bench-build-check" \
 	  $(C_TEST_BIN:%=./%) ./$(B)/test_lua_oom ./$(B)/test_lua_host \
 	  "$(BUSTED) --lua=$(LUA) tests/spec" \
 	  "$(BUSTED) --lua=$(LUAJIT) --cpath='./$(B)/jit/?.so' tests/spec" \
