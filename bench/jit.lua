@@ -84,6 +84,21 @@ if spline.ffi then
   common.target("luajit_closest_hint_vs_c", hinted, c_hint, nil, 1.5)
   common.target("luajit_closest_hint_vs_unhinted", hinted, plain, nil, 0.3)
   common.target("c_closest_hint_vs_unhinted_luajit", c_hint, c_plain, nil, 0.3)
+  -- the positional form, h:closest(q, hint, false): no options table
+  local pplain = per_call(function()
+    for i = 1, PM do h:closest(qs[i], nil, false) end
+  end)
+  common.target("luajit_closest_positional_vs_c", pplain, c_plain, nil, 1.5)
+  local ph
+  local phinted = per_call(function()
+    ph = nil
+    for i = 1, PM do ph = h:closest(qs[i], ph, false) end
+  end)
+  assert(ph == c_last, "the positional hinted answers differ from C's")
+  common.target("luajit_closest_positional_hint_vs_c", phinted, c_hint, nil,
+                1.5)
+  common.target("luajit_closest_positional_hint_vs_unhinted", phinted, pplain,
+                nil, 0.3)
   local out = {}
   local po = { point = out }
   local into = per_call(function()

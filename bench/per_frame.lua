@@ -32,6 +32,25 @@ assert(ho.hint == c_last, ("the hinted answers differ from C's: %.17g %.17g"):fo
 common.target("lua54_closest_hint_vs_c", hinted, c_hint, 100)
 common.target("lua54_closest_hint_vs_unhinted", hinted, plain, nil, 0.35)
 common.target("c_closest_hint_vs_unhinted_lua54", c_hint, c_plain, nil, 0.35)
+-- the positional form, s:closest(q, hint, false): no options table
+local pplain = per_call(function()
+  for i = 1, M do last = s:closest(qs[i], nil, false) end
+end)
+common.target("lua54_closest_positional_vs_c", pplain, c_plain, 100)
+local ph
+local phinted = per_call(function()
+  ph = nil
+  for i = 1, M do ph = s:closest(qs[i], ph, false) end
+end)
+assert(ph == c_last, "the positional hinted answers differ from C's")
+common.target("lua54_closest_positional_hint_vs_c", phinted, c_hint, 100)
+common.target("lua54_closest_positional_hint_vs_unhinted", phinted, pplain,
+              nil, 0.35)
+local pout = {}
+common.target("lua54_closest_positional_hint_out_vs_c", per_call(function()
+  ph = nil
+  for i = 1, M do ph = s:closest(qs[i], ph, pout) end
+end), c_hint, 100)
 local out = {}
 local po = { hint = ts[1], point = out }
 local into = per_call(function()

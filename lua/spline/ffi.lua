@@ -428,15 +428,24 @@ local function near_opts(o)
   return "C"
 end
 
---- s:closest(point [, opts | hint]) -> t, distance [, point], as the C
--- method; anything unusual (an error above all) goes to it.
+--- s:closest(point [, opts]) or s:closest(point, hint [, out]) -> t,
+-- distance [, point], as the C method; anything unusual (an error above
+-- all) goes to it.
 local function closest(...)
   local n = select("#", ...)
-  local s, x, o = ...
-  local p = n <= 3 and object(s) or nil
+  local s, x, o, out = ...
+  local p = n <= 4 and object(s) or nil
   if p ~= nil then
     local d = tonumber(lib.spl_dim(p.s))
     local into = near_opts(o)
+    if out ~= nil then  -- the positional form's destination of the point
+      if type(o) == "table" or into == "C" or not (out == false
+         or type(out) == "table") then
+        into = "C"
+      else
+        into = out
+      end
+    end
     local b = into ~= "C" and query(x, d) and cached("hierarchy", s, p)
     if b and lib.spl_closest_opts(p.s, b, q, near, r, r + 1, q + 16,
                                   nil) == 0 then

@@ -228,28 +228,54 @@ typedef struct near_out {
 } near_out;
 
 
-/* The options of closest (at index idx, or none) into o: range = {t0, t1},
-** hint = t, point = false | out; range points into r. A number at idx is
-** the hint itself: s:closest(q, hint). The options' values stay on the
-** stack (lspl_opt_read's slots): point's table is filled from there. */
+/* The point's destination at index v (opts.point, or the positional
+** third argument: what names it in errors) into w: nil, false or a
+** table. */
+static void read_point_out (lua_State *L, int v, near_out *w, int arg,
+                            const char *fname, const char *what) {
+  switch (lua_type(L, v)) {
+    case LUA_TNONE: case LUA_TNIL: return;
+    case LUA_TTABLE: w->into = v; return;
+    case LUA_TBOOLEAN: if (!lua_toboolean(L, v)) { w->none = 1; return; }
+    /* FALLTHROUGH */
+    default:
+      lspl_argfail(L, arg, fname, "%s: a table to fill or false expected, "
+                   "got %s", what, lua_type(L, v) == LUA_TBOOLEAN ? "true"
+                   : luaL_typename(L, v));
+  }
+}
+
+
+/* The options of closest: at index idx a table (range = {t0, t1}, hint =
+** t, point = false | out; range points into r), or the positional form
+** s:closest(q, hint, point) with the hint a number or nil at idx and the
+** point's destination at idx + 1 (the per-frame form without a table:
+** docs/lua.md, "Per-frame calls"). The options' values stay on the stack
+** (lspl_opt_read's slots): point's table is filled from there. */
 static void read_near (lua_State *L, int idx, spl_near_opts *o, double *r,
                        double *hint, near_out *w, const char *fname) {
   static const char *const keys[] = {"range", "hint", "point", NULL};
+  const int type = lua_type(L, idx);
   unsigned present;
   int v;
-  const int type = lua_type(L, idx);
   memset(o, 0, sizeof *o);
   memset(w, 0, sizeof *w);
-  if (type == LUA_TNONE || type == LUA_TNIL) return;
-  if (type == LUA_TNUMBER) {
-    *hint = (double)lua_tonumber(L, idx);
-    o->hint = hint;
-    w->positional = 1;
+  if (type != LUA_TTABLE) {
+    if (type == LUA_TNUMBER) {
+      *hint = (double)lua_tonumber(L, idx);
+      o->hint = hint;
+      w->positional = 1;
+    }
+    else if (type != LUA_TNONE && type != LUA_TNIL)
+      lspl_argfail(L, idx - 1, fname, "a hint (number) or a table of "
+                   "options expected, got %s", luaL_typename(L, idx));
+    read_point_out(L, idx + 1, w, idx, fname, "point");
     return;
   }
-  if (type != LUA_TTABLE)
-    lspl_argfail(L, idx - 1, fname, "a hint (number) or a table of options "
-                 "expected, got %s", luaL_typename(L, idx));
+  if (!lua_isnoneornil(L, idx + 1))
+    lspl_argfail(L, idx, fname, "with a table of options the point's "
+                 "destination is opts.point, got a third argument (%s)",
+                 luaL_typename(L, idx + 1));
   present = lspl_opt_read(L, idx, keys, idx - 1, fname, &v);
   if (present & 1u) {  /* range */
     if (!lua_istable(L, v) || lua_rawlen(L, v) != 2)
@@ -268,15 +294,8 @@ static void read_near (lua_State *L, int idx, spl_near_opts *o, double *r,
     *hint = (double)lua_tonumber(L, v + 1);
     o->hint = hint;
   }
-  if (present & 4u) {  /* point */
-    if (lua_type(L, v + 2) == LUA_TTABLE) w->into = v + 2;
-    else if (lua_type(L, v + 2) == LUA_TBOOLEAN && !lua_toboolean(L, v + 2))
-      w->none = 1;
-    else
-      lspl_argfail(L, idx - 1, fname, "opts.point: a table to fill or false "
-                   "expected, got %s", lua_type(L, v + 2) == LUA_TBOOLEAN
-                   ? "true" : luaL_typename(L, v + 2));
-  }
+  if (present & 4u)  /* point */
+    read_point_out(L, v + 2, w, idx - 1, fname, "opts.point");
 }
 
 
@@ -303,7 +322,8 @@ static void fill_point (lua_State *L, int t, const double *p, size_t d) {
 }
 
 
-/* s:closest(p [, opts | hint]) -> t, distance [, point] */
+/* s:closest(p [, opts]) or s:closest(p, hint [, point]) -> t, distance
+** [, point] */
 static int m_closest (lua_State *L) {
   const spl_spline *s;
   spl_near_opts o;
@@ -311,13 +331,13 @@ static int m_closest (lua_State *L) {
   size_t d;
   double local[2 * LOCAL_D], *q, t, dist, r[2], hint;
   spl_status st;
-  lua_settop(L, 3);
-  s = lspl_hold(L);  /* index 4 */
+  lua_settop(L, 4);
+  s = lspl_hold(L);  /* index 5 */
   d = spl_dim(s);
   q = d <= LOCAL_D ? local : lspl_scratch(L, 2 * d);
   lspl_read_point(L, 2, d, q, 1, "closest", "point", 0);
   read_near(L, 3, &o, r, &hint, &w, "closest");
-  if (spl_closest_opts(s, hierarchy(L, 4, s, "closest"), q, &o, &t, &dist,
+  if (spl_closest_opts(s, hierarchy(L, 5, s, "closest"), q, &o, &t, &dist,
                        q + d, &st) != SPL_OK)
     return near_error(L, 2, "closest", &st, &w);
   lua_pushnumber(L, t);

@@ -1,5 +1,6 @@
 -- The per-frame calls (docs/lua.md, "Per-frame calls"): s:closest with a
--- hint (a number or opts.hint), opts.point = false or a table to fill,
+-- hint (a number or opts.hint), opts.point = false or a table to fill (or
+-- s:closest(q, hint, false | out)),
 -- s:frame(t, opts, out). Both paths: spline.methods (the FFI one under
 -- LuaJIT) and spline.core's C methods give the same answers bit for bit;
 -- a hint changes the work, never the answer; options are re-read at each
@@ -67,6 +68,51 @@ describe("s:closest, per frame", function()
       assert.equal(t, to)
       assert.equal(d, dto)
       h, hc = th, tch
+    end
+  end)
+
+  it("takes the point's destination as a third argument after a hint", function()
+    local out, h, hc = { 7, 7, 7 }, nil, nil
+    for i = 1, #qs, 3 do
+      local t, d, p = s:closest(qs[i])
+      local r = { s:closest(qs[i], h, false) }       -- t, dist only
+      local rc = { C.closest(s, qs[i], hc, false) }
+      assert.equal(2, #r)
+      assert.equal(2, #rc)
+      assert.equal(t, r[1])
+      assert.equal(d, r[2])
+      assert.equal(t, rc[1])
+      assert.equal(d, rc[2])
+      local t2, d2, p2 = s:closest(qs[i], h, out)    -- the point into out
+      assert.equal(out, p2)
+      assert.equal(t, t2)
+      assert.equal(d, d2)
+      same_vec(out, p)
+      local t3, _, p3 = s:closest(qs[i], nil, nil)   -- as s:closest(q)
+      assert.equal(t, t3)
+      same_vec(p3, p)
+      assert.are_not.equal(out, p3)
+      h, hc = r[1], rc[1]
+    end
+    assert.equal(2, select("#", s:closest(qs[1], nil, false)))
+  end)
+
+  it("rejects a third argument after a table of options, or a bad one", function()
+    for _, m in ipairs { s.closest, C.closest } do
+      local e = fails_with("bad argument #3 to 'closest' (with a table of "
+                           .. "options the point's destination is opts.point, "
+                           .. "got a third argument (table))", m, s, qs[1],
+                           { hint = ts[1] }, {})
+      assert.is_true(spline.is_error(e))
+      fails_with("got a third argument (boolean)", m, s, qs[1], {}, false)
+      e = fails_with("bad argument #3 to 'closest' (point: a table to fill "
+                     .. "or false expected, got true)", m, s, qs[1], ts[1],
+                     true)
+      assert.is_true(spline.is_error(e))
+      fails_with("bad argument #3 to 'closest' (point: a table to fill or "
+                 .. "false expected, got number)", m, s, qs[1], nil, 2)
+      fails_with("a hint (number) or a table of options expected, got "
+                 .. "boolean", m, s, qs[1], false, false)
     end
   end)
 
@@ -294,6 +340,14 @@ describe("the FFI path of the per-frame calls", function()
     closest_opts = (function()
       local o = { point = false }
       return function(i) o.hint = s:closest(qs[i], o) end
+    end)(),
+    closest_positional = (function()
+      local h
+      return function(i) h = s:closest(qs[i], h, false) end
+    end)(),
+    closest_positional_into = (function()
+      local h, out = nil, {}
+      return function(i) h = s:closest(qs[i], h, out) end
     end)(),
     closest_into = (function()
       local o = { point = {} }
