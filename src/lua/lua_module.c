@@ -108,15 +108,24 @@ static int l_set_scripted (lua_State *L) {
 
 
 /* A spline metatable named tname (and keyed by the address key: see
-** lspl_testspline), indexing the table on top. */
+** lspl_testspline), left on the stack. */
 static void new_metatable (lua_State *L, const char *tname,
                            const void *key) {
   luaL_newmetatable(L, tname);
   lua_pushvalue(L, -1);
   lua_rawsetp(L, LUA_REGISTRYINDEX, key);
   luaL_setfuncs(L, lspl_object_meta, 0);
-  lua_pushvalue(L, -2);
-  lua_setfield(L, -2, "__index");
+}
+
+
+/* The methods of l into the table at index t, each with the two spline
+** metatables (at index mt and mt + 1) as its upvalues: a method checks
+** its self against them (lspl_testspline) with no lookup at all. */
+static void add_methods (lua_State *L, int t, int mt, const luaL_Reg *l) {
+  lua_pushvalue(L, t);
+  lua_pushvalue(L, mt);
+  lua_pushvalue(L, mt + 1);
+  luaL_setfuncs(L, l, 2);
   lua_pop(L, 1);
 }
 
@@ -137,18 +146,24 @@ LUAMOD_API int luaopen_spline_core (lua_State *L) {
   lua_setfield(L, -2, "set_scripted");
   /* the C methods, core.methods; both metatables index them until the Lua
   ** layer installs its own tables */
-  lua_newtable(L);
-  luaL_setfuncs(L, lspl_object_methods, 0);
-  luaL_setfuncs(L, lspl_edit_methods, 0);
-  luaL_setfuncs(L, lspl_geometry_methods, 0);
-  luaL_setfuncs(L, lspl_rail_methods, 0);
-  luaL_setfuncs(L, lspl_sweep_methods, 0);
-  luaL_setfuncs(L, lspl_recipe_methods, 0);
-  luaL_setfuncs(L, lspl_smooth_methods, 0);
-  luaL_setfuncs(L, lspl_bezier_methods, 0);
-  new_metatable(L, SPLINE_T, &lspl_spline_mt);
-  new_metatable(L, SPLINE_SCRIPTED_T, &lspl_scripted_mt);
-  lua_setfield(L, -2, "methods");
+  {
+    static const luaL_Reg *const lists[] = {
+      lspl_object_methods, lspl_edit_methods, lspl_geometry_methods,
+      lspl_rail_methods, lspl_sweep_methods, lspl_recipe_methods,
+      lspl_smooth_methods, lspl_bezier_methods, NULL};
+    const int mt = lua_gettop(L) + 1, methods = mt + 2;
+    int i;
+    new_metatable(L, SPLINE_T, &lspl_spline_mt);
+    new_metatable(L, SPLINE_SCRIPTED_T, &lspl_scripted_mt);
+    lua_newtable(L);
+    for (i = 0; lists[i] != NULL; i++) add_methods(L, methods, mt, lists[i]);
+    for (i = 0; i < 2; i++) {  /* both index them */
+      lua_pushvalue(L, methods);
+      lua_setfield(L, mt + i, "__index");
+    }
+    lua_setfield(L, mt - 1, "methods");
+    lua_pop(L, 2);
+  }
   push_rules(L);
   lua_setfield(L, -2, "rules");
   push_ends(L);

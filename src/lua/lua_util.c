@@ -18,18 +18,26 @@
 */
 
 /* The registry keys (their addresses) of the two spline metatables, kept
-** there under these as well as under their names: a method's check of
-** its self then looks up a pointer, where luaL_testudata's lookup by
-** name hashes and compares the name (a third of a per-frame call's
-** overhead under Lua 5.4). */
+** there under these as well as under their names: a check of a spline
+** then looks up a pointer, where luaL_testudata's lookup by name hashes
+** and compares the name (a third of a per-frame call's overhead under
+** Lua 5.4). */
 const char lspl_spline_mt = 'p', lspl_scripted_mt = 's';
 
 
-/* The spline object at index i, or NULL: either metatable. */
+/* The spline object at index i, or NULL: either metatable. The methods
+** have both metatables as their upvalues (lua_module.c), which spares
+** them even the registry's lookup; a function without upvalues has none
+** there, and the registry answers. */
 lspline *lspl_testspline (lua_State *L, int i) {
   void *p = lua_touserdata(L, i);
   int same;
   if (p == NULL || !lua_getmetatable(L, i)) return NULL;
+  if (lua_rawequal(L, -1, lua_upvalueindex(1))
+      || lua_rawequal(L, -1, lua_upvalueindex(2))) {
+    lua_pop(L, 1);
+    return (lspline *)p;
+  }
   lua_rawgetp(L, LUA_REGISTRYINDEX, &lspl_spline_mt);
   same = lua_rawequal(L, -1, -2);
   if (!same) {
