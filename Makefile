@@ -154,7 +154,8 @@ layers-check: $(CORE_OBJ) $(LUA_OBJ)
 # baked by the whole library must evaluate the same, bit for bit.
 EVAL_ONLY_OBJ = $(addprefix $(B)/obj/,spl_status.o spl_kinds.o spl_block.o \
                   spl_knots.o \
-                  spl_segment.o spl_index.o spl_eval_simd.o spl_eval.o \
+                  spl_segment.o spl_index.o spl_eval_simd.o spl_eval_random.o \
+                  spl_eval.o \
                   spl_attach.o)
 
 $(B)/eval_only: tests/c/eval_only.c $(EVAL_ONLY_OBJ)

@@ -53,6 +53,7 @@ build = {
         "src/core/spl_cross.c",
         "src/core/spl_edit.c",
         "src/core/spl_eval.c",
+        "src/core/spl_eval_random.c",
         "src/core/spl_eval_simd.c",
         "src/core/spl_frames.c",
         "src/core/spl_index.c",

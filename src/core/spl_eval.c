@@ -15,6 +15,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "spl_eval_random.h"
 #include "spl_eval_simd.h"
 #include "spl_index.h"
 #include "spl_segment.h"
@@ -58,26 +59,8 @@ static ON_PATH void point_at (const spl_spline *s, size_t k, double tau,
 ** into out[0..j1-j0-1], as point_at. */
 static void segment_at (const spl_spline *s, size_t k, double tau,
                         int order, size_t j0, size_t j1, double *out) {
-  const size_t d = s->d;
-  const double *P = SPL__POINTS(s) + k * d;
-  const double *v0 = SPL__TOUT(s) + k * d, *v1 = SPL__TIN(s) + (k + 1) * d;
-  spl__span g;
-  double u;
-  size_t j;
-  if (order == 0) {
-    point_at(s, k, tau, j0, j1, out);
-    return;
-  }
-  spl__span_of(s, k, &g);
-  u = spl__u_of(&g, tau);
-  for (j = j0; j < j1; j++) {
-    double C[4], v;
-    int r;
-    spl__ucoeffs1(P[j], P[d + j], v0[j], v1[j], g.h, C, 1);
-    v = spl__ucubic(C, 1, order, u);
-    for (r = 0; r < order; r++) v /= g.h;
-    out[j - j0] = v;
-  }
+  if (order == 0) point_at(s, k, tau, j0, j1, out);
+  else spl__segment_deriv(s, k, tau, order, j0, j1, out);
 }
 
 
@@ -367,25 +350,6 @@ static spl_code many_slow (const spl_spline *s, const double *ts, size_t i,
 }
 
 
-/* Random t wait on memory (a spline of 1e5 points is megabytes): asks for
-** the knots, points and tangents that the lookup of a t 8 ahead will read
-** (its bucket's first segment). No value changes. */
-static ON_PATH void prefetch_lookup (const spl_spline *s, double t) {
-#if defined(__GNUC__)
-  const double x = (t - SPL__KNOTS(s)[0]) * s->bucket_scale;
-  if (x >= 0.0 && x < (double)s->nbuckets) {
-    const size_t k = SPL__INDEX(s)[(size_t)x], d = s->d;
-    __builtin_prefetch(SPL__KNOTS(s) + k);
-    __builtin_prefetch(SPL__POINTS(s) + k * d);
-    __builtin_prefetch(SPL__TOUT(s) + k * d);
-    __builtin_prefetch(SPL__TIN(s) + (k + 1) * d);
-  }
-#else
-  (void)s, (void)t;
-#endif
-}
-
-
 /* The batch driver: arguments checked, every t into the sink. A t strictly
 ** inside a segment (the previous one's, the next, or one sought) starts a
 ** run of the t after it in the same segment, which the vector kernel of
@@ -401,18 +365,30 @@ static spl_code many (const spl_spline *s, const double *ts, size_t m,
   const spl__path path = spl__path_best();
   double C[32];  /* the current segment's coefficients, d <= 8 */
   size_t i = 0, k = cur->seg <= s->n - 2 ? cur->seg : 0, have = (size_t)-1;
+  size_t c;
+  int jumped = 0;  /* the t before needed a search */
   spl__run r;
   spl_code rc;
   r.C = C, r.d = d, r.stride = o->stride, r.order = order;
   while (i < m) {
     const double t = ts[i];
     if (d <= 8 && t > t0 && t < t1) {
-      if (!(T[k] <= t && t < T[k + 1])) {
-        if (t >= T[k + 1] && t < T[k + 2]) k++;  /* the next: no search */
-        else {  /* (both tried already): likely random t */
-          if (i + 8 < m && s->nbuckets) prefetch_lookup(s, ts[i + 8]);
-          k = spl__lookup(s, t);
-        }
+      r.od = o->d ? o->d + i * o->stride : NULL;
+      r.of = o->f ? o->f + i * o->stride : NULL;
+      if (T[k] <= t && t < T[k + 1]) jumped = 0;
+      else if (t >= T[k + 1] && t < T[k + 2]) k++, jumped = 0;  /* the next */
+      else if (!jumped) {  /* a jump: sought, and the t 8 ahead asked for */
+        if (i + 8 < m && s->nbuckets)
+          spl__prefetch_segment(s, SPL__INDEX(s)[spl__bucket(s, ts[i + 8])]);
+        k = spl__lookup(s, t);
+        jumped = 1;
+      }
+      else {  /* the second jump in a row: likely random t, which the
+              ** random kernel takes while they stay random */
+        c = spl__eval_random(s, ts + i, m - i, order, r.od, r.of, o->stride,
+                             &k);
+        i += c;
+        if (c > 0) continue;
       }
       if (t != T[k]) {  /* (at a knot, the stored values) */
         if (k != have) {
@@ -420,9 +396,9 @@ static spl_code many (const spl_spline *s, const double *ts, size_t m,
           r.hi = T[k + 1];
           have = k;
         }
-        r.od = o->d ? o->d + i * o->stride : NULL;
-        r.of = o->f ? o->f + i * o->stride : NULL;
-        i += spl__run_eval(path, &r, ts + i, m - i);  /* at least t */
+        c = spl__run_eval(path, &r, ts + i, m - i);  /* at least t */
+        if (c > 1) jumped = 0;  /* a run: the t before it was no jump */
+        i += c;
         continue;
       }
     }

@@ -36,9 +36,7 @@ static size_t run_scalar (const spl__run *r, const double *ts, size_t i0,
   for (i = i0; i < m && ts[i] > lo && ts[i] < hi; i++) {
     const double u = spl__u_of(&r->g, ts[i] - lo);
     for (j = 0; j < r->d; j++) {
-      double v = spl__ucubic(r->C + j, r->d, r->order, u);
-      int k;
-      for (k = 0; k < r->order; k++) v /= r->g.h;
+      const double v = spl__tcubic(r->C + j, r->d, r->order, u, r->g.h);
       if (r->od != NULL) r->od[i * r->stride + j] = v;
       else r->of[i * r->stride + j] = (float)v;
     }

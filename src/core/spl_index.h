@@ -12,6 +12,7 @@
 #define SPL_INDEX_H
 
 #include "spl_block.h"
+#include "spl_segment.h"  /* ON_PATH */
 
 /* The index from the knots. spl_solve.c calls it whenever knots change
 ** (and spl_attach for a block from elsewhere); nothing else does. */
@@ -35,30 +36,36 @@ static inline size_t spl__bisect (const double *T, size_t lo, size_t hi,
   return lo;
 }
 
-/* spl__find_segment without the cursor: the bucket, then its segments. */
-static inline size_t spl__lookup (const spl_spline *s, double t) {
-  const double *T = SPL__KNOTS(s);
-  const size_t last = s->n - 2;  /* index of the last segment */
-  size_t k, lo = 0, hi = last;
-  if (s->nbuckets) {
-    const spl__u32 *idx = SPL__INDEX(s);
-    /* compare before converting: a span that overflows gives NaN here */
-    const double x = (t - T[0]) * s->bucket_scale;
-    const size_t b = x >= 0.0 && x < (double)s->nbuckets ? (size_t)x
-                   : x >= (double)s->nbuckets ? s->nbuckets - 1 : 0;
-    lo = idx[b];
-    hi = b + 1 < s->nbuckets ? idx[b + 1] : last;
-    /* rounding in b can miss by a bucket: then search everything */
-    if (T[lo] > t || (hi < last && t >= T[hi + 1])) { lo = 0; hi = last; }
-  }
+/* The bucket of t in an index of nb > 0 buckets from t0 at scale (nb over
+** the domain's span): the first below the domain or for NaN, the last
+** above it. */
+static inline size_t spl__bucket_at (double t, double t0, double scale,
+                                     size_t nb) {
+  /* compare before converting: a span that overflows gives NaN here; x is
+  ** below 2^32 then, which the conversion to 32 bits (one instruction)
+  ** holds exactly */
+  const double x = (t - t0) * scale;
+  return x >= 0.0 && x < (double)nb ? (size_t)(spl__u32)x
+         : x >= (double)nb ? nb - 1 : 0;
+}
+
+/* The bucket of t, s having an index. */
+static inline size_t spl__bucket (const spl_spline *s, double t) {
+  return spl__bucket_at(t, SPL__KNOTS(s)[0], s->bucket_scale, s->nbuckets);
+}
+
+/* The segment of t among lo..hi (T_lo <= t, and t < T_hi+1 unless hi is
+** the last segment): binary search, or for the usual 1 to 4 segments of a
+** bucket, k = lo plus the knots T_lo+1..T_hi at or below t, counted
+** without a branch to mispredict (the indices stay within the knots, and
+** a knot past hi does not count). */
+static ON_PATH size_t spl__search (const double *T, size_t last,
+                                   size_t lo, size_t hi, double t) {
   if (hi - lo >= 4) {
-    k = spl__bisect(T, lo, hi, t);
+    size_t k = spl__bisect(T, lo, hi, t);
     while (k < hi && T[k + 1] <= t) k++;
     return k;
   }
-  /* the usual bucket of 1 to 4 segments: k = lo plus the knots T_lo+1..
-  ** T_hi at or below t, counted without a branch to mispredict (the
-  ** indices stay within the knots, and a knot past hi does not count) */
   {
     const size_t k2 = lo + 2 <= last + 1 ? lo + 2 : lo;
     const size_t k3 = lo + 3 <= last + 1 ? lo + 3 : lo;
@@ -66,6 +73,25 @@ static inline size_t spl__lookup (const spl_spline *s, double t) {
               + ((size_t)(lo + 2 <= hi) & (size_t)(T[k2] <= t))
               + ((size_t)(lo + 3 <= hi) & (size_t)(T[k3] <= t));
   }
+}
+
+/* The segment of t inside the domain from its bucket b (s having an
+** index): the segments of the bucket, or all of them when rounding in b
+** missed by a bucket. */
+static ON_PATH size_t spl__lookup_in (const spl_spline *s, double t,
+                                      size_t b) {
+  const double *T = SPL__KNOTS(s);
+  const spl__u32 *idx = SPL__INDEX(s);
+  const size_t last = s->n - 2;  /* index of the last segment */
+  size_t lo = idx[b], hi = b + 1 < s->nbuckets ? idx[b + 1] : last;
+  if (T[lo] > t || (hi < last && t >= T[hi + 1])) lo = 0, hi = last;
+  return spl__search(T, last, lo, hi, t);
+}
+
+/* spl__find_segment without the cursor: the bucket, then its segments. */
+static inline size_t spl__lookup (const spl_spline *s, double t) {
+  if (s->nbuckets) return spl__lookup_in(s, t, spl__bucket(s, t));
+  return spl__search(SPL__KNOTS(s), s->n - 2, 0, s->n - 2, t);
 }
 
 #endif

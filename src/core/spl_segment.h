@@ -85,4 +85,35 @@ static inline double spl__ucubic (const double *c, size_t stride, int order,
 #define ON_PATH inline
 #endif
 
+/* The order-th derivative with respect to t: spl__ucubic divided by h once
+** per order, as every evaluator does (so every path gives the same bits). */
+static inline double spl__tcubic (const double *c, size_t stride, int order,
+                                  double u, double h) {
+  double v = spl__ucubic(c, stride, order, u);
+  int r;
+  for (r = 0; r < order; r++) v /= h;
+  return v;
+}
+
+/* Coordinates j0..j1-1 of the order-th derivative (0..3) of segment k at
+** tau = t - T_k into out[0..j1-j0-1]: each coordinate's coefficients, then
+** spl__tcubic. */
+static ON_PATH void spl__segment_deriv (const spl_spline *s, size_t k,
+                                        double tau, int order, size_t j0,
+                                        size_t j1, double *out) {
+  const size_t d = s->d;
+  const double *P = SPL__POINTS(s) + k * d;
+  const double *v0 = SPL__TOUT(s) + k * d, *v1 = SPL__TIN(s) + (k + 1) * d;
+  spl__span g;
+  double u;
+  size_t j;
+  spl__span_of(s, k, &g);
+  u = spl__u_of(&g, tau);
+  for (j = j0; j < j1; j++) {
+    double C[4];
+    spl__ucoeffs1(P[j], P[d + j], v0[j], v1[j], g.h, C, 1);
+    out[j - j0] = spl__tcubic(C, 1, order, u, g.h);
+  }
+}
+
 #endif
