@@ -72,7 +72,7 @@ CORE_OBJ = $(CORE_SRC:src/core/%.c=$(B)/obj/%.o)
 CORE_HDR = $(wildcard src/core/*.h)
 C_TESTS = rot scipy identities eval errors memory blend rules edit index numbers \
           threads big geometry attach semantics null energy length bvh frames \
-          tess paths smooth surface bezier ties sweep keys detmath simd
+          tess paths smooth surface bezier ties sweep keys detmath simd random
 C_TEST_BIN = $(C_TESTS:%=$(B)/test_%)
 
 .PHONY: all lib module test check env test-c test-lua test-rock demo run-demo \

@@ -80,4 +80,24 @@ static inline double seg_at (const spl_spline *s, size_t k, size_t j,
   }
 }
 
+/* Deterministic pseudo-random numbers in [0, 1) (a 64-bit LCG). */
+static inline double lcg_unit (unsigned long *x) {
+  *x = *x * 6364136223846793005UL + 1442695040888963407UL;
+  return (double)(*x >> 11) / 9007199254740992.0;
+}
+
+/* The segment of t by plain binary search over the n knots T (the
+** definition: T_k <= t < T_k+1, the last segment from T_n on), for
+** checking the fast lookups. */
+static inline size_t reference_segment (const double *T, size_t n,
+                                        double t) {
+  size_t lo = 0, hi = n - 1;
+  if (t >= T[n - 1]) return n - 2;
+  while (hi - lo > 1) {
+    const size_t mid = (lo + hi) / 2;
+    if (T[mid] <= t) lo = mid; else hi = mid;
+  }
+  return lo;
+}
+
 #endif

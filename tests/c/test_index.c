@@ -10,24 +10,6 @@
 
 #define N 3000
 
-static double rnd (unsigned long *x) {
-  *x = *x * 6364136223846793005UL + 1442695040888963407UL;
-  return (double)(*x >> 11) / 9007199254740992.0;
-}
-
-
-/* The segment of t by plain binary search (the definition). */
-static size_t reference_segment (const double *T, size_t n, double t) {
-  size_t lo = 0, hi = n - 1;
-  if (t >= T[n - 1]) return n - 2;
-  while (hi - lo > 1) {
-    const size_t mid = (lo + hi) / 2;
-    if (T[mid] <= t) lo = mid; else hi = mid;
-  }
-  return lo;
-}
-
-
 static int cmp (const void *a, const void *b) {
   const double x = *(const double *)a, y = *(const double *)b;
   return (x > y) - (x < y);
@@ -42,8 +24,9 @@ static void make_knots (double *T, size_t n, int kind, unsigned long *seed) {
   for (i = 1; i < n; i++) {
     double gap;
     switch (kind) {
-      case 0: gap = 0.01 + rnd(seed); break;
-      case 1: gap = (i == n / 2 || i == n - 1) ? 1e3 : 1e-9 * (1 + rnd(seed));
+      case 0: gap = 0.01 + lcg_unit(seed); break;
+      case 1: gap = (i == n / 2 || i == n - 1) ? 1e3
+                                               : 1e-9 * (1 + lcg_unit(seed));
               break;
       default: gap = T[i - 1] * 0.01; break;
     }
@@ -69,7 +52,7 @@ static void index_agrees_with_binary_search (void **state) {
     for (i = 0; i < N; i++) {  /* every knot, its neighbours, random t */
       ts[m++] = T[i];
       if (i > 0) ts[m++] = nextafter(T[i], -INFINITY);
-      ts[m++] = T[0] + (T[N - 1] - T[0]) * rnd(&seed);
+      ts[m++] = T[0] + (T[N - 1] - T[0]) * lcg_unit(&seed);
     }
     for (i = 0; i < m; i++) {
       size_t k;
@@ -137,7 +120,7 @@ static void index_follows_edits (void **state) {
   assert_int_equal(spl_insert(&s, 20, pt, 0.5 * (T[19] + T[20]), NULL, NULL),
                    SPL_OK);
   for (i = 0; i < 200; i++) {
-    const double t = T[0] + (T[39] - T[0]) * rnd(&seed);
+    const double t = T[0] + (T[39] - T[0]) * lcg_unit(&seed);
     assert_int_equal(spl_locate(s, t, &k, NULL, NULL, NULL), SPL_OK);
     assert_int_equal(k, reference_segment(spl_knots(s), 41, t));
   }
@@ -151,7 +134,7 @@ static void index_follows_edits (void **state) {
   for (i = 0; i < 200; i++) {
     double t1, t;
     spl_domain(s, NULL, &t1);
-    t = t1 * rnd(&seed);
+    t = t1 * lcg_unit(&seed);
     assert_int_equal(spl_locate(s, t, &k, NULL, NULL, NULL), SPL_OK);
     assert_int_equal(k, reference_segment(spl_knots(s), 40, t));
   }
