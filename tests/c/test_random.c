@@ -173,8 +173,8 @@ static void random_t_on_every_kind_of_knots (void **state) {
         int order;
         make_knots(T, n, kind, &seed);
         for (i = 0; i < n * d; i++)  /* (subnormal h: tangents of 1e10) */
-          y[i] = (sin(0.37 * (double)i) + lcg_unit(&seed)) * (kind == 5 ? 1e-300
-                                                                   : 1.0);
+          y[i] = (sin(0.37 * (double)i) + lcg_unit(&seed))
+                 * (kind == 5 ? 1e-300 : 1.0);
         o.param = SPL_PARAM_KNOTS;
         o.knots = T;
         o.extrapolate = kind % 2 ? SPL_EXTRAP_LINEAR : SPL_EXTRAP_CUBIC;
