@@ -354,8 +354,10 @@ static spl_code many_slow (const spl_spline *s, const double *ts, size_t i,
 ** inside a segment (the previous one's, the next, or one sought) starts a
 ** run of the t after it in the same segment, which the vector kernel of
 ** this CPU evaluates (spl_eval_simd.h; a sorted sweep is mostly runs);
-** the coefficients are computed once per segment. Anything else
-** (outside the domain, not finite, a knot, d > 8) goes the slow way. */
+** the coefficients are computed once per segment. A second search in a
+** row hands the t from there to the random-t kernel (spl_eval_random.h)
+** until they settle in a segment again. Anything else (outside the
+** domain, not finite, a knot, d > 8) goes the slow way. */
 static spl_code many (const spl_spline *s, const double *ts, size_t m,
                       int order, const sink *o, spl_cursor *cur,
                       spl_status *st) {

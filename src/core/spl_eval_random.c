@@ -4,7 +4,6 @@
 */
 #include "spl_eval_random.h"
 
-
 /* t between the stages, and between the second stage and the t evaluated:
 ** enough to cover a miss to the last-level cache at a few ns a t, few
 ** enough that what is fetched stays in the first-level cache until used */
@@ -41,24 +40,25 @@ static ON_PATH int ends (const double *T, size_t c, size_t *prev, double t) {
 }
 
 
-/* A spline that stays in the caches: each t looked up, no stages. */
-OFF_PATH static size_t cached (const spl_spline *s, const double *ts, size_t m,
-                      int order, double *od, float *of, size_t stride,
-                      size_t *k) {
+/* A spline that stays in the caches: each t looked up, no stages (out of
+** line: inlined, it costs the staged loop its registers). */
+OFF_PATH static size_t cached (const spl_spline *s, const double *ts,
+                               size_t m, int order, double *od, float *of,
+                               size_t stride, size_t *k) {
   const double *T = SPL__KNOTS(s);
   const double t0 = T[0], t1 = T[s->n - 1];
-  size_t i, prev = *k;
+  size_t i;
   for (i = 0; i < m && ts[i] > t0 && ts[i] < t1; i++) {
     const size_t c = spl__lookup(s, ts[i]);
-    if (ends(T, c, &prev, ts[i])) break;
+    if (ends(T, c, k, ts[i])) break;
     eval_at(s, c, ts[i], order, od, of, i * stride);
   }
-  *k = prev;
   return i;
 }
 
 
-/* The buckets of the t from i to i + 2 AHEAD are kept in a ring. */
+/* The buckets of the t from i to i + 2 AHEAD are kept in a ring, each
+** computed once for the three uses. */
 #define RING 32
 #define AT(i) ((i) & (RING - 1))
 
@@ -91,7 +91,8 @@ size_t spl__eval_random (const spl_spline *s, const double *ts, size_t m,
     if (i + AHEAD < m) spl__prefetch_segment(s, idx[ring[AT(i + AHEAD)]]);
     if (!(t > t0 && t < t1)) break;
     c = spl__lookup_in(s, t, ring[AT(i)]);
-    if (ends(T, c, k, t)) break;
+    if (ends(T, c, k, t)) break;  /* (*k, not a copy: GCC keeps the loop in
+                                  ** registers so, measured) */
     eval_at(s, c, t, order, od, of, i * stride);
   }
   return i;

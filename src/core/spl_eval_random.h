@@ -4,16 +4,18 @@
 ** Not installed.
 **
 ** A random t on a large spline waits on memory: its bucket of the index,
-** then its knots, then its segment's points and tangents, each a cache miss
-** in an array of megabytes. The kernel keeps two stages ahead of the t it
-** evaluates: the bucket of the t 2A ahead is fetched, and the knots, points
-** and tangents of the t A ahead (its bucket already in cache, so its first
-** segment known) are fetched, so that the misses of about 2A t are in
-** flight at once. Each t is then found (spl__lookup: the unique k with
-** T_k <= t < T_k+1, whatever the search) and evaluated with the run
-** kernels' scalar operations in their order (spl_eval_simd.c's run_scalar:
-** spl__ucoeffs1, spl__u_of, spl__ucubic, one division by h per order), so
-** its bits are theirs (docs/c.md, "Determinism").
+** then its knots, then its segment's points and tangents, three cache
+** misses one after another in arrays of megabytes. Where the spline
+** outgrows the first caches the kernel keeps two stages ahead of the t it
+** evaluates: the bucket of the t 16 ahead is fetched, and the knots,
+** points and tangents of the segment where the bucket of the t 8 ahead
+** starts (that bucket in cache by then), so that the misses of some 16 t
+** are in flight at once. Each t is then found (spl__lookup_in: the
+** unique k with T_k <= t < T_k+1, whatever the search) and evaluated by
+** spl__segment_deriv, the operations of the scalar code and of the run
+** kernels in their order, so its bits are theirs (docs/c.md,
+** "Determinism"). The spline gains nothing: the index is the one every
+** lookup reads.
 */
 #ifndef SPL_EVAL_RANDOM_H
 #define SPL_EVAL_RANDOM_H

@@ -347,6 +347,33 @@ static void eval_all (const data *open[3], const data *closed[3]) {
   }
 }
 
+/* Random t on splines that outgrow the caches, for which the batch's
+** random-t kernel fetches ahead (spl_eval_random.c): 4,000 points, 1-D
+** and 3-D, chord lengths, knots and t outside mixed in. */
+static void eval_big (void) {
+  enum { BIG = 4000 };
+  static double p[BIG * 3], ts[MAXM];
+  size_t d, i;
+  gen g;
+  g.x = 777;
+  for (d = 1; d <= 3; d += 2) {
+    hash h;
+    char name[32];
+    spl_spline *s = NULL;
+    spl_status st;
+    hash_init(&h);
+    for (i = 0; i < BIG * d; i++)
+      p[i] = 2.0 * next(&g) - 1.0
+             + (i % d == 0 ? 0.25 * (double)(i / d) : 0.0);
+    check(spl_fit(p, BIG, d, NULL, NULL, NULL, &s, &st), "fit", &st);
+    params_of(s, &g, ts, MAXM, 0);
+    eval_paths("random, big", s, ts, MAXM, &h);
+    spl_free(s);
+    sprintf(name, "eval_random_big_%dd", (int)d);
+    report(name, &h);
+  }
+}
+
 /* }====================================================== */
 
 
@@ -766,6 +793,7 @@ int main (void) {
   fit_rules(open, closed);
   fit_params(&o3);
   eval_all(open, closed);
+  eval_big();
   lua_paths();
   length_all(open, closed);
   closest_all(open, closed);
