@@ -23,7 +23,9 @@ function M.install(core, methods)
     pcall(ffi.cdef, [[
   typedef struct spline_keys_ffi_cursor {
     size_t seg;
-    double s, u, du, d2u;
+    int part;
+    double a, b, t0, dt, lo, hi, tm;
+    double guess[7];
   } spline_keys_ffi_cursor;
   typedef struct spline_keys_ffi_object {
     void *c;

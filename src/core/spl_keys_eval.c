@@ -19,10 +19,16 @@
 #define MAX_ITER 100
 #define CUBIC_ITER 8  /* then bisection alone */
 #define STEP_DONE 1e-6  /* a Chebyshev step this small leaves rounding */
-/* How far in s a cursor's anchor solve serves as the first guess: its
-** Taylor polynomial of degree 2 is then off by |u(3)| ANCHOR_REACH^3 / 6,
-** about 1e-7 for moderate weights, so that one step finishes. */
-#define ANCHOR_REACH 0.01
+/* A weighted segment is cut into PARTS parts of equal length in u; the
+** first guess of a solve is the inverse's Taylor polynomial of degree
+** GUESS_DEG about the middle of the part that holds s, off by about
+** |u^(7)| h^7 / 7! for the part's half-width h in s: one step finishes
+** nearly always (in make bench's sweep of weights 0.1 .. 0.9, all but 1
+** call in 30). Fewer, longer parts leave worse guesses (the inverse's
+** series converges slowly where x' changes fast); more cost more changes
+** of part in a sweep, each a reversion below. */
+#define PARTS 8
+#define GUESS_DEG 6
 
 
 spl_code spl__keys_check (const spl_keys *c, spl_status *st) {
@@ -49,17 +55,28 @@ static ON_PATH spl__xcubic xcubic_of (double a, double b) {
 
 
 /* One Chebyshev step at u towards x(u) = s: u - f/x' - x'' f^2 / (2 x'^3),
-** cubic like Halley's, with the reciprocal alone. Sets *f to x(u) - s and
-** *r to 1 / x'(u) (the one division of a step). */
+** cubic like Halley's, with the reciprocal alone, written so that few
+** products wait for the division. Sets *f to x(u) - s and *r to 1 / x'(u)
+** (the one division of a step). */
 static ON_PATH double chebyshev_step (const spl__xcubic *x, double u,
                                       double s, double *f, double *r) {
-  const double d1 = x->c1 + u * (2.0 * x->c2 + 3.0 * u * x->c3);
-  const double d2 = 2.0 * x->c2 + 6.0 * u * x->c3;
+  const double d1 = (x->c1 + u * (2.0 * x->c2)) + (u * u) * (3.0 * x->c3);
+  const double q = 0.5 * (2.0 * x->c2 + 6.0 * u * x->c3);  /* x'' / 2 */
   double newton;
   *f = u * (x->c1 + u * (x->c2 + u * x->c3)) - s;
   *r = 1.0 / d1;
   newton = *f * *r;
-  return -newton * (1.0 + 0.5 * newton * d2 * *r);
+  return -newton * (1.0 + newton * (q * *r));
+}
+
+
+/* The cubic through the inverse's ends with its end slopes 1 / x'(0) = 1
+** / (3a) and 1 / x'(1) = 1 / (3b), for s in (0, 1): inside (0, 1). */
+static double cold_guess (const spl__xcubic *x, double b, double s) {
+  const double m0 = 1.0 / x->c1 - 1.0, m1 = 1.0 / (3.0 * b) - 1.0;
+  const double r = 1.0 - s;
+  const double u = s + s * r * (r * m0 - s * m1);
+  return u > 0.0 && u < 1.0 ? u : s;
 }
 
 
@@ -72,14 +89,7 @@ double spl__keys_u_of (double a, double b, double s, double guess,
   if (duds != NULL) *duds = 0.0;
   if (!(s > 0.0)) return 0.0;
   if (!(s < 1.0)) return 1.0;
-  if (!(u > 0.0 && u < 1.0)) {
-    /* the cubic through the inverse's ends with its end slopes 1 / x'(0)
-    ** = 1 / (3a) and 1 / x'(1) = 1 / (3b) */
-    const double m0 = 1.0 / x.c1 - 1.0, m1 = 1.0 / (3.0 * b) - 1.0;
-    const double r = 1.0 - s;
-    u = s + s * r * (r * m0 - s * m1);
-    if (!(u > 0.0 && u < 1.0)) u = s;
-  }
+  if (!(u > 0.0 && u < 1.0)) u = cold_guess(&x, b, s);
   for (i = 0; i < MAX_ITER; i++) {
     double f, r;
     const double step = chebyshev_step(&x, u, s, &f, &r);
@@ -113,10 +123,7 @@ size_t spl__keys_find (const spl_keys *c, double t, spl_keys_cursor *cur) {
     const size_t k = cur->seg;
     if (k <= last && T[k] <= t) {
       if (t < T[k + 1]) return k;
-      if (k < last && t < T[k + 2]) {
-        cur->du = 0.0;  /* the solve it remembers is another segment's */
-        return cur->seg = k + 1;
-      }
+      if (k < last && t < T[k + 2]) return cur->seg = k + 1;
     }
   }
   if (t >= T[last + 1]) lo = last;
@@ -126,10 +133,7 @@ size_t spl__keys_find (const spl_keys *c, double t, spl_keys_cursor *cur) {
       if (T[mid] <= t) lo = mid;
       else hi = mid;
     }
-  if (cur != NULL && cur->seg != lo) {
-    cur->seg = lo;
-    cur->du = 0.0;
-  }
+  if (cur != NULL) cur->seg = lo;
   return lo;
 }
 
@@ -168,66 +172,206 @@ static double by_t (int order, double y1, double y2, double x1, double x2,
 }
 
 
-/* The Bezier parameter of a weighted segment k at s, from the cursor's
-** anchor: a solve in the same segment within ANCHOR_REACH of s, whose
-** Taylor polynomial of degree 2 for the inverse is the first guess. One
-** Chebyshev step from it, with no bracket, when that step is small enough
-** to have reached rounding (spl__keys_u_of's test); else that function's
-** loop from the guess, whose answer becomes the anchor. The anchor stays
-** put while it serves, so that consecutive calls do not wait for each
-** other's answers (each guess depends on the anchor alone). */
-static ON_PATH double u_at (const spl_keys *c, size_t k, double s,
-                            spl_keys_cursor *cur) {
-  const double a = SPL__KWOUT(c)[k], b = SPL__KWIN(c)[k + 1];
-  double du, u, ds, guess = -1.0;
-  if (cur == NULL) return spl__keys_u_of(a, b, s, -1.0, NULL);
-  ds = s - cur->s;
-  if (cur->du > 0.0) {
-    guess = cur->u + ds * (cur->du + 0.5 * ds * cur->d2u);
-    if (fabs(ds) <= ANCHOR_REACH && s > 0.0 && guess > 0.0 && guess < 1.0) {
-      const spl__xcubic x = xcubic_of(a, b);
-      double f, r;
-      const double step = chebyshev_step(&x, guess, s, &f, &r);
-      const double next = guess + step;
-      if (fabs(f) <= 4.0 * DBL_EPSILON * s) return guess;
-      if (r > 0.0 && fabs(step) <= STEP_DONE && next > 0.0 && next < 1.0)
-        return next;
-    }
-  }
-  u = spl__keys_u_of(a, b, s, guess, &du);
-  cur->s = s;
-  cur->u = u;
-  cur->du = du;  /* u'(s) = 1 / x'(u), u''(s) = -x''(u) u'(s)^3 */
-  cur->d2u = -(6.0 - 12.0 * a - 6.0 * b + 6.0 * u * (3.0 * a + 3.0 * b - 2.0))
-             * du * du * du;
-  return u;
+/* A solve's answer u0 + du: where the last step started, and that step
+** (0 when u0 is the answer). */
+typedef struct spl__at_u {
+  double u0, du;
+} spl__at_u;
+
+
+static ON_PATH double x_at (const spl__xcubic *x, double u) {
+  return u * (x->c1 + u * (x->c2 + u * x->c3));
 }
 
 
-/* A weighted segment k at t, order 0..2, into out[d]: out of line, so
-** that the Hermite segments' straight path saves no registers for it. */
-static OFF_PATH void weighted_at (const spl_keys *c, size_t k, double t,
-                                  int order, double *out,
-                                  spl_keys_cursor *cur) {
-  const size_t d = c->d;
-  const double *T = SPL__KT(c);
-  const double dt = T[k + 1] - T[k];
-  const double a = SPL__KWOUT(c)[k], b = SPL__KWIN(c)[k + 1];
-  const double u = u_at(c, k, (t - T[k]) / dt, cur);
-  const double c1 = 3.0 * a, c2 = 3.0 - 6.0 * a - 3.0 * b;
-  const double c3 = 3.0 * a + 3.0 * b - 2.0;
+/* The part of segment (a, b: x; t0, dt) that holds s in (0, 1), found
+** from part j (any; -1: none) by walking, into the cursor with its first
+** guess: the inverse's Taylor polynomial of degree GUESS_DEG about the
+** part's middle u0, s0 = x(u0). With x(u0 + e) = s0 + X1 e + X2 e^2 + X3
+** e^3 (exactly: x is a cubic), its coefficients are series reversion's
+** (Abramowitz and Stegun 3.6.25, with X4.. = 0), in powers of t - tm, tm
+** = t0 + s0 dt, so that a call neither divides by dt nor waits for t_k
+** before it. All a function of a, b, t0, dt and the part alone: the same
+** whichever call makes it. */
+static OFF_PATH void part_of (spl_keys_cursor *cur, const spl__xcubic *x,
+                              double a, double b, double t0, double dt,
+                              double s, int j) {
+  double lo, hi;
+  if (j < 0 || j >= PARTS) j = (int)(cold_guess(x, b, s) * PARTS);
+  if (j >= PARTS) j = PARTS - 1;
+  lo = j == 0 ? 0.0 : x_at(x, (double)j / PARTS);
+  hi = j == PARTS - 1 ? 1.0 : x_at(x, (double)(j + 1) / PARTS);
+  while (s < lo) {  /* x is increasing: the walks end */
+    hi = lo;
+    lo = --j == 0 ? 0.0 : x_at(x, (double)j / PARTS);
+  }
+  while (s >= hi) {
+    lo = hi;
+    hi = ++j == PARTS - 1 ? 1.0 : x_at(x, (double)(j + 1) / PARTS);
+  }
+  {
+    const double u0 = (j + 0.5) / PARTS;
+    const double X1 = x->c1 + u0 * (2.0 * x->c2 + 3.0 * u0 * x->c3);
+    const double X2 = x->c2 + 3.0 * u0 * x->c3, X3 = x->c3;
+    const double r = 1.0 / X1, idt = 1.0 / dt;
+    const double q = r * idt, q2 = q * q, q4 = q2 * q2;  /* per unit of t */
+    const double r2 = r * r, X22 = X2 * X2;
+    double *g = cur->guess;
+    g[0] = u0;
+    g[1] = q;
+    g[2] = -X2 * (r * q2);
+    g[3] = (2.0 * X22 - X1 * X3) * (r2 * (q2 * q));
+    g[4] = 5.0 * X2 * (X1 * X3 - X22) * ((r2 * r) * q4);
+    g[5] = (3.0 * X1 * X1 * X3 * X3 + 14.0 * X22 * X22
+            - 21.0 * X1 * X22 * X3) * ((r2 * r2) * (q4 * q));
+    g[6] = 14.0 * X2 * (6.0 * X1 * X22 * X3 - 2.0 * X1 * X1 * X3 * X3
+                        - 3.0 * X22 * X22) * ((r2 * r2 * r) * (q4 * q2));
+    cur->tm = t0 + x_at(x, u0) * dt;
+  }
+  cur->part = j;
+  cur->a = a;
+  cur->b = b;
+  cur->t0 = t0;
+  cur->dt = dt;
+  cur->lo = lo;
+  cur->hi = hi;
+}
+
+
+/* The Bezier parameter at s = (t - t_k) / dt, from the first guess g (in
+** powers of e = t - tm) of the part that holds s: one Chebyshev step with
+** no bracket, when that step is small enough to have reached rounding
+** (spl__keys_u_of's test), else a second from there. 1 and the answer in
+** at (the step apart: the value's Taylor polynomial in it is shorter to
+** wait for than u); else 0 and in at->u0 where spl__keys_u_of is to start.
+** The guess waits for t alone, not for the division by dt, and depends on
+** no earlier call's answer, so that consecutive calls overlap. */
+static ON_PATH int part_steps (const spl__xcubic *x, const double *g,
+                               double e, double s, spl__at_u *at) {
+  const double e2 = e * e;  /* Estrin's grouping: few products wait */
+  double guess = ((g[0] + e * g[1]) + e2 * (g[2] + e * g[3]))
+                 + (e2 * e2) * ((g[4] + e * g[5]) + e2 * g[6]);
+  int i;
+  for (i = 0; i < 2; i++) {
+    double f, r;
+    const double step = chebyshev_step(x, guess, s, &f, &r);
+    const double next = guess + step;
+    if (!(r > 0.0 && next > 0.0 && next < 1.0)) break;
+    if (fabs(step) <= STEP_DONE) {
+      at->u0 = guess;
+      at->du = step;
+      return 1;
+    }
+    guess = next;  /* the guess was off by more: a second step */
+  }
+  at->u0 = guess;
+  return 0;
+}
+
+
+/* The value of the power form p at u0 + du, |du| <= STEP_DONE: its
+** Taylor polynomial about u0, of which only the last two products wait
+** for du (the cubic term is below rounding). */
+static ON_PATH double value_at (const double p[4], const spl__at_u *at) {
+  const double u0 = at->u0, du = at->du;
+  const double y0 = (p[0] + u0 * p[1]) + (u0 * u0) * (p[2] + u0 * p[3]);
+  const double y1 = p[1] + u0 * (2.0 * p[2] + 3.0 * u0 * p[3]);
+  const double y2 = p[2] + 3.0 * u0 * p[3];  /* y'' / 2 */
+  return y0 + du * (y1 + du * y2);
+}
+
+
+/* Weighted segment k (x, dt) at at, order 0..2, into out[d]. */
+static ON_PATH void weighted_out (const spl_keys *c, size_t k,
+                                  const spl__xcubic *x, double dt,
+                                  int order, const spl__at_u *at,
+                                  double *out) {
+  const double u = at->u0 + at->du;
   size_t j;
-  for (j = 0; j < d; j++) {
+  for (j = 0; j < c->d; j++) {
     double y[4], p[4];
     bezier_of(c, k, j, dt, y);
     power_of(y, p);
-    if (order == 0) out[j] = p[0] + u * (p[1] + u * (p[2] + u * p[3]));
+    if (order == 0) out[j] = value_at(p, at);
     else
       out[j] = by_t(order, p[1] + u * (2.0 * p[2] + 3.0 * u * p[3]),
                     2.0 * p[2] + 6.0 * u * p[3],
-                    c1 + u * (2.0 * c2 + 3.0 * u * c3),
-                    2.0 * c2 + 6.0 * u * c3, dt);
+                    x->c1 + u * (2.0 * x->c2 + 3.0 * u * x->c3),
+                    2.0 * x->c2 + 6.0 * u * x->c3, dt);
   }
+}
+
+
+/* A weighted segment k at t, order 0..2, into out[d], when the cursor
+** holds the part of t and a step or two finish: 1; else 0 and out
+** untouched. It calls nothing, so that it saves no registers: the call a
+** sweep makes nearly every time. */
+static ON_PATH int weighted_fast (const spl_keys *c, size_t k, double t,
+                                   int order, double *out,
+                                   const spl_keys_cursor *cur) {
+  const double *T = SPL__KT(c);
+  const double dt = T[k + 1] - T[k], s = (t - T[k]) / dt;
+  const double a = SPL__KWOUT(c)[k], b = SPL__KWIN(c)[k + 1];
+  const spl__xcubic x = xcubic_of(a, b);
+  spl__at_u at;
+  if (!(cur->a == a && cur->b == b && cur->t0 == T[k] && cur->dt == dt
+        && cur->lo <= s && s < cur->hi && s > 0.0)
+      || !part_steps(&x, cur->guess, t - cur->tm, s, &at))
+    return 0;
+  weighted_out(c, k, &x, dt, order, &at, out);
+  return 1;
+}
+
+
+/* A weighted segment k at t, order 0..2, into out[d]: the part of s found
+** (into the cursor, or one of our own), the steps from its guess, and
+** spl__keys_u_of's loop where they do not finish. Each is a function of
+** the segment and t alone, and weighted_fast's are the same: the same
+** bits whatever the cursor held. */
+static OFF_PATH void weighted_at (const spl_keys *c, size_t k, double t,
+                                  int order, double *out,
+                                  spl_keys_cursor *cur) {
+  static const spl_keys_cursor none = SPL_KEYS_CURSOR_INIT;
+  const double *T = SPL__KT(c);
+  const double dt = T[k + 1] - T[k], s = (t - T[k]) / dt;
+  const double a = SPL__KWOUT(c)[k], b = SPL__KWIN(c)[k + 1];
+  const spl__xcubic x = xcubic_of(a, b);
+  spl_keys_cursor own;
+  spl__at_u at;
+  at.u0 = s > 0.0 ? 1.0 : 0.0;
+  at.du = 0.0;
+  if (s > 0.0 && s < 1.0) {
+    if (cur == NULL) {
+      own = none;
+      cur = &own;
+    }
+    if (!(cur->a == a && cur->b == b && cur->t0 == T[k] && cur->dt == dt))
+      part_of(cur, &x, a, b, T[k], dt, s, -1);
+    else if (!(cur->lo <= s && s < cur->hi))
+      part_of(cur, &x, a, b, T[k], dt, s, cur->part);
+    if (!part_steps(&x, cur->guess, t - cur->tm, s, &at)) {
+      at.u0 = spl__keys_u_of(a, b, s, at.u0, NULL);
+      at.du = 0.0;
+    }
+  }
+  weighted_out(c, k, &x, dt, order, &at, out);
+}
+
+
+/* A weighted segment k at t, order 0..2, into out[d]. */
+static ON_PATH void weighted (const spl_keys *c, size_t k, double t,
+                              int order, double *out, spl_keys_cursor *cur) {
+  if (cur == NULL || !weighted_fast(c, k, t, order, out, cur))
+    weighted_at(c, k, t, order, out, cur);
+}
+
+
+/* The same out of line, so that the Hermite segments' straight path saves
+** no registers for it. */
+static OFF_PATH void weighted_call (const spl_keys *c, size_t k, double t,
+                                    int order, double *out,
+                                    spl_keys_cursor *cur) {
+  weighted(c, k, t, order, out, cur);
 }
 
 
@@ -255,7 +399,7 @@ static ON_PATH void segment_at (const spl_keys *c, size_t k, double t,
   }
   else if (kind == SPL__SEG_CONSTANT)
     for (j = 0; j < d; j++) out[j] = order == 0 ? V[k * d + j] : 0.0;
-  else weighted_at(c, k, t, order, out, cur);
+  else weighted_call(c, k, t, order, out, cur);
 }
 
 
@@ -365,6 +509,21 @@ static OFF_PATH spl_code eval_checked (const spl_keys *c, double t,
 }
 
 
+/* spl_keys_eval's common call in a segment that is not Hermite's, a
+** value in the cursor's segment: with spl_keys_eval's arguments, so that
+** it reaches it by a jump and its Hermite segments' straight path saves
+** no registers for this one. */
+static OFF_PATH spl_code eval_other (const spl_keys *c, double t, int order,
+                                     double *out, spl_keys_cursor *cur,
+                                     spl_status *st) {
+  (void)st;
+  if (SPL__KKIND(c)[cur->seg] == SPL__SEG_WEIGHTED)
+    weighted(c, cur->seg, t, order, out, cur);
+  else segment_at(c, cur->seg, t, order, out, cur);
+  return SPL_OK;
+}
+
+
 spl_code spl_keys_eval (const spl_keys *c, double t, int order, double *out,
                         spl_keys_cursor *cur, spl_status *st) {
   /* the common call, a value in the cursor's segment, straight through */
@@ -372,6 +531,8 @@ spl_code spl_keys_eval (const spl_keys *c, double t, int order, double *out,
       && out != NULL && cur != NULL && cur->seg + 1 < c->n) {
     const double *T = SPL__KT(c);
     if (T[cur->seg] <= t && t < T[cur->seg + 1]) {
+      if (SPL__KKIND(c)[cur->seg] != SPL__SEG_HERMITE)
+        return eval_other(c, t, order, out, cur, st);  /* a jump */
       segment_at(c, cur->seg, t, 0, out, cur);
       return SPL_OK;
     }

@@ -1353,18 +1353,25 @@ SPL_API void spl_keys_domain (const spl_keys *c, double *t_first,
                               double *t_last);
 
 /* A caller-owned hint, as spl_cursor is a spline's: the segment of the
-** last lookup and, in a weighted segment, its solve of x(u) = t, from
-** which the next solve in the segment starts (the answers are the same to
-** rounding; the work is less when t moved little). A zeroed or stale
-** cursor is always safe. One cursor per thread. */
+** last lookup and, in a weighted segment, the part of it (a sixteenth of
+** its Bezier parameter) that held the last solve of x(u) = t, with the
+** part's first guess for the next solve there. The guess is a function of
+** the segment's weights and duration and the part alone, which the cursor
+** keeps to recognise it: the answers are the same bits with any cursor or
+** none; the work is less when t moved little. A zeroed or stale cursor is
+** always safe. One cursor per thread. */
 typedef struct spl_keys_cursor {
   size_t seg;
-  double s, u;   /* the anchor solve: x(u) = s in the segment's units */
-  double du;     /* du/ds there; 0: none */
-  double d2u;    /* d2u/ds2 there */
+  int part;            /* 0..7 */
+  double a, b, t0, dt; /* the weights and times it is a part of; 0: none */
+  double lo, hi;       /* its range of s = (t - t0) / dt */
+  double tm;           /* its middle's time */
+  double guess[7];     /* u near guess[0] + e (guess[1] + e (...)), e =
+                       ** t - tm */
 } spl_keys_cursor;
 
-#define SPL_KEYS_CURSOR_INIT {0, 0.0, 0.0, 0.0, 0.0}
+#define SPL_KEYS_CURSOR_INIT {0, 0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, \
+                              {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0}}
 
 /* The order-th derivative with respect to t (0 the value, 1 dv/dt, 2) at
 ** t into out[d]. At a key the leaving side's, at the last key the

@@ -295,6 +295,59 @@ static void weighted_against_bisection (void **state) {
   spl_keys_free(c);
 }
 
+/* The cursor changes the work, never the answer: the same bits as
+** without one, whatever it holds -- a forward sweep in small steps (its
+** part changing), a backward one, jumps, a cursor another curve left (one
+** with the same first keys: the part it holds may be of equal weights and
+** times), weights from 0.02 to 1 -- and the cold solve's values to
+** rounding, which weighted_against_bisection checks. */
+static void cursor_matches_cold_solves (void **state) {
+  enum { NK = 40, NT = 6000 };
+  double t[NK], v[NK], wi[NK], wo[NK];
+  unsigned long seed = 7;
+  spl_keys_def def;
+  spl_keys *c, *other;
+  spl_keys_cursor cur = SPL_KEYS_CURSOR_INIT;
+  int i, order, pass;
+  (void)state;
+  for (i = 0; i < NK; i++) {
+    seed = seed * 6364136223846793005UL + 1442695040888963407UL;
+    t[i] = i == 0 ? 0.0 : t[i - 1] + 0.05 + (double)(seed >> 40) / 16777216.0;
+    v[i] = (double)((seed >> 20) & 1023) / 100.0;
+    wi[i] = 0.02 + 0.98 * (double)((seed >> 30) & 1023) / 1023.0;
+    wo[i] = i % 7 == 3 ? 1.0 : 0.02 + 0.98 * (double)((seed >> 10) & 1023) / 1023.0;
+  }
+  def = def1(NK, t, v);
+  def.in_weight = wi;
+  def.out_weight = wo;
+  c = build(&def);
+  def.n = 5;
+  other = build(&def);
+  for (pass = 0; pass < 4; pass++)
+    for (i = 0; i < NT; i++) {
+      const double f = pass == 0 ? (double)i / NT : pass == 1
+                       ? 1.0 - (double)i / NT : pass == 2
+                       ? (double)((i * 2654435761u) % NT) / NT
+                       : (double)(i / 2) / NT;
+      const double x = t[NK - 1] * f;
+      double got[4], want;
+      if (pass == 3 && i % 2 == 1) {  /* a cursor another curve left */
+        double ignored;
+        spl_keys_eval(other, t[4] * f, 0, &ignored, &cur, NULL);
+      }
+      for (order = 0; order <= 2; order++) {
+        assert_int_equal(spl_keys_eval(c, x, order, got, &cur, NULL), SPL_OK);
+        assert_int_equal(spl_keys_eval(c, x, order, &want, NULL, NULL),
+                         SPL_OK);
+        if (memcmp(got, &want, sizeof want) != 0)
+          fail_msg("order %d at %.17g: %.17g with the cursor, %.17g "
+                   "without", order, x, got[0], want);
+      }
+    }
+  spl_keys_free(c);
+  spl_keys_free(other);
+}
+
 static void insert_at_keeps_the_curve (void **state) {
   static const double t[] = {0, 2, 3, 7, 8};
   static const double v[] = {0, 4, -1, 2, 2};
@@ -488,8 +541,10 @@ static void batch_equals_scalar (void **state) {
   c = build(&def);
   for (i = 0; i < 300; i++) ts[i] = -8 + 0.07 * i;
   assert_int_equal(spl_keys_eval_many(c, ts, 300, 0, out, &cur, NULL), SPL_OK);
-  for (i = 0; i < 300; i++)  /* warm-started solves: the same to rounding */
-    assert_near(out[i], at(c, ts[i], 0), 1e-14);
+  for (i = 0; i < 300; i++) {  /* the cursor's guesses: the same bits */
+    const double want = at(c, ts[i], 0);
+    assert_memory_equal(&out[i], &want, sizeof want);
+  }
   ts[7] = NAN;
   {
     spl_status st;
@@ -661,6 +716,7 @@ int main (void) {
     cmocka_unit_test(clamped_stays_in_range),
     cmocka_unit_test(default_weights_are_hermite),
     cmocka_unit_test(weighted_against_bisection),
+    cmocka_unit_test(cursor_matches_cold_solves),
     cmocka_unit_test(insert_at_keeps_the_curve),
     cmocka_unit_test(insert_at_refuses_weights_above_1),
     cmocka_unit_test(every_extrapolation),
