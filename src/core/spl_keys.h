@@ -72,15 +72,14 @@ spl_code spl__keys_check (const spl_keys *c, spl_status *st);
 ** slopes, inside a bracket that each step narrows; bisection where a step
 ** would leave it, and after 8 steps (x' near 0); to rounding: until
 ** |x(u) - s| <= 4 eps s, or a step is below 1e-6 (its error cubes).
-** guess, when inside (0, 1), is the first guess (a cursor's warm start).
-** duds (may be NULL) gets 1 / x' at the last step, or 0. */
-double spl__keys_u_of (double a, double b, double s, double guess,
-                       double *duds);
+** guess, when inside (0, 1), is the first guess (where evaluation's steps
+** from a better one left off). */
+double spl__keys_u_of (double a, double b, double s, double guess);
 
 /* The segment k with t_k <= t < t_{k+1} for t in [t_1, t_n) (n-2 for t =
 ** t_n), from the cursor's segment or its next when they hold t, else by
-** binary search; the cursor (may be NULL) is updated, and forgets its
-** solve when the segment changes. */
+** binary search; the cursor (may be NULL) is updated (the first guess it
+** keeps names its segment by weights and times: it needs no forgetting). */
 size_t spl__keys_find (const spl_keys *c, double t, spl_keys_cursor *cur);
 
 #endif

@@ -6,7 +6,10 @@
 ** A segment with both weights 1/3 has x(u) linear: it is the Hermite
 ** segment with its two slopes, evaluated as spl_eval evaluates one (the
 ** u-form of spl_segment.h), with no solve. Any other segment solves x(u) =
-** t (spl__keys_u_of) and evaluates the Bezier's value in power form.
+** t from a first guess that depends on the segment and t alone (a series
+** about the middle of the eighth of the segment that holds t, which a
+** cursor keeps: part_of), with spl__keys_u_of's bracketed loop behind it,
+** and evaluates the Bezier's value in power form.
 */
 #include <float.h>
 #include <math.h>
@@ -80,20 +83,17 @@ static double cold_guess (const spl__xcubic *x, double b, double s) {
 }
 
 
-double spl__keys_u_of (double a, double b, double s, double guess,
-                       double *duds) {
+double spl__keys_u_of (double a, double b, double s, double guess) {
   const spl__xcubic x = xcubic_of(a, b);
   const double tol = 4.0 * DBL_EPSILON * s;  /* x's own rounding, at u ~ s */
   double lo = 0.0, hi = 1.0, u = guess;
   int i;
-  if (duds != NULL) *duds = 0.0;
   if (!(s > 0.0)) return 0.0;
   if (!(s < 1.0)) return 1.0;
   if (!(u > 0.0 && u < 1.0)) u = cold_guess(&x, b, s);
   for (i = 0; i < MAX_ITER; i++) {
     double f, r;
     const double step = chebyshev_step(&x, u, s, &f, &r);
-    if (duds != NULL) *duds = r > 0.0 ? r : 0.0;
     if (fabs(f) <= tol) return u;  /* x(u) = s to rounding */
     if (f < 0.0) lo = u;
     else hi = u;
@@ -304,8 +304,8 @@ static ON_PATH void weighted_out (const spl_keys *c, size_t k,
 
 /* A weighted segment k at t, order 0..2, into out[d], when the cursor
 ** holds the part of t and a step or two finish: 1; else 0 and out
-** untouched. It calls nothing, so that it saves no registers: the call a
-** sweep makes nearly every time. */
+** untouched. It calls nothing (the call a sweep makes nearly every time
+** needs no registers saved for one). */
 static ON_PATH int weighted_fast (const spl_keys *c, size_t k, double t,
                                    int order, double *out,
                                    const spl_keys_cursor *cur) {
@@ -350,7 +350,7 @@ static OFF_PATH void weighted_at (const spl_keys *c, size_t k, double t,
     else if (!(cur->lo <= s && s < cur->hi))
       part_of(cur, &x, a, b, T[k], dt, s, cur->part);
     if (!part_steps(&x, cur->guess, t - cur->tm, s, &at)) {
-      at.u0 = spl__keys_u_of(a, b, s, at.u0, NULL);
+      at.u0 = spl__keys_u_of(a, b, s, at.u0);
       at.du = 0.0;
     }
   }
@@ -608,10 +608,8 @@ static void range_inside (const spl_keys *c, double a, double b, double j,
     ua = (ta - T[k]) / dt;
     ub = (tb - T[k]) / dt;
     if (SPL__KKIND(c)[k] == SPL__SEG_WEIGHTED) {
-      ua = spl__keys_u_of(SPL__KWOUT(c)[k], SPL__KWIN(c)[k + 1], ua, -1.0,
-                           NULL);
-      ub = spl__keys_u_of(SPL__KWOUT(c)[k], SPL__KWIN(c)[k + 1], ub, -1.0,
-                           NULL);
+      ua = spl__keys_u_of(SPL__KWOUT(c)[k], SPL__KWIN(c)[k + 1], ua, -1.0);
+      ub = spl__keys_u_of(SPL__KWOUT(c)[k], SPL__KWIN(c)[k + 1], ub, -1.0);
     }
     for (i = 0; i < d; i++) {
       double y[4], p[4], dp[3], roots[2];

@@ -157,7 +157,7 @@ spl_code spl_keys_insert_at_into (const spl_keys *src, double t, void *mem,
     const double dt = T[k + 1] - T[k];
     const double s = (t - T[k]) / dt;
     const int hermite = a == SPL__KEYS_THIRD && b == SPL__KEYS_THIRD;
-    const double u = hermite ? s : spl__keys_u_of(a, b, s, -1.0, NULL);
+    const double u = hermite ? s : spl__keys_u_of(a, b, s, -1.0);
     SPL__KMOUT(c)[k + 1] = SPL_KEY_FREE;
     if (!hermite) {  /* the halves' weights; a Hermite segment's stay 1/3 */
       const spl__halves h = split_x(a, b, u, (t - T[k]) / dt,

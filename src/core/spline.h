@@ -1353,10 +1353,10 @@ SPL_API void spl_keys_domain (const spl_keys *c, double *t_first,
                               double *t_last);
 
 /* A caller-owned hint, as spl_cursor is a spline's: the segment of the
-** last lookup and, in a weighted segment, the part of it (a sixteenth of
+** last lookup and, in a weighted segment, the part of it (an eighth of
 ** its Bezier parameter) that held the last solve of x(u) = t, with the
 ** part's first guess for the next solve there. The guess is a function of
-** the segment's weights and duration and the part alone, which the cursor
+** the segment's weights and times and the part alone, which the cursor
 ** keeps to recognise it: the answers are the same bits with any cursor or
 ** none; the work is less when t moved little. A zeroed or stale cursor is
 ** always safe. One cursor per thread. */
