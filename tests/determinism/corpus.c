@@ -14,6 +14,7 @@
 ** batch, float batch), the corpus checks it here and exits 1 otherwise.
 */
 #include <inttypes.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -748,6 +749,134 @@ static void more_geometry (const data *open[3], const data *closed[3]) {
   report("edits", &hed);
 }
 
+/*
+** {======================================================
+** Keyframe curves
+** =======================================================
+*/
+
+/* A curve of n keys (d coordinates) at uneven times, every mode on some
+** side, weights 0.05 .. 1 (1/3, a Hermite segment, on every fifth key), a
+** few free slopes, pre and post as given. */
+static spl_keys *keyed_curve (size_t n, size_t d, uint64_t seed,
+                              spl_key_extrap pre, spl_key_extrap post) {
+  static double t[MAXN], v[MAXN * 3], ms[MAXN * 3], mso[MAXN * 3];
+  static double wi[MAXN], wo[MAXN];
+  static int mi[MAXN], mo[MAXN];
+  gen g;
+  spl_keys_def def;
+  spl_keys *c;
+  spl_status st;
+  size_t k, j;
+  g.x = seed;
+  for (k = 0; k < n; k++) {
+    t[k] = k == 0 ? 0.0 : t[k - 1] + 0.25 + next(&g);
+    wi[k] = k % 5 == 0 ? 1.0 / 3.0 : 0.05 + 0.95 * next(&g);
+    wo[k] = k % 5 == 0 ? 1.0 / 3.0 : 0.05 + 0.95 * next(&g);
+    mi[k] = (int)(k % 5);  /* auto, clamped, linear, flat, free */
+    mo[k] = k % 7 == 6 ? SPL_KEY_CONSTANT : (int)((k + 2) % 5);
+    for (j = 0; j < d; j++) {
+      v[k * d + j] = 4.0 * next(&g) - 2.0;
+      ms[k * d + j] = 2.0 * next(&g) - 1.0;
+      mso[k * d + j] = mo[k] == SPL_KEY_CONSTANT ? NAN : ms[k * d + j];
+    }
+  }
+  memset(&def, 0, sizeof def);
+  def.n = n, def.d = d, def.t = t, def.v = v;
+  def.in_mode = mi, def.out_mode = mo;
+  def.in_slope = ms, def.out_slope = mso;  /* none on a constant side */
+  def.in_weight = wi, def.out_weight = wo;
+  def.pre = pre, def.post = post;
+  check(spl_keys_new(&def, NULL, NULL, &c, &st), "keys", &st);
+  return c;
+}
+
+/* Every path to a keyframe curve's values: the scalar call without a
+** cursor (the reference), with one along a sweep and at shuffled times,
+** the batch with and without one. The cursor keeps the part of a
+** weighted segment a solve starts from, which must not change a bit. */
+static void keys_all (void) {
+  static const spl_key_extrap ends[3][2] = {
+    {SPL_KEYS_CONSTANT, SPL_KEYS_LINEAR}, {SPL_KEYS_PINGPONG,
+    SPL_KEYS_CYCLE_OFFSET}, {SPL_KEYS_CYCLE, SPL_KEYS_CYCLE}};
+  static double ts[MAXM], ref[MAXM * 3], out[MAXM * 3], got[3];
+  hash hb, hv, hr, hins;
+  size_t c, i;
+  hash_init(&hb), hash_init(&hv), hash_init(&hr), hash_init(&hins);
+  for (c = 0; c < 3; c++) {
+    const size_t d = c + 1, n = 24 + 4 * c, m = MAXM;
+    spl_keys *k = keyed_curve(n, d, 11 + c, ends[c][0], ends[c][1]);
+    spl_keys_def def;
+    spl_keys_cursor cur = SPL_KEYS_CURSOR_INIT;
+    spl_status st;
+    hash scalar, cursor, batch, batch_cur;
+    double t0, t1, lo[3], hi[3];
+    int order;
+    void *mem;
+    spl_keys *split;
+    spl_keys_domain(k, &t0, &t1);
+    spl_keys_def_of(k, &def);
+    hash_doubles(&hb, def.in_slope, n * d);
+    hash_doubles(&hb, def.out_slope, n * d);
+    for (i = 0; i < m; i++)  /* a sweep beyond both ends */
+      ts[i] = t0 - 0.3 * (t1 - t0) + 1.6 * (t1 - t0) * (double)i / (m - 1);
+    for (order = 0; order <= 2; order++) {
+      hash_init(&scalar), hash_init(&cursor);
+      hash_init(&batch), hash_init(&batch_cur);
+      for (i = 0; i < m; i++) {
+        check(spl_keys_eval(k, ts[i], order, ref + i * d, NULL, &st),
+              "keys eval", &st);
+        hash_doubles(&scalar, ref + i * d, d);
+        check(spl_keys_eval(k, ts[i], order, got, &cur, &st), "keys eval",
+              &st);
+        hash_doubles(&cursor, got, d);
+      }
+      for (i = 0; i < m; i++) {  /* the same times in a shuffled order */
+        const size_t at = (i * 193u) % m;
+        check(spl_keys_eval(k, ts[at], order, got, &cur, &st), "keys eval",
+              &st);
+        if (memcmp(got, ref + at * d, d * sizeof(double)) != 0) {
+          fprintf(stderr, "corpus: keys eval at shuffled times differ\n");
+          failures++;
+          break;
+        }
+      }
+      check(spl_keys_eval_many(k, ts, m, order, out, NULL, &st), "keys many",
+            &st);
+      hash_doubles(&batch, out, m * d);
+      check(spl_keys_eval_many(k, ts, m, order, out, &cur, &st), "keys many",
+            &st);
+      hash_doubles(&batch_cur, out, m * d);
+      same(&scalar, &cursor, "keys eval with a cursor and without");
+      same(&scalar, &batch, "keys eval_many and keys eval");
+      same(&scalar, &batch_cur, "keys eval_many with a cursor and keys eval");
+      hash_doubles(&hv, ref, m * d);
+    }
+    for (i = 0; i < 8; i++) {
+      const double a = t0 + (t1 - t0) * (0.15 * (double)i - 0.3);
+      check(spl_keys_range(k, a, a + 0.4 * (t1 - t0), lo, hi, &st),
+            "keys range", &st);
+      hash_doubles(&hr, lo, d), hash_doubles(&hr, hi, d);
+    }
+    mem = malloc(spl_keys_size(n + 1, d));
+    check(spl_keys_insert_at_into(k, t0 + 0.37 * (t1 - t0), mem,
+                                  spl_keys_size(n + 1, d), &split, &st),
+          "keys insert_at", &st);
+    spl_keys_def_of(split, &def);
+    hash_doubles(&hins, def.t, n + 1), hash_doubles(&hins, def.v, (n + 1) * d);
+    hash_doubles(&hins, def.in_slope, (n + 1) * d);
+    hash_doubles(&hins, def.out_slope, (n + 1) * d);
+    hash_doubles(&hins, def.in_weight, n + 1);
+    hash_doubles(&hins, def.out_weight, n + 1);
+    free(mem);
+    spl_keys_free(k);
+  }
+  report("keys_build", &hb);
+  report("keys_eval", &hv);
+  report("keys_range", &hr);
+  report("keys_insert_at", &hins);
+}
+
 /* }====================================================== */
 
 
@@ -777,5 +906,6 @@ int main (void) {
   sample_flatten(open, closed);
   smooth_all(open, closed);
   more_geometry(open, closed);
+  keys_all();
   return failures ? 1 : 0;
 }

@@ -196,6 +196,34 @@ describe("spline.keys evaluation", function()
     near({ c(0.5) }, { c:eval(0.5) }, 0)
   end)
 
+  it("gives the same bits in any order of calls (the cursor is a hint)",
+     function()
+    local rand = generator(17)
+    local list = {}
+    for i = 1, 30 do
+      list[i] = { (i - 1) * 0.7 + 0.5 * rand(), 4 * rand(),
+                  in_weight = 0.02 + 0.98 * rand(),
+                  out_weight = 0.02 + 0.98 * rand() }
+    end
+    local c = spline.keys(list, { pre = "pingpong", post = "cycle" })
+    local ts, n = {}, 3000
+    for i = 1, n do ts[i] = -3 + 27 * (i - 1) / (n - 1) end
+    local forward, slopes = {}, {}
+    for i = 1, n do
+      forward[i], slopes[i] = c:eval(ts[i]), c:slope(ts[i])
+    end
+    local batch = c:eval(ts)
+    for i = n, 1, -1 do  -- backwards, then jumping about
+      assert.are.equal(forward[i], c:eval(ts[i]))
+      assert.are.equal(forward[i], batch[i])
+    end
+    for i = 1, n do
+      local j = (i * 193) % n + 1
+      assert.are.equal(forward[j], c:eval(ts[j]))
+      assert.are.equal(slopes[j], c:slope(ts[j]))
+    end
+  end)
+
   it("takes FFI arrays under LuaJIT, as a spline's batches", function()
     if not spline.ffi then return end  -- Lua 5.x: no FFI
     local ffi = require "ffi"
