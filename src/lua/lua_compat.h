@@ -49,13 +49,19 @@ static inline const char *lspl_tolstring (lua_State *L, int i, size_t *len) {
 #define lua_getuservalue(L, i) lua_getfenv(L, (i))
 
 #ifndef luaL_newlibtable  /* plain 5.1 (LuaJIT 2.1 has these) */
+/* as 5.2's: the nup values on top are each function's upvalues, popped */
 static inline void lspl_setfuncs (lua_State *L, const luaL_Reg *l, int nup) {
-  (void)nup;  /* only ever 0 here */
+  luaL_checkstack(L, nup, "too many upvalues");
   for (; l->name != NULL; l++) {
     if (l->func == NULL) lua_pushboolean(L, 0);  /* a placeholder */
-    else lua_pushcfunction(L, l->func);
-    lua_setfield(L, -2, l->name);
+    else {
+      int i;
+      for (i = 0; i < nup; i++) lua_pushvalue(L, -nup);
+      lua_pushcclosure(L, l->func, nup);
+    }
+    lua_setfield(L, -(nup + 2), l->name);
   }
+  lua_pop(L, nup);
 }
 #define luaL_setfuncs lspl_setfuncs
 #define luaL_newlibtable(L, l) lua_createtable(L, 0, sizeof(l) / sizeof((l)[0]) - 1)
