@@ -29,13 +29,25 @@ static spl_code bad_point (size_t i, size_t j, double x, spl_status *st) {
 }
 
 
+/* Every coordinate within +-SPL__MAX_COORD (one test: NaN fails it too),
+** else the first that is not. In blocks tested without a branch per
+** coordinate (a loop the compiler vectorises: a fit reads every point
+** here once more), a failing block searched again for its first. */
+#define CHECK_BLOCK 64
+
 static spl_code check_points (const double *p, size_t n, size_t d,
                               spl_status *st) {
-  size_t i, j;
-  for (i = 0; i < n; i++)
-    for (j = 0; j < d; j++)  /* one test: NaN fails it too */
-      if (!(fabs(p[i * d + j]) <= SPL__MAX_COORD))
-        return bad_point(i, j, p[i * d + j], st);
+  const size_t count = n * d;
+  size_t at, i;
+  for (at = 0; at < count; at += CHECK_BLOCK) {
+    const size_t end = count - at < CHECK_BLOCK ? count : at + CHECK_BLOCK;
+    int bad = 0;
+    for (i = at; i < end; i++) bad |= !(fabs(p[i]) <= SPL__MAX_COORD);
+    if (bad)
+      for (i = at; i < end; i++)
+        if (!(fabs(p[i]) <= SPL__MAX_COORD))
+          return bad_point(i / d, i % d, p[i], st);
+  }
   return SPL_OK;
 }
 
@@ -121,10 +133,18 @@ int spl__points_coincide (const double *points, size_t n, size_t d) {
 }
 
 
+#if defined(__GNUC__)
+#define SPL__ALWAYS_INLINE __attribute__((always_inline)) inline
+#else
+#define SPL__ALWAYS_INLINE inline
+#endif
+
 /* The parameter length of segment k (0-based) from its two points. With
 ** ties (smoothing) a zero length is no error: the two observations share a
-** parameter value, as repeated given knots do. */
-static spl_code segment_length (const spl_fit_opts *o, const double *p,
+** parameter value, as repeated given knots do. Inline in sum_knots' loop,
+** where its tests of o->param are hoisted and the common case is a few
+** instructions: out of line it cost a 3-D fit of 1e6 points 5%. */
+SPL__ALWAYS_INLINE static spl_code segment_length (const spl_fit_opts *o, const double *p,
                                 size_t d, size_t k, int ties, double *h,
                                 spl_status *st) {
   double len, t;
@@ -304,7 +324,7 @@ int spl__knots_agree (const spl_spline *s) {
   o.alpha = s->alpha;
   if (T[0] != s->t0) return 0;
   for (k = 0, t = s->t0; k + 1 < s->n; k++) {
-    double h;
+    double h = 0.0;  /* (set on SPL_OK; GCC cannot see it once inline) */
     if (segment_length(&o, SPL__POINTS(s), s->d, k, 0, &h, NULL) != SPL_OK)
       return 0;
     t += h;

@@ -2,6 +2,8 @@
 ** test_errors.c -- every bad input gets its code and a message that names
 ** what and where; a failed fit leaves nothing behind.
 */
+#include <stdio.h>
+
 #include "helpers.h"
 
 static const double good[] = {0, 0, 1, 1, 2, 0, 3, 1};  /* 4 points, d = 2 */
@@ -41,6 +43,41 @@ static void non_finite_coordinates (void **state) {
   p[5] = -INFINITY;
   fit_fails(p, 4, 2, NULL, SPL_ENONFINITE,
             "point 3, coordinate 2 is not finite (-inf)");
+}
+
+
+/* The check reads the coordinates in blocks of 64: the first bad one is
+** named wherever it lies (either side of a block's edge, in the last and
+** partial block, with another bad one later in its block or after it),
+** its point and coordinate counted from 1 for d = 1, 2, 3 and 5. */
+static void the_first_bad_coordinate_in_any_block (void **state) {
+  enum { N = 100 };
+  static const size_t dims[] = {1, 2, 3, 5};
+  static const size_t where[] = {0, 62, 63, 64, 65, 127, 128, 190, 191};
+  double p[5 * N], bad[2] = {0.0, 0.0};
+  char msg[96];
+  size_t a, b, i, w;
+  (void)state;
+  bad[0] = NAN;
+  bad[1] = 1e308;  /* beyond DBL_MAX / 16: "too large" */
+  for (a = 0; a < sizeof dims / sizeof dims[0]; a++) {
+    const size_t d = dims[a], count = N * d;
+    for (w = 0; w < sizeof where / sizeof where[0]; w++)
+      for (b = 0; b < 2; b++) {
+        const size_t at = where[w] < count ? where[w] : count - 1;
+        for (i = 0; i < count; i++) p[i] = (double)(i / d) + 0.5 * (double)(i % d);
+        p[at] = bad[b];
+        if (at + 1 < count) p[at + 1] = NAN;            /* in its block */
+        if (at + 70 < count) p[at + 70] = -INFINITY;    /* in a later one */
+        if (b == 0)
+          snprintf(msg, sizeof msg, "point %zu, coordinate %zu is not "
+                   "finite (nan)", at / d + 1, at % d + 1);
+        else
+          snprintf(msg, sizeof msg, "point %zu, coordinate %zu (1e+308) is "
+                   "too large", at / d + 1, at % d + 1);
+        fit_fails(p, N, d, NULL, SPL_ENONFINITE, msg);
+      }
+  }
 }
 
 
@@ -182,6 +219,7 @@ int main (void) {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(bad_sizes),
     cmocka_unit_test(non_finite_coordinates),
+    cmocka_unit_test(the_first_bad_coordinate_in_any_block),
     cmocka_unit_test(zero_length_segments),
     cmocka_unit_test(bad_knots_and_lengths),
     cmocka_unit_test(bad_ends),
