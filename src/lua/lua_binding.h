@@ -207,6 +207,7 @@ typedef struct lspl_rail {
   unsigned has;    /* the options given, as bits: by 1, normal 2, roll 4,
                       up 8, closed 16, rotations 32, rotations_at 64 */
 } lspl_rail;
+#define LSPL_RAIL_ROTATIONS (32u | 64u)  /* lspl_rail.has: rotations given */
 void lspl_read_rail (lua_State *L, int idx, const spl_spline *s,
                      lspl_rail *R, const char *fname);
 int lspl_rail_error (lua_State *L, const lspl_rail *R, const char *fname,
@@ -236,9 +237,9 @@ void lspl_push_matrix (lua_State *L, const double *m, int flat);
 int lspl_want_flat (lua_State *L, int idx, int arg, const char *fname);
 /* A frame call's opts.rotations (lua_rot.c): the poses turned to the
 ** rotation spline's orientation, their quaternions returned (NULL: no
-** rotations in the options at index o, 0 for none). */
+** rotations in the options at index o, 0 for none, that R read). */
 const double *lspl_rail_rotations (lua_State *L, int o, const spl_spline *s,
-                                   spl_pose *p, size_t m, int arg,
+                                   spl_pose *p, size_t m, const lspl_rail *R,
                                    const char *fname);
 /* lua_bezier.c */
 extern const luaL_Reg lspl_bezier_methods[];

@@ -366,7 +366,7 @@ static int m_frames (lua_State *L) {
   out = (spl_pose *)lua_newuserdatauv(L, m * sizeof(spl_pose), 0);
   if (spl_frames(s, cum, ts, m, &R.o, out, &st) != SPL_OK)
     return rail_error(L, &R, "frames", &st);
-  rq = lspl_rail_rotations(L, lua_istable(L, 3) ? 3 : 0, s, out, m, R.arg,
+  rq = lspl_rail_rotations(L, lua_istable(L, 3) ? 3 : 0, s, out, m, &R,
                            "frames");
   lua_createtable(L, (int)m, 0);
   for (i = 0; i < m; i++) {
@@ -423,8 +423,7 @@ static int m_frame (lua_State *L) {
   }
   if (spl_frame(s, cum, table, t, &R.o, &f, &st) != SPL_OK)
     return rail_error(L, &R, "frame", &st);
-  rq = R.has & (32u | 64u)  /* read only when given: a lookup less */
-       ? lspl_rail_rotations(L, 3, s, &f, 1, R.arg, "frame") : NULL;
+  rq = lspl_rail_rotations(L, 3, s, &f, 1, &R, "frame");
   if (lua_isnil(L, 4)) push_frame(L, &f, spl_dim(s));
   else fill_frame(L, 4, &f, spl_dim(s));
   if (rq) {
@@ -456,7 +455,7 @@ static int m_ribbon (lua_State *L) {
   s = lspl_hold(L);  /* index 5 */
   d = spl_dim(s);
   read_rail(L, 4, s, 0, &R, "ribbon");
-  lspl_rail_rotations(L, 4, s, NULL, 0, R.arg, "ribbon");  /* refused */
+  lspl_rail_rotations(L, 4, s, NULL, 0, &R, "ribbon");  /* refused */
   if (need_lengths(s, &R)) cum = lspl_length_table(L, 5, s, "ribbon");
   if (spl_ribbon(s, cum, width, tol, &R.o, NULL, NULL, NULL, 0, &count, &st)
       != SPL_OK)

@@ -247,18 +247,22 @@ static int m_rotate (lua_State *L) {
 ** t or, with opts.rotations_at = "length", at its arc length from the
 ** rail's first knot; tangent, normal and binormal become the columns of
 ** R. Returns the m quaternions (a scratch array left on the stack with
-** the rotation spline), or NULL when the options carry none. p NULL: the
-** method takes no rotations (an error if they are given). */
+** the rotation spline), or NULL when the options carry none: R, which
+** read them, says whether they do, so a per-frame call without rotations
+** looks nothing up here. p NULL: the method takes no rotations (an error
+** if they are given). */
 const double *lspl_rail_rotations (lua_State *L, int o, const spl_spline *s,
-                                   spl_pose *p, size_t m, int arg,
+                                   spl_pose *p, size_t m, const lspl_rail *R,
                                    const char *fname) {
+  const int arg = R->arg;
   const spl_rot *r;
   int by_length = 0;
   double *q, t0, m9[9];
   spl_status st;
   size_t i;
   int j;
-  if (o == 0 || !lua_istable(L, o)) return NULL;
+  if (o == 0 || !lua_istable(L, o) || !(R->has & LSPL_RAIL_ROTATIONS))
+    return NULL;
   lua_getfield(L, o, "rotations_at");
   if (!lua_isnil(L, -1)) {
     const char *at = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1)
